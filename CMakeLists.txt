@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.22)
+project(monopod VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Compile-time block-diagram control DSL for springy-leg balancing and hopping robots")
+
+option(MONOPOD_BUILD_TESTS "Build the doctest suites" ON)
+option(MONOPOD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(MONOPOD_BUILD_EXAMPLES "Build the examples and the monopod CLI" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)
+
+# Header-only library. Every public header is reached as <monopod/...>: the core lives in
+# include/monopod/, and include/monopod/{robots,laws,integrators} are symbolic links to the
+# family folders at the top of the tree, so one include directory serves the build tree,
+# editors and the installed tree alike.
+add_library(monopod INTERFACE)
+add_library(monopod::monopod ALIAS monopod)
+target_compile_features(monopod INTERFACE cxx_std_20)
+target_include_directories(monopod INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(monopod INTERFACE Eigen3::Eigen Boost::headers)
+
+# Warnings for everything built here (not imposed on users of the INTERFACE target).
+add_library(monopod_warnings INTERFACE)
+target_compile_options(monopod_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+include(GNUInstallDirs)
+install(DIRECTORY include/monopod/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/monopod
+        PATTERN robots EXCLUDE PATTERN laws EXCLUDE PATTERN integrators EXCLUDE)
+foreach(family robots laws integrators)
+  install(DIRECTORY ${family}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/monopod/${family}
+          FILES_MATCHING PATTERN "*.hpp")
+endforeach()
+install(TARGETS monopod EXPORT monopodTargets)
+install(EXPORT monopodTargets NAMESPACE monopod:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/monopod)
+
+if(MONOPOD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MONOPOD_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(MONOPOD_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

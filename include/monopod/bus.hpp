@@ -1,0 +1,152 @@
+// A bus: one value per named signal, laid out flat. get<Sig>(bus) reaches a value by tag.
+//
+// The checks made here are the ones every port access goes through:
+//   - "missing signal": the bus has no signal with Sig's tag;
+//   - "size mismatch":  it has the tag with another size.
+// Each is one static_assert whose note names the bus lookup and the signal.
+#pragma once
+
+#include <type_traits>
+
+#include <monopod/signal.hpp>
+
+namespace monopod {
+
+namespace detail {
+template <class S, class Sig>
+struct slot {
+  value_t<Sig, S> value{};
+};
+
+// Index of the first signal in Sigs... with tag Tag, or -1.
+template <class Tag, class... Sigs>
+constexpr int index_of_tag() {
+  constexpr bool hits[] = {std::is_same_v<typename Sigs::tag, Tag>..., false};
+  for (int i = 0; i < static_cast<int>(sizeof...(Sigs)); ++i)
+    if (hits[i]) return i;
+  return -1;
+}
+
+template <int I, class... Sigs>
+struct nth;
+template <class First, class... Rest>
+struct nth<0, First, Rest...> {
+  using type = First;
+};
+template <int I, class First, class... Rest>
+struct nth<I, First, Rest...> : nth<I - 1, Rest...> {};
+
+template <class... Sigs>
+constexpr bool tags_unique() {
+  constexpr int n = sizeof...(Sigs);
+  constexpr int idx[] = {index_of_tag<typename Sigs::tag, Sigs...>()..., 0};
+  for (int i = 0; i < n; ++i)
+    if (idx[i] != i) return false;
+  return true;
+}
+}  // namespace detail
+
+// Compile-time diagnostics. Their names appear in the compiler's note, with the block
+// and signal types filled in, under the one-line static_assert message.
+namespace check {
+template <class Where, class Sig>
+struct signal_is_provided {
+  static constexpr bool value = false;
+};
+template <class Where, class Sig, class Provided>
+struct signal_sizes_agree {
+  static constexpr bool value = false;
+};
+template <class Block, class Sig>
+struct port_is_declared {
+  static constexpr bool value = false;
+};
+template <class Where, class... Sigs>
+struct signals_are_unique {
+  static constexpr bool value = false;
+};
+}  // namespace check
+
+template <class S, class... Sigs>
+struct bus : detail::slot<S, Sigs>... {
+  using scalar = S;
+  using list = signals<Sigs...>;
+  static_assert(detail::tags_unique<Sigs...>() || check::signals_are_unique<bus, Sigs...>::value,
+                "monopod: duplicate signal: two signals of a bus carry the same tag");
+
+  template <class Tag>
+  static constexpr int index_of = detail::index_of_tag<Tag, Sigs...>();
+  template <class Sig>
+  static constexpr bool has = index_of<typename Sig::tag> >= 0;
+};
+
+template <class S, class List>
+struct bus_of_impl;
+template <class S, class... Sigs>
+struct bus_of_impl<S, signals<Sigs...>> {
+  using type = bus<S, Sigs...>;
+};
+template <class S, class List>
+using bus_of = typename bus_of_impl<S, List>::type;
+
+// Static lookup with the two port checks. `Where` names the block doing the lookup.
+template <class Where, class Sig, class S, class... Sigs>
+constexpr bool check_lookup() {
+  constexpr int i = detail::index_of_tag<typename Sig::tag, Sigs...>();
+  if constexpr (i < 0) {
+    static_assert(i >= 0 || check::signal_is_provided<Where, Sig>::value,
+                  "monopod: missing signal: a block reads a signal that nothing before it provides");
+    return false;
+  } else {
+    using Found = typename detail::nth<i, Sigs...>::type;
+    static_assert(Found::size == Sig::size || check::signal_sizes_agree<Where, Sig, Found>::value,
+                  "monopod: size mismatch: a block's port and the signal it connects to differ in size");
+    return Found::size == Sig::size;
+  }
+}
+
+template <class Sig, class S, class... Sigs>
+constexpr value_t<Sig, S>& get(bus<S, Sigs...>& b) noexcept {
+  constexpr bool ok = check_lookup<bus<S, Sigs...>, Sig, S, Sigs...>();
+  if constexpr (ok) {
+    using Found = typename detail::nth<detail::index_of_tag<typename Sig::tag, Sigs...>(), Sigs...>::type;
+    return static_cast<detail::slot<S, Found>&>(b).value;
+  } else {
+    return *static_cast<value_t<Sig, S>*>(nullptr);  // unreachable: a static_assert fired
+  }
+}
+template <class Sig, class S, class... Sigs>
+constexpr const value_t<Sig, S>& get(const bus<S, Sigs...>& b) noexcept {
+  return get<Sig>(const_cast<bus<S, Sigs...>&>(b));
+}
+
+// A block's window onto a larger bus: it may reach only the signals in List. Reaching one
+// outside it is a "signal not declared" error naming the block. Costs one reference.
+template <class Block, class Bus, class List, bool Mutable>
+class port_view;
+
+template <class Block, class Bus, class... Declared, bool Mutable>
+class port_view<Block, Bus, signals<Declared...>, Mutable> {
+ public:
+  using bus_type = std::conditional_t<Mutable, Bus, const Bus>;
+  using scalar = typename Bus::scalar;
+  constexpr explicit port_view(bus_type& b) noexcept : bus_{b} {}
+
+  template <class Sig>
+  constexpr decltype(auto) get() const noexcept {
+    constexpr int i = detail::index_of_tag<typename Sig::tag, Declared...>();
+    static_assert(i >= 0 || check::port_is_declared<Block, Sig>::value,
+                  "monopod: undeclared port: a block reaches a signal missing from its inputs/outputs lists");
+    return monopod::get<Sig>(bus_);
+  }
+
+ private:
+  bus_type& bus_;
+};
+
+template <class Sig, class Block, class Bus, class List, bool M>
+constexpr decltype(auto) get(const port_view<Block, Bus, List, M>& v) noexcept {
+  return v.template get<Sig>();
+}
+
+}  // namespace monopod

@@ -1,0 +1,112 @@
+// A preallocated logger of named signals, written to CSV after the run.
+//
+// Logger<Sigs...> reserves `capacity` rows at construction; record(bus) copies the
+// listed signals out of any bus that carries them (a missing one is a compile-time
+// "missing signal" naming the logger) and never allocates. When full it counts the rows
+// it had to drop instead of growing. write_csv() runs after the loop.
+// Columns: each signal's tag label, with _0, _1, ... appended for vector signals.
+#pragma once
+
+#include <cstddef>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include <monopod/bus.hpp>
+
+namespace monopod::sim {
+
+template <Signal... Sigs>
+class Logger {
+ public:
+  static constexpr int width = (Sigs::size + ... + 0);
+
+  explicit Logger(std::size_t capacity_rows) : capacity_{capacity_rows} {
+    if (capacity_rows == 0) throw std::invalid_argument("capacity_rows = 0, should be >= 1");
+    data_.assign(capacity_rows * static_cast<std::size_t>(width), 0.0);
+  }
+
+  // Appends one row. Returns false (and counts a dropped row) when the log is full.
+  template <class Bus>
+  bool record(const Bus& b) noexcept {
+    if (rows_ == capacity_) {
+      ++dropped_;
+      return false;
+    }
+    double* row = data_.data() + rows_ * static_cast<std::size_t>(width);
+    int col = 0;
+    (copy_into<Sigs>(get<Sigs>(b), row, col), ...);
+    ++rows_;
+    return true;
+  }
+
+  std::size_t rows() const noexcept { return rows_; }
+  std::size_t capacity() const noexcept { return capacity_; }
+  std::size_t dropped() const noexcept { return dropped_; }
+  void clear() noexcept { rows_ = 0; dropped_ = 0; }
+  double at(std::size_t row, int col) const { return data_.at(row * width + static_cast<std::size_t>(col)); }
+
+  // Column index of a signal's first component.
+  template <class Sig>
+  static constexpr int column_of() {
+    int col = 0;
+    bool found = false;
+    ((found = found || std::is_same_v<typename Sigs::tag, typename Sig::tag>, col += found ? 0 : Sigs::size), ...);
+    return found ? col : -1;
+  }
+  template <class Sig>
+  double value(std::size_t row, int component = 0) const {
+    static_assert(column_of<Sig>() >= 0, "monopod: the logger does not record this signal");
+    return at(row, column_of<Sig>() + component);
+  }
+
+  static std::vector<std::string> column_names() {
+    std::vector<std::string> names;
+    (append_names<Sigs>(names), ...);
+    return names;
+  }
+
+  void write_csv(const std::string& path) const {
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error("cannot open " + path + " for writing");
+    const auto names = column_names();
+    for (std::size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
+    out << '\n';
+    out.precision(12);
+    for (std::size_t r = 0; r < rows_; ++r) {
+      for (int c = 0; c < width; ++c) out << (c ? "," : "") << at(r, c);
+      out << '\n';
+    }
+    if (!out) throw std::runtime_error("write failed: " + path);
+  }
+
+ private:
+  template <class Sig, class V>
+  static void copy_into(const V& v, double* row, int& col) noexcept {
+    if constexpr (std::is_enum_v<V>) {
+      row[col++] = static_cast<double>(static_cast<std::underlying_type_t<V>>(v));
+    } else if constexpr (std::is_arithmetic_v<V>) {
+      row[col++] = static_cast<double>(v);
+    } else {
+      for (int i = 0; i < Sig::size; ++i) row[col++] = static_cast<double>(v(i));
+    }
+  }
+  template <class Sig>
+  static void append_names(std::vector<std::string>& names) {
+    const std::string base = Sig::tag::label;
+    if (Sig::size == 1) {
+      names.push_back(base);
+    } else {
+      for (int i = 0; i < Sig::size; ++i) names.push_back(base + "_" + std::to_string(i));
+    }
+  }
+
+  std::size_t capacity_;
+  std::size_t rows_ = 0;
+  std::size_t dropped_ = 0;
+  std::vector<double> data_;
+};
+
+}  // namespace monopod::sim

@@ -1,0 +1,13 @@
+// Umbrella header of the monopod core: signals, blocks, composition, the closed-loop
+// runner and the logger. Families have their own: <monopod/robots/robots.hpp>,
+// <monopod/laws/laws.hpp>, <monopod/integrators/integrators.hpp>.
+#pragma once
+
+#include <monopod/block.hpp>
+#include <monopod/bus.hpp>
+#include <monopod/closed_loop.hpp>
+#include <monopod/compose.hpp>
+#include <monopod/logger.hpp>
+#include <monopod/plant.hpp>
+#include <monopod/signal.hpp>
+#include <monopod/types.hpp>

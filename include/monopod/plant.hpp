@@ -1,0 +1,32 @@
+// The plant concept: a continuous-time system x' = f(t, x, u), y = h(t, x).
+//
+// A plant declares
+//     using scalar = S;  static constexpr int state_size = NX;
+//     using inputs  = monopod::signals<...>;   // e.g. sig::tau3
+//     using outputs = monopod::signals<...>;   // e.g. sig::q<5>, sig::dq<5>
+//     template <class In>
+//     void derivative(S t, const Vec<S, NX>& x, const In& u, Vec<S, NX>& dxdt) const;
+//     template <class Out>
+//     void output(S t, const Vec<S, NX>& x, Out& y) const;   // no direct feedthrough
+// `u` and `y` are port views, as for blocks. Contact states, if any, are part of x.
+#pragma once
+
+#include <concepts>
+
+#include <monopod/bus.hpp>
+#include <monopod/types.hpp>
+
+namespace monopod {
+
+template <class P>
+concept Plant = requires {
+  typename P::scalar;
+  typename P::inputs;
+  typename P::outputs;
+  { P::state_size } -> std::convertible_to<int>;
+};
+
+template <class P>
+using plant_vector = Vec<typename P::scalar, P::state_size>;
+
+}  // namespace monopod

@@ -1,0 +1,26 @@
+find_package(doctest REQUIRED)
+include(doctest)
+
+# One doctest main for every test binary; it also installs the counting global
+# operator new/delete that monopod::testing::AllocationGuard reads.
+add_library(monopod_test_main STATIC support/test_main.cpp)
+target_link_libraries(monopod_test_main PUBLIC monopod::monopod doctest::doctest monopod_warnings)
+target_include_directories(monopod_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# monopod_test(NAME name SOURCES a.cpp ... LABELS unit [alloc ...] [LIBS ...])
+# Builds one small doctest binary and registers each of its TEST_CASEs with ctest,
+# carrying the given labels so that `ctest -L alloc` runs one family.
+function(monopod_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LABELS;LIBS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE monopod_test_main ${T_LIBS})
+  set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  doctest_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}:"
+                         PROPERTIES LABELS "${T_LABELS}")
+endfunction()
+
+foreach(dir core robots integrators laws sim scenario failtest)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
