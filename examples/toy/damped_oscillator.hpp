@@ -1,4 +1,5 @@
-// A toy pipeline shared by the core tests: a damped oscillator plant and a PD law.
+// The toy pipeline: a damped oscillator plant and a PD law, the smallest complete example
+// of a plant and a block (used by the `damped-oscillator` scenario and the core tests).
 #pragma once
 
 #include <monopod/monopod.hpp>

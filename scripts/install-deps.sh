@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs what monopod needs from Debian 12's archive, only what is missing. Run as root
+# (or with sudo available). Idempotent.
+set -euo pipefail
+packages=(
+  build-essential cmake          # compiler and build system
+  libeigen3-dev                  # fixed-size linear algebra
+  libboost-dev                   # Boost (Hana, header-only)
+  doctest-dev                    # unit tests
+  libbenchmark-dev               # microbenchmarks
+  libmujoco-dev libqhull-dev     # independent dynamics cross-check (CMake config needs qhull headers)
+  libcli11-dev                   # CLI argument parsing
+  nlohmann-json3-dev             # JSON output and --config files
+  python3 python3-matplotlib     # figures from the scenario logs
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all packages present"
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

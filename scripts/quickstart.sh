@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds, then runs every scenario into out/NAME/
+# (log.csv, summary.json and PNG figures). Usage: bash scripts/quickstart.sh [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+bash scripts/install-deps.sh
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j"$(nproc)"
+for scenario in $("$build/bin/monopod" list | awk '/^[^ ]/ {print $1}'); do
+  echo "== monopod run $scenario --out out/$scenario"
+  "$build/bin/monopod" run "$scenario" --out "out/$scenario"
+  if [ -f "examples/plots/$scenario.py" ]; then
+    /usr/bin/python3 "examples/plots/$scenario.py" "out/$scenario"
+  fi
+done
+echo "results in out/"

@@ -1,0 +1,108 @@
+// The closed-loop runner on the toy pipeline: accuracy against the closed form, zero-order
+// hold against continuous mode, copy semantics, faults, the logger, and zero allocations.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include <monopod/integrators/rk4.hpp>
+#include <monopod/monopod.hpp>
+
+#include "support/alloc_check.hpp"
+#include "toy/damped_oscillator.hpp"
+
+namespace {
+using namespace monopod;
+
+// Closed form of m x'' + (c + kd) x' + (k + kp) x = kp r from rest at 0.
+double exact_position(const toy::DampedOscillator& p, const toy::PdLaw& l, double t) {
+  const double c = p.c + l.kd, k = p.k + l.kp;
+  const double x_ss = l.kp * l.reference / k;
+  const double sigma = c / (2 * p.m), wd = std::sqrt(k / p.m - sigma * sigma);
+  return x_ss - x_ss * std::exp(-sigma * t) * (std::cos(wd * t) + sigma / wd * std::sin(wd * t));
+}
+
+auto make_loop(sim::Mode mode, double tick, int substeps) {
+  sim::ClosedLoop loop{toy::DampedOscillator{}, toy::PdLaw{}, integrators::Rk4<2>{}, {tick, mode, substeps}};
+  loop.reset(0.0, Vec<double, 2>::Zero());
+  return loop;
+}
+}  // namespace
+
+TEST_CASE("continuous mode follows the closed-form closed loop to RK4 accuracy") {
+  auto loop = make_loop(sim::Mode::continuous, 1e-3, 1);
+  loop.run_until(3.0);
+  CHECK(loop.state().t == doctest::Approx(3.0));
+  CHECK(loop.state().ticks == 3000);
+  const double err = std::abs(loop.state().x(0) - exact_position({}, {}, 3.0));
+  MESSAGE("continuous RK4 h=1e-3 error at 3 s: " << err);
+  CHECK(err < 1e-9);
+}
+
+TEST_CASE("zero-order hold differs from continuous by O(tick) and converges as tick shrinks") {
+  auto err_at = [](double tick) {
+    auto loop = make_loop(sim::Mode::zero_order_hold, tick, 4);
+    loop.run_until(3.0);
+    return std::abs(loop.state().x(0) - exact_position({}, {}, 3.0));
+  };
+  const double e1 = err_at(1e-2), e2 = err_at(5e-3);
+  MESSAGE("ZOH errors: tick 1e-2 -> " << e1 << ", 5e-3 -> " << e2);
+  CHECK(e1 > 1e-5);              // holding the input is visibly not continuous
+  CHECK(e1 / e2 == doctest::Approx(2.0).epsilon(0.15));  // first order in the tick
+}
+
+TEST_CASE("a copied loop is an independent simulation") {
+  auto a = make_loop(sim::Mode::continuous, 1e-3, 1);
+  a.run_until(0.5);
+  auto b = a;
+  a.run_until(1.0);
+  CHECK(b.state().t == doctest::Approx(0.5));
+  b.run_until(1.0);
+  CHECK(b.state().x(0) == a.state().x(0));
+}
+
+TEST_CASE("a non-finite controller output is zeroed and flagged, not passed to the plant") {
+  sim::ClosedLoop loop{toy::DampedOscillator{}, toy::PdLaw{std::numeric_limits<double>::quiet_NaN(), 3.0, 1.0},
+                       integrators::Rk4<2>{}, {1e-3, sim::Mode::zero_order_hold, 1}};
+  loop.reset(0.0, Vec<double, 2>{0.1, 0.0});
+  const Fault f = loop.step();
+  CHECK(f == Fault::nonfinite_output);
+  CHECK(loop.state().x.allFinite());
+  CHECK(get<sig::tau<1>>(loop.bus()) == 0.0);
+}
+
+TEST_CASE("bad loop options are rejected with the value named") {
+  CHECK_THROWS_WITH_AS(make_loop(sim::Mode::continuous, -1.0, 1), "tick = -1.000000, should be a finite number > 0 (s)",
+                       std::invalid_argument);
+  CHECK_THROWS_WITH_AS(make_loop(sim::Mode::continuous, 1e-3, 0), "substeps = 0, should be >= 1", std::invalid_argument);
+}
+
+TEST_CASE("the logger records named signals without allocating and writes CSV") {
+  auto loop = make_loop(sim::Mode::continuous, 1e-3, 1);
+  sim::Logger<sig::t, sig::q<1>, sig::tau<1>> log{100};
+  CHECK_NO_ALLOC(loop.run_until(0.05, [&](const auto& l) { log.record(l.bus()); }));
+  CHECK(log.rows() == 50);
+  CHECK(log.value<sig::t>(10) == doctest::Approx(0.010));
+  CHECK(log.value<sig::tau<1>>(0) == doctest::Approx(12.0));  // kp * (r - 0)
+  const auto path = (std::filesystem::temp_directory_path() / "monopod_logger_test.csv").string();
+  log.write_csv(path);
+  std::ifstream in(path);
+  std::string header;
+  std::getline(in, header);
+  CHECK(header == "t,q,tau");
+  sim::Logger<sig::t> tiny{1};
+  CHECK(tiny.record(loop.bus()));
+  CHECK_FALSE(tiny.record(loop.bus()));
+  CHECK(tiny.dropped() == 1);
+}
+
+TEST_CASE("a closed-loop step of the toy pipeline makes zero heap allocations") {
+  auto cont = make_loop(sim::Mode::continuous, 1e-3, 1);
+  auto zoh = make_loop(sim::Mode::zero_order_hold, 1e-3, 3);
+  CHECK_NO_ALLOC(cont.step());
+  CHECK_NO_ALLOC(zoh.step());
+  CHECK_NO_ALLOC(for (int k = 0; k < 100; ++k) cont.step());
+}
