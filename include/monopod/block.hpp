@@ -57,9 +57,9 @@ struct UnitDelay {
   using outputs = signals<delayed_signal>;
   static constexpr bool direct_feedthrough = false;
   struct state {
-    value_t<Sig, S> previous{};
+    value_t<Sig, S> previous = detail::zero_value<value_t<Sig, S>>();
   };
-  value_t<Sig, S> initial{};
+  value_t<Sig, S> initial = detail::zero_value<value_t<Sig, S>>();
 
   state initial_state() const { return state{initial}; }
   template <class In, class Out>

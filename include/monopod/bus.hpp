@@ -13,9 +13,18 @@
 namespace monopod {
 
 namespace detail {
+template <class T>
+constexpr T zero_value() {
+  if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
+    return T{};
+  } else {
+    return T::Zero();  // Eigen leaves default-constructed storage uninitialised
+  }
+}
+
 template <class S, class Sig>
 struct slot {
-  value_t<Sig, S> value{};
+  value_t<Sig, S> value = zero_value<value_t<Sig, S>>();
 };
 
 // Index of the first signal in Sigs... with tag Tag, or -1.
