@@ -8,10 +8,9 @@
 //   with the foot freed; the spring row only for SpringyDip),  u' from the contact law.
 // Ports (no direct feedthrough: the contact force depends on the state only):
 //   in   sig::tau3          N m   hip torque
-//   out  sig::q<3>          rad,m (q1, q2, q3) the joint sensors; q2 = the locked value
-//                                 and dq2 = 0 on the rigid robot, so one controller
-//                                 interface serves both robots
-//        sig::dq<3>         rad/s, m/s
+//   out  sig::q<n>          rad,m the joint sensors: (q1, q2, q3) springy (n = 3),
+//                                 (q1, q3) rigid (n = 2); q1 is absolute (an IMU)
+//        sig::dq<n>         rad/s, m/s
 //        sig::foot<4>       m, m/s foot (x, y, dx, dy)
 //        sig::foot_force<2> N     ground force on the foot (fx, fy); zero in flight
 #pragma once
@@ -45,7 +44,8 @@ class FloatingPlant {
   static constexpr int state_size = 2 * dofs + 1;
   static constexpr bool is_springy = dofs == 5;
   using inputs = signals<sig::tau3>;
-  using outputs = signals<sig::q<3>, sig::dq<3>, sig::foot, sig::foot_force>;
+  static constexpr int joints_size = Robot::fixed_dofs;
+  using outputs = signals<sig::q<joints_size>, sig::dq<joints_size>, sig::foot, sig::foot_force>;
   using vector = Eigen::Matrix<S, state_size, 1>;
   using qvector = Eigen::Matrix<S, dofs, 1>;
 
@@ -80,28 +80,16 @@ class FloatingPlant {
 
   template <class Out>
   void output(S, const vector& x, Out& y) const {
-    get<sig::q<3>>(y) = joints(positions(x));
-    get<sig::dq<3>>(y) = joint_rates(velocities(x));
+    get<sig::q<joints_size>>(y) = joints(positions(x));
+    get<sig::dq<joints_size>>(y) = joint_rates(velocities(x));
     get<sig::foot>(y) << x(0), x(1), x(dofs), x(dofs + 1);
     const auto f = contact_force(x);
     get<sig::foot_force>(y) << f.fx, f.fy;
   }
 
-  // (q1, q2, q3) of a floating-base vector.
-  Eigen::Matrix<S, 3, 1> joints(const qvector& q) const {
-    if constexpr (is_springy) {
-      return q.template tail<3>();
-    } else {
-      return Eigen::Matrix<S, 3, 1>(q(2), robot_.q2_locked(), q(3));
-    }
-  }
-  Eigen::Matrix<S, 3, 1> joint_rates(const qvector& dq) const {
-    if constexpr (is_springy) {
-      return dq.template tail<3>();
-    } else {
-      return Eigen::Matrix<S, 3, 1>(dq(2), S(0), dq(3));
-    }
-  }
+  // The joint coordinates of a floating-base vector: (q1, q2, q3), or (q1, q3) rigid.
+  Eigen::Matrix<S, joints_size, 1> joints(const qvector& q) const { return q.template tail<joints_size>(); }
+  Eigen::Matrix<S, joints_size, 1> joint_rates(const qvector& dq) const { return dq.template tail<joints_size>(); }
 
   // Total mechanical energy (kinetic + gravity + leg spring), J; the contact's elastic
   // energy is not included.
