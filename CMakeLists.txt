@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 # Header-only library. Every public header is reached as <monopod/...>: the core lives in
 # include/monopod/, and include/monopod/{robots,laws,integrators} are symbolic links to the
@@ -41,12 +42,12 @@ endforeach()
 install(TARGETS monopod EXPORT monopodTargets)
 install(EXPORT monopodTargets NAMESPACE monopod:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/monopod)
 
+if(MONOPOD_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
 if(MONOPOD_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
-endif()
-if(MONOPOD_BUILD_EXAMPLES)
-  add_subdirectory(examples)
 endif()
 if(MONOPOD_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -8,7 +8,7 @@ packages=(
   libboost-dev                   # Boost (Hana, header-only)
   doctest-dev                    # unit tests
   libbenchmark-dev               # microbenchmarks
-  libmujoco-dev libqhull-dev     # independent dynamics cross-check (CMake config needs qhull headers)
+  libmujoco-dev                  # independent dynamics cross-check and speed reference
   libcli11-dev                   # CLI argument parsing
   nlohmann-json3-dev             # JSON output and --config files
   python3 python3-matplotlib     # figures from the scenario logs

@@ -1,5 +1,6 @@
 find_package(doctest REQUIRED)
 include(doctest)
+include(MonopodMujoco)
 
 # One doctest main for every test binary; it also installs the counting global
 # operator new/delete that monopod::testing::AllocationGuard reads.
@@ -19,7 +20,7 @@ function(monopod_test)
                          PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
-foreach(dir core robots integrators laws sim scenario failtest)
+foreach(dir core robots integrators laws sim cli scenario failtest)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

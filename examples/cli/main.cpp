@@ -1,8 +1,26 @@
 // monopod: command-line entry point. `monopod --help` lists the subcommands.
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "commands.hpp"
+
+namespace {
+// Names of the options a (sub)command accepts, for "unknown option" messages.
+std::string accepted_options(const CLI::App& cmd) {
+  std::string names;
+  for (const CLI::Option* opt : cmd.get_options()) {
+    const std::string name = opt->get_name(false, true);
+    names += (names.empty() ? "" : ", ") + name;
+  }
+  return names;
+}
+std::string accepted_subcommands(const CLI::App& app) {
+  std::string names;
+  for (const CLI::App* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
+  return names;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"monopod: balance and hopping controllers for springy-leg robots, as compile-time block diagrams"};
@@ -11,16 +29,29 @@ int main(int argc, char** argv) {
   monopod::cli::add_run(app);
   monopod::cli::add_inspect(app);
   monopod::cli::add_balance_point(app);
+  bool known = argc < 2 || argv[1][0] == '-';
+  for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
+  if (!known) {
+    std::fprintf(stderr, "monopod: unknown command '%s', accepted: %s\n", argv[1], accepted_subcommands(app).c_str());
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
     return app.exit(e);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a scenario failed and has said why
+  } catch (const CLI::ExtrasError& e) {
+    const auto parsed = app.get_subcommands();
+    const CLI::App& where = parsed.empty() ? app : *parsed.front();
+    std::fprintf(stderr, "monopod: %s; %s accepts: %s\n", e.what(), parsed.empty() ? "monopod" : where.get_name().c_str(),
+                 accepted_options(where).c_str());
+    return 2;
   } catch (const CLI::ParseError& e) {
-    // One line: what was wrong and what is accepted.
     std::fprintf(stderr, "monopod: %s\n", e.what());
-    return e.get_exit_code() == 0 ? 2 : e.get_exit_code();
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "monopod: %s\n", e.what());
     return 2;

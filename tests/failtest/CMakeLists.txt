@@ -1,6 +1,6 @@
 # Compile-fail tests: each source must not compile with -DMONOPOD_FAILTEST and must say why
 # in one line. They run the compiler at test time (label failtest).
-set(failtest_flags "-I${PROJECT_SOURCE_DIR}/include -I${EIGEN3_INCLUDE_DIR} -I${CMAKE_CURRENT_SOURCE_DIR}/../core")
+set(failtest_flags "-fmessage-length=0 -fdiagnostics-color=never -I${PROJECT_SOURCE_DIR}/include -I${EIGEN3_INCLUDE_DIR} -I${CMAKE_CURRENT_SOURCE_DIR}/../core -I${PROJECT_SOURCE_DIR}/examples")
 function(monopod_failtest name expect names)
   add_test(NAME failtest:${name}
            COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${failtest_flags}"
@@ -13,7 +13,7 @@ monopod_failtest(missing_signal "static assertion failed: monopod: missing signa
                  "signal_is_provided<toy::PdLaw, monopod::signal<monopod::tag::dq, 1> >")
 monopod_failtest(size_mismatch "static assertion failed: monopod: size mismatch"
                  "signal_sizes_agree<toy::PdLaw, monopod::signal<monopod::tag::q, 1>, monopod::signal<monopod::tag::q, 2> >")
-monopod_failtest(algebraic_loop "static assertion failed: monopod: algebraic loop"
+monopod_failtest(algebraic_loop "static assertion failed: monopod: algebraic loop: .*, close the loop through monopod::UnitDelay"
                  "no_algebraic_loop<failtest::UsesTorque")
 monopod_failtest(undeclared_port "static assertion failed: monopod: undeclared port"
                  "port_is_declared<failtest::Sneaky")

@@ -12,10 +12,11 @@ execute_process(COMMAND ${CXX} -std=c++20 -fsyntax-only ${flags} -DMONOPOD_FAILT
 if(rc EQUAL 0)
   message(FATAL_ERROR "${SRC} compiled with MONOPOD_FAILTEST but must not")
 endif()
-string(REGEX MATCHALL "error: [^\n]*" errors "${err}")
+string(REPLACE ";" "," err_no_semicolons "${err}")  # a ; would split the CMake list
+string(REGEX MATCHALL "error: [^\n]*" errors "${err_no_semicolons}")
 list(LENGTH errors n_errors)
 if(NOT n_errors EQUAL 1)
-  message(FATAL_ERROR "expected exactly one error, got ${n_errors}:\n${err}")
+  message(FATAL_ERROR "expected exactly one error, got ${n_errors}: ${errors}\n${err}")
 endif()
 list(GET errors 0 the_error)
 if(NOT the_error MATCHES "${EXPECT}")

@@ -1,0 +1,224 @@
+// BalanceLaw<S, A, Robot>: the pole-placement balance law on a springy (or rigid) leg.
+//
+// Gamba & Featherstone, ICRA 2021, Sections IV-V, eqs. (4)-(18), with the lost dots restored
+// (SEED-NOTES). From the measured fixed-base state it computes
+//     L   = H11 q1' + H12 q2' + H13 q3'              (eq. 6, angular momentum about the foot)
+//     L'  = -m g cx                                  (eq. 4)
+//     L'' = -g (H01 q1' + H02 q2' + H03 q3')         (eqs. 5, 8)
+// all including the q2 terms (the paper's main point: the spring motion enters the state
+// map), the plant coefficients of qa' = Y1 L + Y2 L'' (eq. 13; q2' neglected only here)
+//     D = H01 H13 - H11 H03                                        (eq. 12)
+//     A = relative, qa = q3:       Y1 = H01/D,          Y2 = H11/(g D)          (eq. 14)
+//     A = absolute, qa = q1 + q3:  Y1 = (H01 - H03)/D,  Y2 = (H11 - H13)/(g D)  (HOSM paper)
+//     Tc = sqrt(-Y2/Y1),  lambda4 = -1/Tc   (updated every evaluation)
+// and the law (eq. 16, output L''' not L''):
+//     L''' = kdd L'' + kd L' + kL L + kq (qa - u),   gains of eq. (17)-(18), see pole_placement.hpp.
+// cx is taken from the robot's own kinematics (com_fixed), not from the gravity part of C,
+// because C also holds the velocity products and would need a second evaluation at dq = 0.
+//
+// Singular configurations. If D is near zero (|D| <= tol (|H01 H13| + |H11 H03|)), or
+// -Y2/Y1 is not in [tc_min^2, tc_max^2] (this covers Y1 -> 0, Tc -> infinity, and a negative
+// Tc^2), the law raises Fault::singular_configuration and uses the last safe (Y1, Y2), held in
+// its state by update() (initially the balance point at qa = 0). Non-finite q, dq or u raise
+// Fault::nonfinite_input and give L = 0, qa = 0, L''' = 0.
+//
+// Robots: SpringyDip<S> (q = (q1, q2, q3)) or RigidDip<S> (q = (q1, q3), joint 2 locked): the
+// rigid model is padded to the same eq. (7) form with q2' = 0 (see fixed_model.hpp).
+//
+// Ports (n = Robot::fixed_dofs: 3 springy, 2 rigid)
+//   inputs   sig::q<n>   [rad, m, rad]         fixed-base joint positions
+//            sig::dq<n>  [rad/s, m/s, rad/s]   joint velocities
+//            sig::u      [rad]                 law input (ZeroInsertion output)
+//   outputs  sig::L      [N m s, N m, N m/s]   3   (L, L', L'')
+//            sig::qa     [rad]                     q3 or q1 + q3
+//            sig::tc     [s]                       Tc used this evaluation
+//            sig::Lddd   [N m/s^2]                 L''' commanded
+//            sig::law_status                       singular_configuration, nonfinite_input
+//   direct feedthrough: yes.
+#pragma once
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Core>
+
+#include <monopod/block.hpp>
+#include <monopod/laws/fixed_model.hpp>
+#include <monopod/laws/pole_placement.hpp>
+#include <monopod/laws/preview_filter.hpp>
+#include <monopod/laws/signals.hpp>
+#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/static_balance.hpp>
+
+namespace monopod::laws {
+
+using robots::Angle;
+
+template <class S>
+struct BalanceLawOptions {
+  S tc_min = S(1e-3);               // [s] smallest Tc accepted as a safe configuration
+  S tc_max = S(10);                 // [s] largest (Y1 -> 0 sends Tc to infinity)
+  S singular_tolerance = S(1e-6);   // relative threshold on D
+  void validate() const {
+    const double a = static_cast<double>(tc_min), b = static_cast<double>(tc_max);
+    if (!(a > 0.0) || !std::isfinite(a))
+      throw std::invalid_argument("tc_min = " + detail::number(a) + ", should be > 0 (s)");
+    if (!(b > a) || !std::isfinite(b))
+      throw std::invalid_argument("tc_max = " + detail::number(b) + ", should be finite and > tc_min = " +
+                                  detail::number(a) + " (s)");
+    const double e = static_cast<double>(singular_tolerance);
+    if (!(e >= 0.0) || !(e < 1.0))
+      throw std::invalid_argument("singular_tolerance = " + detail::number(e) + ", should be in [0, 1)");
+  }
+};
+
+// Plant coefficients of qa' = Y1 L + Y2 L'' from the eq. (7) matrix, with the safety test.
+template <class S>
+struct PlantYs {
+  S Y1, Y2, Tc;
+  bool safe;
+};
+template <Angle A, class S>
+[[nodiscard]] PlantYs<S> plant_ys(const Eigen::Matrix<S, 4, 4>& H, const S& g,
+                                  const BalanceLawOptions<S>& o) noexcept {
+  using std::abs;
+  using std::sqrt;
+  const S D = H(0, 1) * H(1, 3) - H(1, 1) * H(0, 3);
+  const S scale = abs(H(0, 1) * H(1, 3)) + abs(H(1, 1) * H(0, 3));
+  PlantYs<S> p{S(0), S(0), S(0), false};
+  if (!(abs(D) > o.singular_tolerance * scale) || !detail::finite(D)) return p;
+  if constexpr (A == Angle::relative) {
+    p.Y1 = H(0, 1) / D;
+    p.Y2 = H(1, 1) / (g * D);
+  } else {
+    p.Y1 = (H(0, 1) - H(0, 3)) / D;
+    p.Y2 = (H(1, 1) - H(1, 3)) / (g * D);
+  }
+  const S tc2 = -p.Y2 / p.Y1;
+  p.safe = detail::finite(tc2) && detail::finite(p.Y1) && tc2 >= o.tc_min * o.tc_min &&
+           tc2 <= o.tc_max * o.tc_max;
+  p.Tc = p.safe ? S(sqrt(tc2)) : S(0);
+  return p;
+}
+
+template <class S, Angle A, class Robot = robots::SpringyDip<S>>
+struct BalanceLaw {
+  static constexpr int n = Robot::fixed_dofs;
+  using scalar = S;
+  using inputs = signals<sig::q<n>, sig::dq<n>, sig::u>;
+  using outputs = signals<sig::L, sig::qa, sig::tc, sig::Lddd, sig::law_status>;
+  static constexpr bool direct_feedthrough = true;
+  static constexpr Angle angle = A;
+  using robot_type = Robot;
+  using Vec = Eigen::Matrix<S, n, 1>;
+
+  struct state {
+    S Y1, Y2, Tc;  // last safe plant coefficients
+  };
+
+  BalanceLaw(const Robot& robot, const BalancePoles<S>& poles, const BalanceLawOptions<S>& options = {})
+      : robot_(robot), poles_(poles), opt_(options) {
+    poles_.validate();
+    opt_.validate();
+    const auto bp = robots::balance_point(robot_, S(0), A);
+    if (!bp.converged)
+      throw std::invalid_argument("qa = 0: the static balance did not converge; no initial safe Tc");
+    initial_ = state{bp.Y1, bp.Y2, bp.Tc};
+  }
+
+  state initial_state() const { return initial_; }
+
+  // Everything the law computes, for the output ports and for tests.
+  struct Evaluation {
+    Eigen::Matrix<S, 3, 1> L;  // (L, L', L'')
+    S qa, Tc, Lddd;
+    BalanceGains<S> gains;
+    PlantYs<S> ys;  // from the current configuration (ys.safe false: held values used)
+    Fault fault;
+  };
+
+  [[nodiscard]] Evaluation evaluate(const state& s, const Vec& q, const Vec& dq, const S& u) const {
+    Evaluation e{};
+    e.fault = Fault::none;
+    if (!detail::all_finite(q) || !detail::all_finite(dq) || !detail::finite(u)) {
+      e.L.setZero();
+      e.qa = S(0);
+      e.Tc = s.Tc;
+      e.Lddd = S(0);
+      e.fault = Fault::nonfinite_input;
+      return e;
+    }
+    const auto m = detail::fixed_model<S>(robot_, q, dq);
+    const S g = robot_.params().g;
+    const S mass = robot_.total_mass();
+    e.L(0) = m.H.row(1).template tail<3>().dot(m.dq);
+    e.L(1) = -mass * g * m.cx;
+    e.L(2) = -g * m.H.row(0).template tail<3>().dot(m.dq);
+    e.qa = A == Angle::relative ? m.q3 : S(m.q1 + m.q3);
+    e.ys = plant_ys<A>(m.H, g, opt_);
+    S Y1 = s.Y1, Y2 = s.Y2, Tc = s.Tc;
+    if (e.ys.safe) {
+      Y1 = e.ys.Y1;
+      Y2 = e.ys.Y2;
+      Tc = e.ys.Tc;
+    } else {
+      e.fault |= Fault::singular_configuration;
+    }
+    e.Tc = Tc;
+    const auto a = characteristic_coefficients<S>(poles_.lambda1, poles_.lambda2, poles_.lambda3, S(-1) / Tc);
+    e.gains = balance_gains(a, Y1, Y2);
+    e.Lddd = balance_lddd(e.gains, e.L(0), e.L(1), e.L(2), e.qa, u);
+    if (!detail::finite(e.Lddd) || !detail::all_finite(e.L)) {
+      e.Lddd = S(0);
+      e.L.setZero();
+      e.fault |= Fault::nonfinite_output;
+    }
+    return e;
+  }
+
+  template <class In, class Out>
+  void output(const state& s, const In& in, Out& out, double) const {
+    const Evaluation e = evaluate(s, get<sig::q<n>>(in), get<sig::dq<n>>(in), get<sig::u>(in));
+    get<sig::L>(out) = e.L;
+    get<sig::qa>(out) = e.qa;
+    get<sig::tc>(out) = e.Tc;
+    get<sig::Lddd>(out) = e.Lddd;
+    get<sig::law_status>(out) = e.fault;
+  }
+
+  // Holds the current plant coefficients when they are safe.
+  template <class In>
+  void update(state& s, const In& in, double, double) const {
+    const Vec& q = get<sig::q<n>>(in);
+    if (!detail::all_finite(q)) return;
+    const auto m = detail::fixed_model<S>(robot_, q, Vec::Zero().eval());
+    const auto ys = plant_ys<A>(m.H, robot_.params().g, opt_);
+    if (ys.safe) s = state{ys.Y1, ys.Y2, ys.Tc};
+  }
+
+  [[nodiscard]] const Robot& robot() const noexcept { return robot_; }
+  [[nodiscard]] const BalancePoles<S>& poles() const noexcept { return poles_; }
+
+ private:
+  Robot robot_;
+  BalancePoles<S> poles_;
+  BalanceLawOptions<S> opt_;
+  state initial_{};
+};
+
+// Tc [s] of the static balance point against qa [rad], for PreviewFilter: M nodes over
+// [qa_min, qa_max]. Throws std::invalid_argument if a balance point does not exist or does
+// not converge (choose a range the robot can balance in).
+template <int M = 129, class Robot, class S = typename Robot::Scalar>
+[[nodiscard]] TcTable<S, M> balanced_tc_table(const Robot& robot, Angle angle, S qa_min, S qa_max) {
+  return TcTable<S, M>(qa_min, qa_max, [&](S qa) {
+    const auto bp = robots::balance_point(robot, qa, angle);
+    if (!bp.converged)
+      throw std::invalid_argument("qa = " + detail::number(static_cast<double>(qa)) +
+                                  ": the static balance did not converge");
+    return bp.Tc;
+  });
+}
+
+}  // namespace monopod::laws

@@ -1,0 +1,66 @@
+// The fixed-base model the balance law and the torque map read, for either robot.
+//
+// Both laws work on the eq. (7) system of the ICRA paper over joints (0, 1, 2, 3): joint 0 the
+// fictitious x slider at the foot, 1 the foot pivot, 2 the leg spring, 3 the hip. A robot
+// model supplies it through its `fixed_dynamics(q, dq)` (SpringyDip: 4x4 over (0,1,2,3),
+// q = (q1, q2, q3)) and `com_fixed(q)`. The rigid-leg robot (RigidDip, q = (q1, q3), joint 2
+// locked, 3x3 over (0, 1, 3)) is padded to the same 4x4 form with
+//     H22 = 1, H2j = Hj2 = 0 (j != 2), C2 = 0, q2' = 0, tau_s = 0,
+// which leaves every other row unchanged and makes the joint-2 row read q2'' = 0. So one
+// law serves both robots: its L, L', L'' lose the q2' terms (q2' = 0) and the torque map's
+// 4x4 solve decouples joint 2. Selected by Robot::fixed_dofs (3 springy, 2 rigid).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace monopod::laws::detail {
+
+template <class S>
+struct FixedModel {
+  Eigen::Matrix<S, 4, 4> H;  // eq. (7), joints (0, 1, 2, 3)
+  Eigen::Matrix<S, 4, 1> C;  // velocity products and gravity, same order
+  Eigen::Matrix<S, 3, 1> dq;  // (q1', q2', q3'), q2' = 0 for the rigid leg
+  S cx;                      // CoM x relative to the foot [m]
+  S q1, q3;
+};
+
+template <class Robot>
+concept SpringyFixedRobot = (Robot::fixed_dofs == 3);
+template <class Robot>
+concept RigidFixedRobot = (Robot::fixed_dofs == 2);
+
+template <class Robot>
+inline constexpr int fixed_dofs_v = Robot::fixed_dofs;
+
+template <class S, class Robot, class Q>
+FixedModel<S> fixed_model(const Robot& robot, const Q& q, const Q& dq) {
+  static_assert(Robot::fixed_dofs == 3 || Robot::fixed_dofs == 2,
+                "monopod: the balance laws need a robot with fixed_dofs 3 (SpringyDip) or 2 (RigidDip)");
+  FixedModel<S> m;
+  if constexpr (Robot::fixed_dofs == 3) {
+    const auto fd = robot.fixed_dynamics(q, dq);
+    m.H = fd.H;
+    m.C = fd.C;
+    m.dq = dq;
+    m.cx = robot.com_fixed(q)(0);
+    m.q1 = q(0);
+    m.q3 = q(2);
+  } else {
+    const auto fd = robot.fixed_dynamics(q, dq);  // 3x3 over (0, 1, 3)
+    constexpr int map[3] = {0, 1, 3};
+    m.H.setZero();
+    m.C.setZero();
+    for (int i = 0; i < 3; ++i) {
+      m.C(map[i]) = fd.C(i);
+      for (int j = 0; j < 3; ++j) m.H(map[i], map[j]) = fd.H(i, j);
+    }
+    m.H(2, 2) = S(1);
+    m.dq << dq(0), S(0), dq(1);
+    m.cx = robot.com_fixed(q)(0);
+    m.q1 = q(0);
+    m.q3 = q(1);
+  }
+  return m;
+}
+
+}  // namespace monopod::laws::detail

@@ -1,0 +1,9 @@
+# Laws family: pole placement, preview filter, zero insertion, balance law, torque map, command.
+monopod_test(NAME laws_pole_placement SOURCES test_pole_placement.cpp LABELS unit)
+monopod_test(NAME laws_preview_filter SOURCES test_preview_filter.cpp LABELS unit)
+monopod_test(NAME laws_linear_closed_loop SOURCES test_linear_closed_loop.cpp LABELS unit)
+monopod_test(NAME laws_balance_torque SOURCES test_balance_torque.cpp LABELS unit)
+monopod_test(NAME laws_alloc SOURCES test_laws_alloc.cpp LABELS alloc)
+foreach(t laws_pole_placement laws_preview_filter laws_linear_closed_loop laws_balance_torque laws_alloc)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()

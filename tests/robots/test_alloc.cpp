@@ -1,0 +1,41 @@
+// Zero heap allocations on the hot paths of SpringyDip and RigidDip.
+#include <doctest/doctest.h>
+
+#include "support/alloc_check.hpp"
+
+#include <monopod/robots/presets.hpp>
+#include <monopod/robots/rigid_dip.hpp>
+#include <monopod/robots/springy_dip.hpp>
+
+using namespace monopod::robots;
+
+TEST_CASE("SpringyDip hot paths do not allocate") {
+  const SpringyDip<double> r(presets::icra2021());
+  Eigen::Matrix<double, 5, 1> q, dq;
+  q << 0.1, 0.0, 0.5, -0.01, -0.3;
+  dq << 0.2, -1.0, 1.5, 0.3, -2.0;
+  const Eigen::Vector3d qf = q.tail<3>(), dqf = dq.tail<3>();
+  double sink = 0;
+  CHECK_NO_ALLOC(sink += r.mass_matrix(q).sum(););
+  CHECK_NO_ALLOC(sink += r.bias(q, dq).sum(););
+  CHECK_NO_ALLOC(sink += r.forward_dynamics(q, dq, 1.0, Eigen::Vector2d(0.0, 30.0)).sum(););
+  CHECK_NO_ALLOC(const auto fd = r.fixed_dynamics(qf, dqf); sink += fd.H.sum() + fd.C.sum(););
+  CHECK_NO_ALLOC(sink += r.forward_dynamics_fixed(qf, dqf, 1.0).sum(););
+  CHECK_NO_ALLOC(sink += r.angular_momentum_about_foot(q, dq) + r.com_velocity(q, dq).sum() +
+                         r.kinetic_energy(q, dq) + r.potential_energy(q););
+  CHECK(std::isfinite(sink));
+}
+
+TEST_CASE("RigidDip hot paths do not allocate") {
+  const RigidDip<double> r(presets::icra2021(), -0.00968);
+  Eigen::Vector4d q, dq;
+  q << 0.1, 0.0, 0.5, -0.3;
+  dq << 0.2, -1.0, 1.5, -2.0;
+  double sink = 0;
+  CHECK_NO_ALLOC(sink += r.mass_matrix(q).sum(););
+  CHECK_NO_ALLOC(sink += r.bias(q, dq).sum(););
+  CHECK_NO_ALLOC(sink += r.forward_dynamics(q, dq, 1.0, Eigen::Vector2d(0.0, 30.0)).sum(););
+  CHECK_NO_ALLOC(const auto fd = r.fixed_dynamics(q.tail<2>(), dq.tail<2>());
+                 sink += fd.H.sum() + fd.C.sum(););
+  CHECK(std::isfinite(sink));
+}
