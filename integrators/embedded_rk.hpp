@@ -112,6 +112,7 @@ class EmbeddedRk {
     static_assert(!fsal || Tableau::c[stages - 1] == 1.0,
                   "monopod::integrators: an FSAL tableau must end with c = 1");
     h_ = S(opts_.h_initial);
+    for (auto& k : k_) k.setZero();  // copies of a fresh stepper read defined values
   }
 
   // One ACCEPTED step from (t, x), never past t_limit (which must be >= t). Rejected trials

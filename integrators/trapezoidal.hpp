@@ -396,7 +396,7 @@ class ImplicitTrapezoidal {
   S kappa_{1e-3};
   S eta_prev_{1};
   matrix J_ = matrix::Zero(), M_ = matrix::Identity();
-  Eigen::PartialPivLU<matrix> lu_{};
+  Eigen::PartialPivLU<matrix> lu_{matrix::Identity().eval()};  // defined storage before the first Jacobian
   S h_lu_{0};
   bool jac_valid_ = false, jac_fresh_ = false, lu_valid_ = false;
   vector f0_ = vector::Zero(), f1_ = vector::Zero(), x1_ = vector::Zero(), dx_ = vector::Zero();

@@ -11,6 +11,7 @@
 
 #include <monopod/laws/balance_law.hpp>
 #include <monopod/laws/pole_placement.hpp>
+#include <monopod/laws/torque_map.hpp>
 #include <monopod/laws/zero_insertion.hpp>
 #include <monopod/robots/presets.hpp>
 
@@ -114,4 +115,26 @@ TEST_CASE("poles are validated: lambda1 = 3, should be < 0") {
   CHECK_THROWS_WITH_AS(laws::ZeroInsertion<double>(-20.0, 0.0), doctest::Contains("lambda3 = 0"), std::invalid_argument);
   const robots::SpringyDip<double> robot{robots::presets::icra2021()};
   CHECK_THROWS_AS((laws::BalanceLaw<double, laws::Angle::relative>(robot, {-20.0, 1.0, -20.0})), std::invalid_argument);
+}
+
+TEST_CASE("float and double agree (gains, zeros, preview, law, torque map)") {
+  const robots::SpringyDip<double> rd{robots::presets::icra2021()};
+  const robots::SpringyDip<float> rf{robots::presets::icra2021<float>()};
+  const auto bd = robots::balance_point(rd, 0.3, robots::Angle::relative);
+  const laws::BalanceLaw<double, laws::Angle::relative> ld(rd, {-20.0, -20.0, -20.0});
+  const laws::BalanceLaw<float, laws::Angle::relative, robots::SpringyDip<float>> lf(rf, {-20.0f, -20.0f, -20.0f});
+  const Eigen::Vector3d q = bd.q + Eigen::Vector3d(0.02, 0.001, -0.03), dq(0.2, 0.05, -0.4);
+  const auto ed = ld.evaluate(ld.initial_state(), q, dq, 0.25);
+  const auto ef = lf.evaluate(lf.initial_state(), q.cast<float>(), dq.cast<float>(), 0.25f);
+  CHECK(ef.Lddd == doctest::Approx(ed.Lddd).epsilon(1e-3));
+  CHECK(ef.Tc == doctest::Approx(ed.Tc).epsilon(1e-5));
+  const laws::TorqueMap<double> td(rd);
+  const laws::TorqueMap<float, robots::SpringyDip<float>> tf(rf);
+  CHECK(tf.solve(q.cast<float>(), dq.cast<float>(), 12.0f, 0.0f).tau3 ==
+        doctest::Approx(td.solve(q, dq, 12.0, 0.0).tau3).epsilon(1e-4));
+  const laws::PreviewFilter<64, float> pf(1e-3f, 0.25f);
+  const auto s = pf.primed_state([](double t) { return static_cast<float>(0.5 * t); }, 0.0);
+  const laws::PreviewFilter<64> pdd(1e-3, 0.25);
+  const auto sd = pdd.primed_state([](double t) { return 0.5 * t; }, 0.0);
+  CHECK(s.y0 == doctest::Approx(sd.y0).epsilon(1e-5));
 }

@@ -186,7 +186,7 @@ TEST_CASE("Tc table from the static balance of the ICRA robot") {
   CHECK(table(0.0) == doctest::Approx(bp0.Tc).epsilon(1e-12));  // 0 is a node
   for (const double qa : {-1.0087, -0.33, 0.5, 1.1343}) {
     const double exact = robots::balance_point(robot, qa, robots::Angle::relative).Tc;
-    CHECK(table(qa) == doctest::Approx(exact).epsilon(2e-4));  // interpolation error, 129 nodes
+    CHECK(table(qa) == doctest::Approx(exact).epsilon(1e-6));  // cubic interpolation error, 129 nodes
     MESSAGE("Tc(qa = " << qa << ") = " << exact << " s (table " << table(qa) << ")");
   }
 }

@@ -1,10 +1,10 @@
 # Robots family: SpringyDip / RigidDip dynamics, presets, static balance.
 monopod_test(NAME robots_dynamics
              SOURCES test_springy_dip.cpp test_rigid_and_params.cpp
-             LABELS unit)
-monopod_test(NAME robots_static_balance SOURCES test_static_balance.cpp LABELS unit)
-monopod_test(NAME robots_alloc SOURCES test_alloc.cpp LABELS alloc)
+             LABEL unit)
+monopod_test(NAME robots_static_balance SOURCES test_static_balance.cpp LABEL unit)
+monopod_test(NAME robots_alloc SOURCES test_alloc.cpp LABEL alloc)
 
 # H and C against MuJoCo 2.2.2 (random states and random parameter sets).
 monopod_test(NAME robots_mujoco_crosscheck SOURCES test_mujoco_crosscheck.cpp
-             LABELS crosscheck LIBS mujoco::mujoco)
+             LABEL crosscheck LIBS mujoco::mujoco)

@@ -1,12 +1,8 @@
 // Cross-check of SpringyDip's H and C against MuJoCo 2.2.2 (label crosscheck).
 //
-// The MJCF model is the same robot planar in MuJoCo's x-z plane: our y is MuJoCo's z,
-// gravity -z. Joints in MuJoCo's dof order = ours: slide x, slide z (the foot point), hinge
-// q1 about (0, -1, 0) (counter-clockwise seen with x right, z up), slide q2 along the leg,
-// hinge q3 about (0, -1, 0). Inertias are diagonal with I_i on the hinge axis (y); the two
-// off-plane values never enter planar motion, but MuJoCo requires A + B >= C, so they are
-// set to I_i as well (a "small positive" value would be rejected). No contact, armature,
-// damping or springs, so mj_fullM(qM) = H and qfrc_bias = C (velocity products + gravity).
+// The MJCF model (tests/support/springy_dip_mjcf.hpp, shared with bench/) is the same robot
+// planar in MuJoCo's x-z plane, with no contact, armature, damping or springs, so
+// mj_fullM(qM) = H and qfrc_bias = C (velocity products + gravity).
 #include <doctest/doctest.h>
 
 #include <mujoco/mujoco.h>
@@ -20,58 +16,24 @@
 #include <monopod/robots/springy_dip.hpp>
 
 #include "sdip_reference.hpp"
+#include "support/springy_dip_mjcf.hpp"
 
 using monopod::robots::SpringyDip;
 using namespace sdip_test;
 
 namespace {
 
-std::string mjcf(const Params& p) {
-  char buf[4096];
-  std::snprintf(buf, sizeof buf, R"(<mujoco model="sdip">
-  <option gravity="0 0 %.17g" integrator="Euler"><flag contact="disable"/></option>
-  <worldbody>
-    <body name="link1" pos="0 0 0">
-      <joint name="x" type="slide" axis="1 0 0"/>
-      <joint name="y" type="slide" axis="0 0 1"/>
-      <joint name="q1" type="hinge" axis="0 -1 0"/>
-      <inertial pos="0 0 %.17g" mass="%.17g" diaginertia="%.17g %.17g %.17g"/>
-      <body name="link2" pos="0 0 %.17g">
-        <joint name="q2" type="slide" axis="0 0 1"/>
-        <inertial pos="0 0 %.17g" mass="%.17g" diaginertia="%.17g %.17g %.17g"/>
-        <body name="link3" pos="0 0 %.17g">
-          <joint name="q3" type="hinge" axis="0 -1 0"/>
-          <inertial pos="%.17g 0 0" mass="%.17g" diaginertia="%.17g %.17g %.17g"/>
-        </body>
-      </body>
-    </body>
-  </worldbody>
-</mujoco>
-)",
-                -p.g, p.c1, p.m1, p.I1, p.I1, p.I1, p.l1, p.c2, p.m2, p.I2, p.I2, p.I2, p.l2,
-                p.c3, p.m3, p.I3, p.I3, p.I3);
-  return buf;
-}
+std::string mjcf(const Params& p) { return monopod::testing::springy_dip_mjcf(p); }
 
-struct MjDeleter {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-  void operator()(mjData* d) const { mj_deleteData(d); }
-};
+using monopod::testing::MjDeleter;
 
-// Loads an MJCF string through a virtual file system (no temp files).
 std::unique_ptr<mjModel, MjDeleter> load(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();  // ~2 MB: not on the stack
-  mj_defaultVFS(vfs.get());
-  REQUIRE(mj_makeEmptyFileVFS(vfs.get(), "sdip.xml", static_cast<int>(xml.size())) == 0);
-  const int i = mj_findFileVFS(vfs.get(), "sdip.xml");
-  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
-  char err[1000] = "";
-  mjModel* m = mj_loadXML("sdip.xml", vfs.get(), err, sizeof err);
-  mj_deleteVFS(vfs.get());
+  std::string err;
+  auto m = monopod::testing::load_mjcf(xml, err);
   INFO("MuJoCo: " << err);
   REQUIRE(m != nullptr);
   REQUIRE(m->nv == 5);
-  return std::unique_ptr<mjModel, MjDeleter>(m);
+  return m;
 }
 
 struct Worst {

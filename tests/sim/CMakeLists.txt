@@ -1,2 +1,3 @@
-monopod_test(NAME test_sim_energy SOURCES test_energy.cpp LABELS unit)
-monopod_test(NAME test_sim_floating_plant SOURCES test_floating_plant.cpp LABELS unit alloc)
+monopod_test(NAME test_sim_energy SOURCES test_energy.cpp LABEL unit)
+monopod_test(NAME test_sim_floating_plant SOURCES test_floating_plant.cpp LABEL unit)
+monopod_test(NAME test_sim_alloc SOURCES test_floating_plant_alloc.cpp LABEL alloc)

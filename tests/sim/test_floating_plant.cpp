@@ -11,7 +11,6 @@
 #include <monopod/robots/floating_plant.hpp>
 #include <monopod/robots/presets.hpp>
 
-#include "support/alloc_check.hpp"
 
 namespace {
 using namespace monopod;
@@ -96,19 +95,3 @@ TEST_CASE("standing on the ground, the contact carries the robot's weight") {
   CHECK(loop.state().x.allFinite());
 }
 
-TEST_CASE("one step of the floating robot with contact allocates nothing, for every integrator") {
-  const SpringyPlant plant = make_plant(15.0);
-  constexpr int N = SpringyPlant::state_size;
-  sim::ClosedLoop rk4{plant, ConstantTorque{0.1}, integrators::Rk4<N>{}, {1e-4, sim::Mode::continuous, 1}};
-  sim::ClosedLoop dp{plant, ConstantTorque{0.1}, integrators::DormandPrince54<N>{}, {1e-4, sim::Mode::continuous, 1}};
-  sim::ClosedLoop bs{plant, ConstantTorque{0.1}, integrators::BogackiShampine32<N>{}, {1e-4, sim::Mode::continuous, 1}};
-  sim::ClosedLoop tr{plant, ConstantTorque{0.1}, integrators::ImplicitTrapezoidal<N>{}, {1e-3, sim::Mode::continuous, 1}};
-  rk4.reset(0.0, standing_start());
-  dp.reset(0.0, standing_start());
-  bs.reset(0.0, standing_start());
-  tr.reset(0.0, standing_start());
-  CHECK_NO_ALLOC(CHECK(rk4.step() == Fault::none));
-  CHECK_NO_ALLOC(CHECK(dp.step() == Fault::none));
-  CHECK_NO_ALLOC(CHECK(bs.step() == Fault::none));
-  CHECK_NO_ALLOC(CHECK(tr.step() == Fault::none));
-}

@@ -1,0 +1,49 @@
+// Zero heap allocations on the real-time path of the toy pipeline: closed-loop steps in both
+// modes, and the logger recording from the loop's bus.
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <monopod/integrators/rk4.hpp>
+#include <monopod/monopod.hpp>
+
+#include "support/alloc_check.hpp"
+#include "toy/damped_oscillator.hpp"
+
+namespace {
+using namespace monopod;
+auto make_loop(sim::Mode mode, double tick, int substeps) {
+  sim::ClosedLoop loop{toy::DampedOscillator{}, toy::PdLaw{}, integrators::Rk4<2>{}, {tick, mode, substeps}};
+  loop.reset(0.0, Vec<double, 2>::Zero());
+  return loop;
+}
+}  // namespace
+
+TEST_CASE("the logger records named signals without allocating and writes CSV") {
+  auto loop = make_loop(sim::Mode::continuous, 1e-3, 1);
+  sim::Logger<sig::t, sig::q<1>, sig::tau<1>> log{100};
+  CHECK_NO_ALLOC(loop.run_until(0.05, [&](const auto& l) { log.record(l.bus()); }));
+  CHECK(log.rows() == 50);
+  CHECK(log.value<sig::t>(10) == doctest::Approx(0.010));
+  CHECK(log.value<sig::tau<1>>(0) == doctest::Approx(12.0));  // kp * (r - 0)
+  const auto path = (std::filesystem::temp_directory_path() / "monopod_logger_test.csv").string();
+  log.write_csv(path);
+  std::ifstream in(path);
+  std::string header;
+  std::getline(in, header);
+  CHECK(header == "t,q,tau");
+  sim::Logger<sig::t> tiny{1};
+  CHECK(tiny.record(loop.bus()));
+  CHECK_FALSE(tiny.record(loop.bus()));
+  CHECK(tiny.dropped() == 1);
+}
+
+TEST_CASE("a closed-loop step of the toy pipeline makes zero heap allocations") {
+  auto cont = make_loop(sim::Mode::continuous, 1e-3, 1);
+  auto zoh = make_loop(sim::Mode::zero_order_hold, 1e-3, 3);
+  CHECK_NO_ALLOC(cont.step());
+  CHECK_NO_ALLOC(zoh.step());
+  CHECK_NO_ALLOC(for (int k = 0; k < 100; ++k) cont.step());
+}
