@@ -27,8 +27,10 @@
 // (a continuous-mode runner evaluates inside the tick) propagates y exactly from
 // y(t_{k+2}) back to t over the first interval, so output() is O(1).
 //
-// Cost: update() is N - 1 table lookups and N - 1 calls to exp, a fixed loop (N is a
-// compile-time constant); output() one lookup pair and one exp. State: N scalars.
+// Cost: each interval's coefficients (e, and the input part of y_i) depend only on its two
+// samples, so they are computed once, when the far sample is appended, and kept beside the
+// window: update() is one table lookup and one exp plus a sweep of N - 1 multiply-adds
+// (N is a compile-time constant); output() one lookup pair and one exp. State: 3 N scalars.
 //
 // Start. initial_state() has an empty window: output is y = qc, y' = y'' = 0 with
 // Fault::preview_underrun until N samples have been pushed. primed_state(qc_at, t0)
@@ -153,6 +155,8 @@ struct PreviewFilter {
 
   struct state {
     std::array<S, N> ring{};  // w_i = ring[(head + i) % N]
+    // Interval from w_i to w_{i+1}, stored in w_i's slot: y_i = decay y_{i+1} + drive.
+    std::array<S, N> decay{}, drive{};
     int head = 0;
     int count = 0;            // samples pushed so far, saturates at N
     int bad_ticks = 0;        // ticks for which a substituted (non-finite) sample stays in the window
@@ -191,6 +195,7 @@ struct PreviewFilter {
     }
     s.count = N;
     s.t_front = t0;
+    for (int i = 0; i + 1 < N; ++i) store_interval(s, i);
     backward_pass(s);
     return s;
   }
@@ -244,6 +249,7 @@ struct PreviewFilter {
       s.ring[static_cast<std::size_t>(s.head)] = w;
       s.head = (s.head + 1) % N;
     }
+    if (s.count >= 2) store_interval(s, s.count - 2);  // the interval that ends at w
     s.t_front = t + dt;
     if (s.count == N) backward_pass(s);
   }
@@ -258,32 +264,63 @@ struct PreviewFilter {
     return s.ring[static_cast<std::size_t>((s.head + s.count - 1) % N)];
   }
 
-  // One interval of the exact backward solution: y at the near end of an interval of
-  // length d [s] whose far end has value y_far, input linear from x_near to x_far.
-  [[nodiscard]] S backward_step(const S& y_far, const S& x_near, const S& x_far, const S& d) const noexcept {
+  // One interval of the exact backward solution, of length d [s] with input linear from
+  // x_near to x_far: y_near = e y_far + drive.
+  struct Interval {
+    S e, drive;
+  };
+  [[nodiscard]] Interval interval(const S& x_near, const S& x_far, const S& d) const noexcept {
     using std::exp;
     using std::expm1;
-    if (!(d > S(0))) return y_far;
+    if (!(d > S(0))) return {S(1), S(0)};
     const S T = table_(S(0.5) * (x_near + x_far));
     const S r = d / T;
     const S e = exp(-r);
     const S one_minus_e = -expm1(-r);
-    return e * y_far + x_near - e * x_far - (x_near - x_far) * one_minus_e / r;
+    return {e, x_near - e * x_far - (x_near - x_far) * one_minus_e / r};
+  }
+  [[nodiscard]] S backward_step(const S& y_far, const S& x_near, const S& x_far, const S& d) const noexcept {
+    const Interval c = interval(x_near, x_far, d);
+    return c.e * y_far + c.drive;
+  }
+  // Coefficients of the interval from window sample i to i + 1, kept in sample i's slot.
+  void store_interval(state& s, int i) const noexcept {
+    const auto k = static_cast<std::size_t>((s.head + i) % N);
+    const Interval c = interval(s.ring[k], sample(s, i + 1), h_);
+    s.decay[k] = c.e;
+    s.drive[k] = c.drive;
   }
 
   void backward_pass(state& s) const noexcept {
-    // From the far end (index N-1) to the near end; N - 1 steps, each one exp.
-    S y = sample(s, N - 1);
-    S x_far = y;
-    S y_at_1 = y;
-    for (int i = N - 2; i >= 0; --i) {
-      const S x_near = sample(s, i);
-      y = backward_step(y, x_near, x_far, h_);
-      x_far = x_near;
-      if (i == 1) y_at_1 = y;
+    // y1 = the intervals 1..N-2 composed, applied to w_{N-1}. One multiply-add chain would
+    // be latency-bound, so the intervals are split into `lanes` contiguous runs, each
+    // composed independently into y_start = E y_end + G (exact: affine maps compose), and
+    // the runs are then applied from the far end. Slots are (head + i) mod N.
+    constexpr int lanes = 4;
+    constexpr int len = (N - 2) / lanes;
+    const auto slot = [&](int i) {
+      const int k = s.head + i;
+      return static_cast<std::size_t>(k >= N ? k - N : k);
+    };
+    S E[lanes], G[lanes];
+    for (int c = 0; c < lanes; ++c) E[c] = S(1), G[c] = S(0);
+    for (int i = N - 2; i >= 1 + lanes * len; --i) {  // the remainder tops the last run
+      const auto k = slot(i);
+      G[lanes - 1] = s.decay[k] * G[lanes - 1] + s.drive[k];
+      E[lanes - 1] *= s.decay[k];
     }
-    s.y0 = y;
-    s.y1 = y_at_1;
+    for (int j = len - 1; j >= 0; --j) {
+      for (int c = 0; c < lanes; ++c) {
+        const auto k = slot(1 + c * len + j);
+        G[c] = s.decay[k] * G[c] + s.drive[k];
+        E[c] *= s.decay[k];
+      }
+    }
+    S y = sample(s, N - 1);
+    for (int c = lanes - 1; c >= 0; --c) y = E[c] * y + G[c];
+    const auto k0 = static_cast<std::size_t>(s.head);
+    s.y1 = y;
+    s.y0 = s.decay[k0] * y + s.drive[k0];
   }
 
   // y(t) inside the first interval [t_front, t_front + h]: the exact step from y1 back to t.

@@ -48,11 +48,12 @@ inline const laws::TcTable<double, 129>& tc_table() {
 inline laws::Schedule<double, 16> tracking_schedule() { return laws::icra2021_tracking<double>(0.2); }
 
 template <int N>
-auto make_controller(double tick) {
+auto make_controller(double tick, const laws::Schedule<double, 16>& schedule = tracking_schedule(),
+                     const laws::BalancePoles<double>& p = poles()) {
   const laws::PreviewFilter<N> pf(tick, tc_table());
-  const laws::Command<> command(tracking_schedule(), pf.preview_horizon());
-  return command | pf | laws::ZeroInsertion<>(poles()) |
-         laws::BalanceLaw<double, Angle::relative>(icra_robot(), poles()) | laws::TorqueMap<double>(icra_robot());
+  const laws::Command<> command(schedule, pf.preview_horizon());
+  return command | pf | laws::ZeroInsertion<>(p.lambda2, p.lambda3) |
+         laws::BalanceLaw<double, Angle::relative>(icra_robot(), p) | laws::TorqueMap<double>(icra_robot());
 }
 template <int N>
 using Controller = decltype(make_controller<N>(1e-3));

@@ -3,8 +3,8 @@
 // every buffer preallocated at construction (so a tick need not allocate), the model's H
 // and C computed once per tick and shared by the law and the torque map, and the 4x4
 // torque system of ICRA 2021 eq. (21) solved by a preallocated PartialPivLU.
-// It reproduces monopod's arithmetic (same formulas, same preview sweep, same Tc table
-// values) so that bench_main's startup check can demand the same tau3 to 1e-9.
+// It reproduces monopod's arithmetic (same formulas, the same preview sweep over cached
+// interval coefficients in the same 4 runs, same Tc table values) so that bench_main's startup check can demand the same tau3 to 1e-9.
 // Bench-only code: the one place where std::function and Eigen::Dynamic are allowed.
 #pragma once
 
@@ -43,6 +43,10 @@ class DynamicBalanceController {
       slopes_(i) = (values_(hi) - values_(lo)) / ((hi - lo) * step_);
     }
     ring_ = VectorXd::Zero(n_);
+    decay_ = VectorXd::Zero(n_);
+    drive_ = VectorXd::Zero(n_);
+    E_ = VectorXd::Zero(4);
+    G_ = VectorXd::Zero(4);
     H_ = MatrixXd::Zero(4, 4);
     C_ = VectorXd::Zero(4);
     A_ = MatrixXd::Zero(4, 4);
@@ -76,6 +80,7 @@ class DynamicBalanceController {
     for (int i = 0; i < n_; ++i) ring_(i) = command_.value(t0 + h_ * i);
     head_ = 0;
     t_front_ = t0;
+    for (int i = 0; i + 1 < n_; ++i) store_interval(i);
     backward_pass();
   }
 
@@ -134,24 +139,52 @@ class DynamicBalanceController {
   }
 
   double sample(int i) const { return ring_((head_ + i) % n_); }
-  double backward_step(double y_far, double x_near, double x_far, double d) const {
-    if (!(d > 0.0)) return y_far;
+  // The preview window's interval coefficients, cached per sample as PreviewFilter does.
+  struct Interval {
+    double e, drive;
+  };
+  Interval interval(double x_near, double x_far, double d) const {
+    if (!(d > 0.0)) return {1.0, 0.0};
     const double T = tc(0.5 * (x_near + x_far));
     const double r = d / T;
     const double e = std::exp(-r);
     const double one_minus_e = -std::expm1(-r);
-    return e * y_far + x_near - e * x_far - (x_near - x_far) * one_minus_e / r;
+    return {e, x_near - e * x_far - (x_near - x_far) * one_minus_e / r};
+  }
+  double backward_step(double y_far, double x_near, double x_far, double d) const {
+    const Interval c = interval(x_near, x_far, d);
+    return c.e * y_far + c.drive;
+  }
+  void store_interval(int i) {
+    const int k = (head_ + i) % n_;
+    const Interval c = interval(ring_(k), sample(i + 1), h_);
+    decay_(k) = c.e;
+    drive_(k) = c.drive;
   }
   void backward_pass() {
-    double y = sample(n_ - 1), x_far = y, y_at_1 = y;
-    for (int i = n_ - 2; i >= 0; --i) {
-      const double x_near = sample(i);
-      y = backward_step(y, x_near, x_far, h_);
-      x_far = x_near;
-      if (i == 1) y_at_1 = y;
+    const int lanes = static_cast<int>(E_.size()), len = (n_ - 2) / lanes;
+    const auto slot = [&](int i) {
+      const int k = head_ + i;
+      return k >= n_ ? k - n_ : k;
+    };
+    E_.setOnes();
+    G_.setZero();
+    for (int i = n_ - 2; i >= 1 + lanes * len; --i) {
+      const int k = slot(i);
+      G_(lanes - 1) = decay_(k) * G_(lanes - 1) + drive_(k);
+      E_(lanes - 1) *= decay_(k);
     }
-    y0_ = y;
-    y1_ = y_at_1;
+    for (int j = len - 1; j >= 0; --j) {
+      for (int c = 0; c < lanes; ++c) {
+        const int k = slot(1 + c * len + j);
+        G_(c) = decay_(k) * G_(c) + drive_(k);
+        E_(c) *= decay_(k);
+      }
+    }
+    double y = sample(n_ - 1);
+    for (int c = lanes - 1; c >= 0; --c) y = E_(c) * y + G_(c);
+    y1_ = y;
+    y0_ = decay_(head_) * y + drive_(head_);
   }
   void preview_stage(double t, const VectorXd& in, VectorXd& out) const {
     const double qc = in(0), rate = in(1);
@@ -254,9 +287,9 @@ class DynamicBalanceController {
   }
 
   void update(double t) {
-    (void)t;
     ring_(head_) = cmd_(2);  // qc_ahead, from the command stage of this tick
     head_ = (head_ + 1) % n_;
+    store_interval(n_ - 2);
     t_front_ = t + h_;
     backward_pass();
     if (safe_) Y1_ = safe_Y1_, Y2_ = safe_Y2_, Tc_ = safe_Tc_;
@@ -268,7 +301,7 @@ class DynamicBalanceController {
   double h_, l1_, l2_, l3_;
   VectorXd values_, slopes_;
   double qa_min_ = 0, qa_max_ = 0, step_ = 0;
-  VectorXd ring_;
+  VectorXd ring_, decay_, drive_, E_, G_;
   int head_ = 0;
   double t_front_ = 0, y0_ = 0, y1_ = 0;
   double Y1_, Y2_, Tc_, safe_Y1_ = 0, safe_Y2_ = 0, safe_Tc_ = 0;

@@ -9,4 +9,6 @@
 namespace monopod::cli {
 std::vector<Parameter> damped_oscillator_defaults();
 int run_damped_oscillator(const ParameterSet& params, const std::filesystem::path& out);
+std::vector<Parameter> springy_leg_defaults();
+int run_springy_leg(const ParameterSet& params, const std::filesystem::path& out);
 }  // namespace monopod::cli

@@ -1,0 +1,66 @@
+// BM_SpringyDipDynamics: H (mass_matrix) and C (bias) of the floating-base springy robot;
+// BM_MuJoCoForward: mj_forward on the same model (MuJoCo's contact disabled), which is
+// where MuJoCo forms the same H (qM) and C (qfrc_bias). Both cycle through the same 1024
+// random states. mj_forward does more than H and C (it also factorises qM and solves for
+// qacc), so this ratio favours MuJoCo slightly less than a pure H, C comparison would
+// favour monopod; MuJoCo has no public call that stops after qfrc_bias.
+#include <benchmark/benchmark.h>
+
+#include <mujoco/mujoco.h>
+
+#include "support/alloc_counter.hpp"
+#include "support/balance_setup.hpp"
+#include "support/springy_dip_mjcf.hpp"
+
+namespace monopod::bench {
+
+namespace {
+constexpr int kStates = 1024;
+const std::vector<FloatingState>& states() {
+  static const auto s = random_floating_states(kStates, 11);
+  return s;
+}
+}  // namespace
+
+static void BM_SpringyDipDynamics(benchmark::State& state) {
+  const Robot& robot = icra_robot();
+  const auto& xs = states();
+  std::size_t i = 0;
+  const LoopAllocations allocs;
+  for (auto _ : state) {
+    const auto& s = xs[i];
+    i = (i + 1) & (kStates - 1);
+    auto H = robot.mass_matrix(s.q);
+    auto C = robot.bias(s.q, s.dq);
+    benchmark::DoNotOptimize(H);
+    benchmark::DoNotOptimize(C);
+  }
+  allocs.report(state);
+}
+BENCHMARK(BM_SpringyDipDynamics);
+
+static void BM_MuJoCoForward(benchmark::State& state) {
+  std::string err;
+  const auto m = testing::load_mjcf(testing::springy_dip_mjcf(icra_robot().params()), err);
+  if (!m) fail(("MuJoCo refused the model: " + err).c_str());
+  const testing::MjDataPtr d(mj_makeData(m.get()));
+  const auto& xs = states();
+  std::size_t i = 0;
+  const LoopAllocations allocs;
+  for (auto _ : state) {
+    const auto& s = xs[i];
+    i = (i + 1) & (kStates - 1);
+    for (int j = 0; j < 5; ++j) {
+      d->qpos[j] = s.q(j);
+      d->qvel[j] = s.dq(j);
+    }
+    mj_forward(m.get(), d.get());
+    benchmark::DoNotOptimize(d->qM[0]);
+    benchmark::DoNotOptimize(d->qfrc_bias[0]);
+    benchmark::ClobberMemory();
+  }
+  allocs.report(state);
+}
+BENCHMARK(BM_MuJoCoForward);
+
+}  // namespace monopod::bench

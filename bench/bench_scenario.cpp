@@ -1,0 +1,104 @@
+// Whole-run benchmarks, counters per run: real_time_factor (simulated s per wall s),
+// accepted and rejected steps, rhs_evals (each one a plant + controller evaluation).
+//
+// BM_ScenarioSpringyLeg: the lead's springy-leg scenario, monopod::scenarios::
+//   simulate_springy_leg() of examples/springy_leg/springy_leg.hpp, timed whole (landing,
+//   springy tracking, rigid tracking; its setup, Tc tables and logger allocation included).
+//   Compiled only when that header exists.
+// BM_ClosedLoopLanding2s: the stand-in the bench brief specifies for when the scenario is
+//   missing, kept because it is the closed loop alone: 2 simulated seconds,
+//   DormandPrince54 at rtol 1e-6, tick 1 ms, Mode::continuous, landing from a vertical
+//   touchdown at -1.35 m/s with the joints at the balance point and the foot just touching.
+//   Command qc = 0 and the paper's landing poles (-20, -7, -7) with zeros (-7, -7): with
+//   the tracking poles (-20, -20, -20) this landing bounces the robot over within 0.6 s.
+#include <benchmark/benchmark.h>
+
+#if __has_include(<springy_leg/springy_leg.hpp>)
+#include <springy_leg/springy_leg.hpp>
+#define MONOPOD_BENCH_HAVE_SPRINGY_LEG 1
+#endif
+
+#include "support/alloc_counter.hpp"
+#include "support/balance_setup.hpp"
+
+namespace monopod::bench {
+
+namespace {
+constexpr double kTick = 1e-3;
+constexpr int kWindow = 2048;
+constexpr double kDuration = 2.0;  // simulated s
+using Integrator = integrators::DormandPrince54<NX>;
+
+auto landing_controller() {
+  return make_controller<kWindow>(kTick, laws::Schedule<double, 16>(0.0, 0.0),
+                                  laws::BalancePoles<double>{-20.0, -7.0, -7.0});
+}
+using Loop = sim::ClosedLoop<Plant, decltype(landing_controller()), Integrator>;
+
+Plant::vector touchdown_state() {
+  const Eigen::Vector3d qj = balanced_joints();
+  Eigen::Matrix<double, 5, 1> q, dq;
+  q << 0.0, 0.0, qj(0), qj(1), 0.0;
+  dq << 0.0, -1.35, 0.0, 0.0, 0.0;
+  return Plant::pack(q, dq);
+}
+
+void set_counters(benchmark::State& state, double simulated_per_iter, const integrators::StepStats& last) {
+  const auto it = static_cast<double>(state.iterations());
+  state.counters["real_time_factor"] = benchmark::Counter(simulated_per_iter * it, benchmark::Counter::kIsRate);
+  state.counters["accepted"] = static_cast<double>(last.accepted);
+  state.counters["rejected"] = static_cast<double>(last.rejected);
+  state.counters["rhs_evals"] = static_cast<double>(last.rhs_evals);
+}
+}  // namespace
+
+static void BM_ClosedLoopLanding2s(benchmark::State& state) {
+  integrators::AdaptiveOptions opts;
+  opts.rtol = 1e-6;
+  Loop loop{plant(), landing_controller(), Integrator{opts}, {kTick, sim::Mode::continuous, 1}};
+  const auto primed = primed_controller_state(loop.controller(), 0.0);
+  integrators::StepStats last{};
+  Fault faults = Fault::none;
+  const LoopAllocations allocs;
+  for (auto _ : state) {
+    loop.reset(0.0, touchdown_state());
+    loop.state().controller = primed;
+    loop.integrator().reset_stats();
+    faults |= loop.run_until(kDuration);
+    last = loop.integrator().stats();
+    benchmark::DoNotOptimize(loop.state().x);
+  }
+  allocs.report(state);
+  set_counters(state, kDuration, last);
+  state.counters["final_q3_rad"] = loop.state().x(4);
+  if ((static_cast<unsigned>(faults) & static_cast<unsigned>(Fault::integrator_failure)) != 0u)
+    state.SkipWithError("the integrator failed");
+}
+BENCHMARK(BM_ClosedLoopLanding2s)->Unit(benchmark::kMillisecond);
+
+#ifdef MONOPOD_BENCH_HAVE_SPRINGY_LEG
+static void BM_ScenarioSpringyLeg(benchmark::State& state) {
+  const scenarios::SpringyLegOptions options{};
+  double simulated = 0.0;
+  integrators::StepStats total{};
+  bool failed = false;
+  for (auto _ : state) {
+    const auto r = scenarios::simulate_springy_leg(options);
+    simulated = r.landing.simulated_s + r.tracking_springy.simulated_s + r.tracking_rigid.simulated_s;
+    total = {};
+    for (const auto* p : {&r.landing, &r.tracking_springy, &r.tracking_rigid}) {
+      total.accepted += p->steps.accepted;
+      total.rejected += p->steps.rejected;
+      total.rhs_evals += p->steps.rhs_evals;
+      failed |= (static_cast<unsigned>(p->faults) & static_cast<unsigned>(Fault::integrator_failure)) != 0u;
+    }
+    benchmark::DoNotOptimize(r.springy.rows());
+  }
+  set_counters(state, simulated, total);
+  state.counters["simulated_s"] = simulated;
+  if (failed) state.SkipWithError("an integrator failed in the scenario");
+}
+BENCHMARK(BM_ScenarioSpringyLeg)->Unit(benchmark::kMillisecond)->Iterations(1);
+#endif
+
+}  // namespace monopod::bench

@@ -1,0 +1,350 @@
+// The springy-leg scenario of Gamba & Featherstone, "Balancing on a Springy Leg" (ICRA 2021),
+// Section VI: landing, bounce and settling, then tracking of fast commands, springy leg
+// against rigid leg, on the floating-base robot with compliant ground contact throughout.
+//
+// Phases (times as in the paper):
+//   landing   t in [2.374, 3.374) s: the controller is switched on at the first touchdown,
+//             poles (-20, -7, -7, -1/Tc), command qc = 0;
+//   tracking  t in [3.374, end] s: poles (-20, -20, -20, -1/Tc), zeros at (-20, -20),
+//             command laws::icra2021_tracking(); the same on the rigid-leg robot started
+//             from the springy robot's state at 3.374 s (joint 2 removed).
+// The controller runs in continuous mode (re-evaluated at every integrator stage, as the
+// paper's Simulink subsystem) with its preview window advanced every `tick`; the plant is
+// integrated by Dormand-Prince 5(4) at rtol 1e-6 (the paper: ode23t at rtol 1e-6).
+//
+// The touchdown state is reconstructed (the paper leaves the flight before landing out of
+// scope; see docs/modeling.md, "Springy-leg scenario"): the robot in the pose that puts
+// its CoM over the foot with the spring at rest length and the torso at right angles to
+// the leg, translating straight down at `touchdown_speed`, so its angular momentum about
+// the foot is zero.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include <Eigen/Cholesky>
+
+#include <monopod/integrators/embedded_rk.hpp>
+#include <monopod/integrators/event.hpp>
+#include <monopod/laws/laws.hpp>
+#include <monopod/monopod.hpp>
+#include <monopod/robots/floating_plant.hpp>
+#include <monopod/robots/presets.hpp>
+#include <monopod/robots/static_balance.hpp>
+
+namespace monopod::scenarios {
+
+struct SpringyLegOptions {
+  double touchdown_speed = 1.9;   // m/s, straight down (see docs/modeling.md: fitted to the bounce)
+  double t_touchdown = 2.374;     // s, first landing (paper)
+  double t_track = 3.374;         // s, start of the command sequence (paper)
+  double gap = 0.5;               // s, hold after each command segment
+  double tick = 1e-3;             // s, preview-window sample period
+  double rtol = 1e-6, atol = 1e-9;
+  double landing_pole1 = -20, landing_pole23 = -7;  // rad/s
+  double tracking_pole = -20, zero = -20;           // rad/s
+  // Landing zeros at the landing poles 2 and 3 (true: at `zero`). With them at the poles
+  // they cancel, both phases realise the same lag qc -> qa, and the pole switch at
+  // t_track is bumpless in the linear theory; zeros that do not cancel make the switch a
+  // step in L''' that slips the foot.
+  bool landing_zeros_track = false;
+  robots::SpringyDipParams<double> robot = robots::presets::icra2021();
+  contact::CompliantParams ground{};
+};
+
+// Settled: from some time on until tracking starts, every joint rate stays below these.
+struct SettleCriterion {
+  double revolute_rate = 0.05;  // rad/s, |q1'| and |q3'|
+  double spring_rate = 0.005;   // m/s, |q2'|
+};
+
+namespace springy_leg_detail {
+inline constexpr int window = 2048;  // preview samples: 2.048 s at 1 ms, > 7 Tc_max
+using Robot = robots::SpringyDip<double>;
+using Rigid = robots::RigidDip<double>;
+
+template <class R>
+auto make_controller(const R& robot, const laws::Schedule<double, 16>& schedule, double tick,
+                     laws::BalancePoles<double> poles, double z2, double z3) {
+  using namespace monopod;  // operator|
+  const auto table = laws::balanced_tc_table(robot, robots::Angle::relative, -1.3, 1.3);
+  const laws::PreviewFilter<window> filter{tick, table};
+  const laws::Command<double, 16> command{schedule, filter.preview_horizon()};
+  return command | filter | laws::ZeroInsertion<double>{z2, z3} |
+         laws::BalanceLaw<double, robots::Angle::relative, R>{robot, poles} | laws::TorqueMap<double, R>{robot};
+}
+
+// Index of the preview filter in the chain built above.
+inline constexpr std::size_t filter_index = 1;
+
+// The logged signals (one row per tick).
+template <int n>
+using Log = sim::Logger<sig::t, sig::qc, sig::q<n>, sig::dq<n>, sig::foot, sig::foot_force, sig::L, sig::qa, sig::tc,
+                        sig::u, sig::Lddd, sig::tau3>;
+}  // namespace springy_leg_detail
+
+struct PhaseStats {
+  integrators::StepStats steps{};
+  Fault faults = Fault::none;
+  double simulated_s = 0.0;
+};
+
+struct SpringyLegResult {
+  springy_leg_detail::Log<3> springy;  // landing and tracking, springy leg
+  springy_leg_detail::Log<2> rigid;    // tracking, rigid leg
+  std::vector<double> theory;          // q_t at each tracking row of `rigid` (same ticks)
+  PhaseStats landing, tracking_springy, tracking_rigid;
+  double q2_locked = 0.0;  // m, the rigid robot's joint 2 (static balance at qa = 0)
+  double t_end = 0.0;
+  explicit SpringyLegResult(std::size_t rows) : springy{rows}, rigid{rows} {}
+};
+
+// Touchdown state x = (q, dq, u) of the floating plant.
+inline Eigen::Matrix<double, 11, 1> reconstructed_touchdown(const robots::SpringyDip<double>& robot, double speed) {
+  // Pose: spring at rest (q2 = 0, unloaded in flight), q3 = 0, q1 such that cx = 0.
+  double q1 = 0.5;
+  for (int it = 0; it < 50; ++it) {
+    Eigen::Matrix<double, 5, 1> q;
+    q << 0, 0, q1, 0, 0;
+    const double cx = robot.com(q)(0);
+    q(2) += 1e-7;
+    const double dcx = (robot.com(q)(0) - cx) / 1e-7;
+    q1 -= cx / dcx;
+    if (std::abs(cx) < 1e-15) break;
+  }
+  Eigen::Matrix<double, 5, 1> q, dq;
+  q << 0, 0, q1, 0, 0;
+  dq << 0, -speed, 0, 0, 0;
+  return robots::FloatingPlant<robots::SpringyDip<double>>::pack(q, dq, 0.0);
+}
+
+inline SpringyLegResult simulate_springy_leg(const SpringyLegOptions& o) {
+  using namespace springy_leg_detail;
+  const Robot robot{o.robot};
+  const contact::Compliant ground{o.ground};
+  const robots::FloatingPlant plant{robot, ground};
+
+  const auto tracking_schedule = laws::icra2021_tracking<double>(o.t_track, o.gap);
+  const double t_end = tracking_schedule.t_end();
+  const auto rows = static_cast<std::size_t>((t_end - o.t_touchdown) / o.tick) + 4;
+  SpringyLegResult result{rows};
+  result.t_end = t_end;
+
+  integrators::AdaptiveOptions iopt;
+  iopt.rtol = o.rtol;
+  iopt.atol = o.atol;
+  const sim::LoopOptions lopt{o.tick, sim::Mode::continuous, 1};
+
+  // ---- landing: qc = 0, poles (-20, -7, -7)
+  const laws::BalancePoles<double> landing_poles{o.landing_pole1, o.landing_pole23, o.landing_pole23};
+  const double lz = o.landing_zeros_track ? o.zero : o.landing_pole23;
+  auto landing_ctrl = make_controller(robot, tracking_schedule, o.tick, landing_poles, lz, lz);
+  sim::ClosedLoop landing{plant, landing_ctrl, integrators::DormandPrince54<11>{iopt}, lopt};
+  landing.reset(o.t_touchdown, reconstructed_touchdown(robot, o.touchdown_speed));
+  const auto& command0 = landing.controller().template block<0>();
+  std::get<filter_index>(landing.state().controller.blocks) =
+      landing.controller().template block<filter_index>().primed_state(
+          [&](double t) { return command0.value(t); }, o.t_touchdown);
+  result.landing.faults = landing.run_until(o.t_track, [&](const auto& l) { result.springy.record(l.bus()); });
+  result.landing.steps = landing.integrator().stats();
+  result.landing.simulated_s = landing.state().t - o.t_touchdown;
+
+  // ---- tracking, springy leg
+  const double t0 = landing.state().t;
+  const laws::BalancePoles<double> track_poles{o.tracking_pole, o.tracking_pole, o.tracking_pole};
+  auto track_ctrl = make_controller(robot, tracking_schedule, o.tick, track_poles, o.zero, o.zero);
+  sim::ClosedLoop tracking{plant, track_ctrl, integrators::DormandPrince54<11>{iopt}, lopt};
+  tracking.reset(t0, landing.state().x);
+  const auto& command1 = tracking.controller().template block<0>();
+  const auto qc_at = [&](double t) { return command1.value(t); };
+  std::get<filter_index>(tracking.state().controller.blocks) =
+      tracking.controller().template block<filter_index>().primed_state(qc_at, t0);
+  result.tracking_springy.faults =
+      tracking.run_until(t_end, [&](const auto& l) { result.springy.record(l.bus()); });
+  result.springy.record(tracking.bus());
+  result.tracking_springy.steps = tracking.integrator().stats();
+  result.tracking_springy.simulated_s = tracking.state().t - t0;
+
+  // ---- tracking, rigid leg: joint 2 locked at the static balance of the springy robot
+  // (qa = 0), started from the springy state at t0: the same foot position, q1 and q3,
+  // and the velocities of an instantaneous lock of joint 2, which keep the momenta
+  // conjugate to (x, y, q1, q3) -- the linear momentum and the angular momentum about the
+  // foot -- so a spring still moving at t0 does not hand the rigid robot a different
+  // momentum: H_rr dq_r = (H dq)_r over the rows r = (x, y, q1, q3).
+  result.q2_locked = robots::balance_point(robot, 0.0, robots::Angle::relative).q(1);
+  const Rigid rigid{robot, result.q2_locked};
+  const robots::FloatingPlant rigid_plant{rigid, ground};
+  const auto& xs = landing.state().x;
+  const Eigen::Matrix<double, 5, 5> H = robot.mass_matrix(xs.head<5>());
+  const Eigen::Matrix<double, 5, 1> momentum = H * xs.segment<5>(5);
+  constexpr int keep[4] = {0, 1, 2, 4};
+  Eigen::Matrix4d Hrr;
+  Eigen::Vector4d pr;
+  for (int i = 0; i < 4; ++i) {
+    pr(i) = momentum(keep[i]);
+    for (int j = 0; j < 4; ++j) Hrr(i, j) = H(keep[i], keep[j]);
+  }
+  const Eigen::Vector4d dqr = Hrr.ldlt().solve(pr);
+  Eigen::Matrix<double, 9, 1> xr;
+  xr << xs(0), xs(1), xs(2), xs(4), dqr, xs(10);
+  auto rigid_ctrl = make_controller(rigid, tracking_schedule, o.tick, track_poles, o.zero, o.zero);
+  sim::ClosedLoop rigid_loop{rigid_plant, rigid_ctrl, integrators::DormandPrince54<9>{iopt}, lopt};
+  rigid_loop.reset(t0, xr);
+  std::get<filter_index>(rigid_loop.state().controller.blocks) =
+      rigid_loop.controller().template block<filter_index>().primed_state(qc_at, t0);
+  result.tracking_rigid.faults = rigid_loop.run_until(t_end, [&](const auto& l) { result.rigid.record(l.bus()); });
+  result.rigid.record(rigid_loop.bus());
+  result.tracking_rigid.steps = rigid_loop.integrator().stats();
+  result.tracking_rigid.simulated_s = rigid_loop.state().t - t0;
+
+  // ---- theory: the linear closed loop qa/qc = 1/(1 - s/lambda1) (SEED-NOTES: eq. 20 names
+  // lambda4, the pole roles of the text make it lambda1), from qa(t0), by RK4 per tick.
+  result.theory.reserve(result.rigid.rows());
+  double qt = result.rigid.value<sig::qa>(0);  // = the springy qa at t0 (same state)
+  const double l1 = o.tracking_pole;
+  const auto f = [&](double t, double y) { return l1 * (y - command1.value(t)); };
+  for (std::size_t r = 0; r < result.rigid.rows(); ++r) {
+    const double t = result.rigid.value<sig::t>(r);
+    result.theory.push_back(qt);
+    const double h = o.tick;
+    const double k1 = f(t, qt), k2 = f(t + h / 2, qt + h / 2 * k1), k3 = f(t + h / 2, qt + h / 2 * k2),
+                 k4 = f(t + h, qt + h * k3);
+    qt += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+  }
+  return result;
+}
+
+// ---- analysis -----------------------------------------------------------------------
+
+struct SpringyLegSummary {
+  double landing_peak_compression_m = NAN;
+  double bounce_liftoff_s = NAN, bounce_touchdown_s = NAN, bounce_max_foot_height_m = NAN;
+  double settle_time_s = NAN;  // after the second landing (or the first, without a bounce)
+  double q3_min_landing_rad = NAN, q3_max_landing_rad = NAN;
+  double tracking_rms_springy_vs_theory_rad = NAN, tracking_rms_rigid_vs_theory_rad = NAN;
+  double tracking_rms_springy_vs_rigid_rad = NAN, tracking_max_springy_vs_rigid_rad = NAN;
+  double tracking_max_springy_vs_theory_rad = NAN;
+  double tracking_spring_range_m = NAN;
+  double Tc_min_s = NAN, Tc_max_s = NAN, qa_at_Tc_min_rad = NAN, qa_at_Tc_max_rad = NAN;
+  double qa_min_rad = NAN, qa_max_rad = NAN;
+  double tau3_max_abs_Nm = NAN;
+  bool foot_slipped = false;
+  double foot_drift_m = NAN;
+};
+
+namespace springy_leg_detail {
+// Time at which the foot height crosses 0 between logged rows r and r+1 (cubic Hermite in
+// the logged height and vertical velocity, located by the project's event finder).
+template <class L>
+double foot_crossing(const L& log, std::size_t r, integrators::Direction dir) {
+  integrators::StepRecord<1, double> rec;
+  rec.t0 = log.template value<sig::t>(r);
+  rec.t1 = log.template value<sig::t>(r + 1);
+  rec.x0(0) = log.template value<sig::foot>(r, 1);
+  rec.x1(0) = log.template value<sig::foot>(r + 1, 1);
+  rec.f0(0) = log.template value<sig::foot>(r, 3);
+  rec.f1(0) = log.template value<sig::foot>(r + 1, 3);
+  rec.valid = true;
+  const auto hit = integrators::locate_event(rec, [](double, const Eigen::Matrix<double, 1, 1>& x) { return x(0); },
+                                             dir, 1e-12, 64);
+  return hit.found ? hit.t : rec.t1;
+}
+}  // namespace springy_leg_detail
+
+inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLegOptions& o,
+                                   const SettleCriterion& settle = {}) {
+  using namespace springy_leg_detail;
+  SpringyLegSummary s;
+  const auto& L = res.springy;
+  const std::size_t n = L.rows();
+  auto t = [&](std::size_t r) { return L.value<sig::t>(r); };
+  auto y = [&](std::size_t r) { return L.value<sig::foot>(r, 1); };
+  // Bounce: the foot height crosses 0 upward (lift-off), then downward (second landing).
+  std::size_t r_lift = n, r_land = n;
+  for (std::size_t r = 1; r + 1 < n && t(r) < o.t_track; ++r) {
+    if (r_lift == n && y(r) <= 0.0 && y(r + 1) > 0.0) r_lift = r;
+    if (r_lift < n && r > r_lift && y(r) > 0.0 && y(r + 1) <= 0.0) {
+      r_land = r;
+      break;
+    }
+  }
+  double t_rest_from = o.t_touchdown;
+  if (r_lift < n) {
+    s.bounce_liftoff_s = foot_crossing(L, r_lift, integrators::Direction::rising);
+    double h = 0.0;
+    for (std::size_t r = r_lift; r <= std::min(r_land, n - 1); ++r) h = std::max(h, y(r));
+    s.bounce_max_foot_height_m = h;
+  }
+  if (r_land < n) {
+    s.bounce_touchdown_s = foot_crossing(L, r_land, integrators::Direction::falling);
+    t_rest_from = s.bounce_touchdown_s;
+  }
+  // Peak compression of the first landing: down to the lift-off (or to tracking).
+  double q2min = 0.0, q3min = 0.0, q3max = 0.0;
+  for (std::size_t r = 0; r < n && t(r) < o.t_track; ++r) {
+    if (r <= r_lift || r_lift == n) q2min = std::min(q2min, L.value<sig::q<3>>(r, 1));
+    q3min = std::min(q3min, L.value<sig::q<3>>(r, 2));
+    q3max = std::max(q3max, L.value<sig::q<3>>(r, 2));
+  }
+  s.landing_peak_compression_m = -q2min;
+  s.q3_min_landing_rad = q3min;
+  s.q3_max_landing_rad = q3max;
+  // Settling: the last row before tracking at which a rate still exceeds the criterion.
+  double last_moving = t_rest_from;
+  for (std::size_t r = 0; r < n && t(r) < o.t_track; ++r) {
+    if (t(r) < t_rest_from) continue;
+    const bool moving = std::abs(L.value<sig::dq<3>>(r, 0)) > settle.revolute_rate ||
+                        std::abs(L.value<sig::dq<3>>(r, 2)) > settle.revolute_rate ||
+                        std::abs(L.value<sig::dq<3>>(r, 1)) > settle.spring_rate;
+    if (moving) last_moving = t(r);
+  }
+  s.settle_time_s = last_moving - t_rest_from;
+  // Tracking: rows of the springy log from t_track on line up with the rigid log.
+  std::size_t r0 = 0;
+  while (r0 < n && t(r0) < o.t_track - 0.5 * o.tick) ++r0;
+  const std::size_t m = std::min(n - r0, res.rigid.rows());
+  double e_st = 0, e_rt = 0, e_sr = 0, max_sr = 0, max_st = 0, q2lo = 1e9, q2hi = -1e9;
+  double tcmin = 1e9, tcmax = -1e9, qamin = 1e9, qamax = -1e9, taumax = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const double qs = L.value<sig::qa>(r0 + k), qr = res.rigid.value<sig::qa>(k), qt = res.theory[k];
+    e_st += (qs - qt) * (qs - qt);
+    e_rt += (qr - qt) * (qr - qt);
+    e_sr += (qs - qr) * (qs - qr);
+    max_sr = std::max(max_sr, std::abs(qs - qr));
+    max_st = std::max(max_st, std::abs(qs - qt));
+    const double q2 = L.value<sig::q<3>>(r0 + k, 1);
+    q2lo = std::min(q2lo, q2);
+    q2hi = std::max(q2hi, q2);
+    const double tc = L.value<sig::tc>(r0 + k);
+    if (tc < tcmin) { tcmin = tc; s.qa_at_Tc_min_rad = qs; }
+    if (tc > tcmax) { tcmax = tc; s.qa_at_Tc_max_rad = qs; }
+    qamin = std::min(qamin, qs);
+    qamax = std::max(qamax, qs);
+    taumax = std::max(taumax, std::abs(L.value<sig::tau3>(r0 + k)));
+  }
+  if (m > 0) {
+    s.tracking_rms_springy_vs_theory_rad = std::sqrt(e_st / m);
+    s.tracking_rms_rigid_vs_theory_rad = std::sqrt(e_rt / m);
+    s.tracking_rms_springy_vs_rigid_rad = std::sqrt(e_sr / m);
+    s.tracking_max_springy_vs_rigid_rad = max_sr;
+    s.tracking_max_springy_vs_theory_rad = max_st;
+    s.tracking_spring_range_m = q2hi - q2lo;
+    s.Tc_min_s = tcmin;
+    s.Tc_max_s = tcmax;
+    s.qa_min_rad = qamin;
+    s.qa_max_rad = qamax;
+    s.tau3_max_abs_Nm = taumax;
+  }
+  // Did the foot slip? Horizontal foot travel over the whole run.
+  double xmin = 1e9, xmax = -1e9;
+  for (std::size_t r = 0; r < n; ++r) {
+    xmin = std::min(xmin, L.value<sig::foot>(r, 0));
+    xmax = std::max(xmax, L.value<sig::foot>(r, 0));
+  }
+  s.foot_drift_m = xmax - xmin;
+  s.foot_slipped = s.foot_drift_m > 1e-3;
+  return s;
+}
+
+}  // namespace monopod::scenarios
