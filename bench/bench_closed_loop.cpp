@@ -4,6 +4,9 @@
 // advanced once per tick), standing near the balanced pose. BM_MuJoCoStepRK4: the same
 // loop on MuJoCo's RK4 (support/mujoco_loop.hpp). Both restart from the same state every
 // kCycle ticks, so they simulate the same 0.4 s of balancing over and over.
+// The *PlantOnly pair repeats both with the controller replaced by a constant hip torque
+// (the balanced one), to separate the plant + contact + integrator cost, which is where
+// monopod and MuJoCo differ, from the controller cost, which both pay identically.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -22,6 +25,28 @@ constexpr long kCycle = 4096;  // ticks between restarts
 
 using Chain = Controller<kWindow>;
 using Loop = sim::ClosedLoop<Plant, Chain, integrators::Rk4<NX>>;
+
+// The hip torque that holds the balanced pose [N m], held constant.
+struct ConstantTorque {
+  using scalar = double;
+  using inputs = signals<>;
+  using outputs = signals<sig::tau3>;
+  static constexpr bool direct_feedthrough = false;
+  struct state {};
+  double torque = 0.0;
+  state initial_state() const { return {}; }
+  template <class In, class Out>
+  void output(const state&, const In&, Out& out, double) const {
+    get<sig::tau3>(out) = torque;
+  }
+};
+ConstantTorque balanced_torque() {
+  const Eigen::Vector3d q = balanced_joints();
+  return {icra_robot().bias_fixed(q, Eigen::Vector3d::Zero())(2)};
+}
+using HoldChain = decltype(as_chain(ConstantTorque{}));
+using HoldLoop = sim::ClosedLoop<Plant, HoldChain, integrators::Rk4<NX>>;
+constexpr long kHoldCycle = 1024;  // 0.1 s: the unbalanced robot has barely started to tip
 
 Loop make_loop() {
   Loop loop{plant(), make_controller<kWindow>(kDt), integrators::Rk4<NX>{}, {kDt, sim::Mode::continuous, 1}};
@@ -93,5 +118,42 @@ static void BM_MuJoCoStepRK4(benchmark::State& state) {
   MujocoLoop<Chain>::uninstall();
 }
 BENCHMARK(BM_MuJoCoStepRK4);
+
+static void BM_ClosedLoopStepRK4PlantOnly(benchmark::State& state) {
+  HoldLoop loop{plant(), as_chain(balanced_torque()), integrators::Rk4<NX>{}, {kDt, sim::Mode::continuous, 1}};
+  loop.reset(0.0, standing_state());
+  const auto start = loop.state();
+  long k = 0;
+  const LoopAllocations allocs;
+  for (auto _ : state) {
+    if (k++ == kHoldCycle) {
+      loop.state() = start;
+      k = 1;
+    }
+    loop.step();
+  }
+  allocs.report(state);
+  benchmark::DoNotOptimize(loop.state().x);
+}
+BENCHMARK(BM_ClosedLoopStepRK4PlantOnly);
+
+static void BM_MuJoCoStepRK4PlantOnly(benchmark::State& state) {
+  const HoldChain chain = as_chain(balanced_torque());
+  MujocoLoop<HoldChain> loop(chain, kDt);
+  loop.install();
+  loop.reset(0.0, standing_state(), chain.initial_state());
+  long k = 0;
+  const LoopAllocations allocs;
+  for (auto _ : state) {
+    if (k++ == kHoldCycle) {
+      loop.reset(0.0, standing_state(), chain.initial_state());
+      k = 1;
+    }
+    loop.step();
+  }
+  allocs.report(state);
+  MujocoLoop<HoldChain>::uninstall();
+}
+BENCHMARK(BM_MuJoCoStepRK4PlantOnly);
 
 }  // namespace monopod::bench

@@ -221,6 +221,7 @@ struct SpringyLegSummary {
   double landing_peak_compression_m = NAN;
   double bounce_liftoff_s = NAN, bounce_touchdown_s = NAN, bounce_max_foot_height_m = NAN;
   double settle_time_s = NAN;  // after the second landing (or the first, without a bounce)
+  bool settled_before_tracking = false;  // the criterion held for the last 50 ms before t_track
   double q3_min_landing_rad = NAN, q3_max_landing_rad = NAN;
   double tracking_rms_springy_vs_theory_rad = NAN, tracking_rms_rigid_vs_theory_rad = NAN;
   double tracking_rms_springy_vs_rigid_rad = NAN, tracking_max_springy_vs_rigid_rad = NAN;
@@ -300,6 +301,7 @@ inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLeg
     if (moving) last_moving = t(r);
   }
   s.settle_time_s = last_moving - t_rest_from;
+  s.settled_before_tracking = last_moving < o.t_track - 0.05;
   // Tracking: rows of the springy log from t_track on line up with the rigid log.
   std::size_t r0 = 0;
   while (r0 < n && t(r0) < o.t_track - 0.5 * o.tick) ++r0;

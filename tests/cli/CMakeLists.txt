@@ -22,3 +22,6 @@ monopod_cli_test(list 0 "damped-oscillator" list)
 monopod_cli_test(run_toy 0 "max error" run damped-oscillator --out ${out} --set duration=1)
 monopod_cli_test(inspect_json 0 "\"H\": \\[" inspect springy-dip --preset icra2021 --base floating --q 0,0,0.5,-0.01,0 --dq 0,0,0,0,0)
 monopod_cli_test(balance_point_json 0 "\"Tc\": 0.257" balance-point springy-dip --preset icra2021 --qa 0)
+# The paper scenario through the CLI, as a user runs it (label scenario).
+monopod_cli_test(run_springy_leg 0 "Tc min during tracking +0.2112 s +0.21" run springy-leg --out ${out}/springy-leg)
+set_tests_properties(cli:run_springy_leg PROPERTIES LABELS scenario)

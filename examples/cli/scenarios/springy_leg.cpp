@@ -105,6 +105,7 @@ int run_springy_leg(const ParameterSet& params, const std::filesystem::path& out
       {"bounce_touchdown_s", s.bounce_touchdown_s},
       {"bounce_max_foot_height_m", s.bounce_max_foot_height_m},
       {"settle_time_s", s.settle_time_s},
+      {"settled_before_tracking", s.settled_before_tracking},
       {"settle_criterion", "after the second landing, until tracking: |q1'|, |q3'| < 0.05 rad/s and |q2'| < 5 mm/s"},
       {"q3_min_landing_rad", s.q3_min_landing_rad},
       {"q3_max_landing_rad", s.q3_max_landing_rad},

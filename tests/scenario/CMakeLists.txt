@@ -1,0 +1,11 @@
+# Paper scenarios and whole closed loops of the balance controller on the floating robot.
+foreach(t test_springy_leg_scenario test_balance_hold test_balance_loop_alloc)
+  set(label scenario)
+  if(t STREQUAL test_balance_loop_alloc)
+    set(label alloc)
+  elseif(t STREQUAL test_balance_hold)
+    set(label unit)
+  endif()
+  monopod_test(NAME ${t} SOURCES ${t}.cpp LABEL ${label})
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+endforeach()

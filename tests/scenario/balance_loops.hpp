@@ -1,0 +1,50 @@
+// Closed loops of the full balance controller on the floating robots, standing on compliant
+// ground at their static balance, shared by the balance tests.
+#pragma once
+
+#include <cmath>
+
+#include "springy_leg/springy_leg.hpp"
+
+namespace balance_test {
+using namespace monopod;
+using scenarios::springy_leg_detail::make_controller;
+
+inline constexpr double tick = 1e-3;
+
+// Foot depth at which the ground carries the whole weight: Kn d^1.5 = m g.
+inline double static_depth(double weight, const contact::CompliantParams& p = {}) {
+  return std::pow(weight / p.Kn, 2.0 / 3.0);
+}
+
+template <class Robot>
+auto make_loop(const Robot& robot, const laws::Schedule<double, 16>& schedule) {
+  const robots::FloatingPlant plant{robot, contact::Compliant{}};
+  integrators::AdaptiveOptions io;
+  io.rtol = 1e-6;
+  io.atol = 1e-9;
+  auto ctrl = make_controller(robot, schedule, tick, {-20, -20, -20}, -20, -20);
+  using Plant = decltype(plant);
+  sim::ClosedLoop loop{plant, ctrl, integrators::DormandPrince54<Plant::state_size>{io},
+                       {tick, sim::Mode::continuous, 1}};
+  const auto bp = robots::balance_point(robot, 0.0, robots::Angle::relative);
+  typename Plant::qvector q, dq;
+  if constexpr (Plant::is_springy) {
+    q << 0, -static_depth(robot.total_mass() * robot.params().g), bp.q(0), bp.q(1), bp.q(2);
+  } else {
+    q << 0, -static_depth(robot.total_mass() * robot.params().g), bp.q(0), bp.q(2);
+  }
+  dq.setZero();
+  loop.reset(0.0, Plant::pack(q, dq));
+  const auto& command = loop.controller().template block<0>();
+  std::get<1>(loop.state().controller.blocks) =
+      loop.controller().template block<1>().primed_state([&](double t) { return command.value(t); }, 0.0);
+  return loop;
+}
+
+inline robots::SpringyDip<double> springy() { return robots::SpringyDip<double>{robots::presets::icra2021()}; }
+inline robots::RigidDip<double> rigid() {
+  const auto s = springy();
+  return robots::RigidDip<double>{s, robots::balance_point(s, 0.0, robots::Angle::relative).q(1)};
+}
+}  // namespace balance_test

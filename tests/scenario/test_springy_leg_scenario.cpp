@@ -1,0 +1,49 @@
+// The springy-leg scenario (ICRA 2021, Section VI) end to end, against the paper's figures.
+// Tolerances and why:
+//   - Tc range: the paper prints Tc at two balanced configurations; ours are computed from
+//     Table I at the qa the run reaches, so 1 % (the static-balance test pins the values).
+//   - bounce: the touchdown speed (1.9 m/s) was chosen so that the flight time of the
+//     bounce matches the paper's 0.209 s; lift-off time, foot height and peak compression
+//     are then predictions, held to the paper's figures within the spread we saw over
+//     touchdown speeds 1.7-2.2 m/s (docs/modeling.md): 20 ms, 1 cm, 1.5 cm.
+//   - tracking: the paper shows figures only; it says springy and rigid are "very nearly
+//     the same" and the spring moves in "about a 2 cm range". We hold RMS springy vs rigid
+//     below 0.05 rad (we get 0.028), each RMS against the theory below 0.12 rad (0.082,
+//     0.076), and the spring range within [1, 3.5] cm (2.75).
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "springy_leg/springy_leg.hpp"
+
+using namespace monopod;
+
+TEST_CASE("springy-leg: landing, bounce and tracking reproduce the paper within stated tolerances") {
+  const scenarios::SpringyLegOptions o;
+  const auto r = scenarios::simulate_springy_leg(o);
+  const auto s = scenarios::summarize(r, o);
+  MESSAGE("lift-off " << s.bounce_liftoff_s << " s, touchdown " << s.bounce_touchdown_s << " s, foot height "
+                      << s.bounce_max_foot_height_m << " m, compression " << s.landing_peak_compression_m
+                      << " m, spring range " << s.tracking_spring_range_m << " m, RMS springy/theory "
+                      << s.tracking_rms_springy_vs_theory_rad << ", rigid/theory " << s.tracking_rms_rigid_vs_theory_rad
+                      << ", springy/rigid " << s.tracking_rms_springy_vs_rigid_rad << ", Tc " << s.Tc_min_s << " .. "
+                      << s.Tc_max_s);
+  CHECK(r.landing.faults == Fault::none);
+  CHECK(r.tracking_springy.faults == Fault::none);
+  CHECK(r.tracking_rigid.faults == Fault::none);
+  CHECK(r.tracking_springy.simulated_s == doctest::Approx(r.t_end - o.t_track).epsilon(1e-6));
+
+  CHECK(s.bounce_liftoff_s == doctest::Approx(2.5091).epsilon(0.02 / 2.5091));
+  CHECK(s.bounce_touchdown_s - s.bounce_liftoff_s == doctest::Approx(0.2091).epsilon(0.15));
+  CHECK(s.bounce_max_foot_height_m == doctest::Approx(0.051).epsilon(0.01 / 0.051));
+  CHECK(s.landing_peak_compression_m == doctest::Approx(0.06).epsilon(0.015 / 0.06));
+
+  CHECK(s.Tc_min_s == doctest::Approx(0.2112).epsilon(0.01));
+  CHECK(s.Tc_max_s == doctest::Approx(0.287).epsilon(0.01));
+  CHECK(s.tracking_rms_springy_vs_rigid_rad < 0.05);
+  CHECK(s.tracking_rms_springy_vs_theory_rad < 0.12);
+  CHECK(s.tracking_rms_rigid_vs_theory_rad < 0.12);
+  CHECK(s.tracking_spring_range_m > 0.01);
+  CHECK(s.tracking_spring_range_m < 0.035);
+  CHECK(s.foot_drift_m < 0.01);  // the foot may creep, not slide away
+}
