@@ -1,4 +1,4 @@
-foreach(dir cli)
+foreach(dir cli realtime_loop)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -11,7 +11,7 @@
 // PreviewFilter::preview_horizon() (N samples x period).
 //
 // icra2021_tracking() is our reading of the ICRA 2021 Section VI sequence (see the comment
-// there and docs/modeling-laws.md).
+// there and docs/modeling.md, "Balance laws").
 //
 // Ports
 //   inputs   none (time only)

@@ -23,7 +23,7 @@
 //     eq. 3), plus the fictitious joint 0 of eq. (7): a prismatic x joint at the foot that
 //     never moves, whose row gives m cx' (eq. 8) and tau0 = m cx'' (eq. 9).
 //
-// Everything is hand-derived (Lagrange / Jacobian form, see docs/modeling-robots.md):
+// Everything is hand-derived (Lagrange / Jacobian form, see docs/modeling.md, "Robots"):
 //   H = sum_i m_i J_i^T J_i + I_i w_i^T w_i,   C = sum_i m_i J_i^T (dJ_i dq) + dV/dq.
 // C holds velocity-product and gravity terms only; the spring is a joint force (tau_s),
 // as in eq. (3), so forward_dynamics adds it to the q2 row.

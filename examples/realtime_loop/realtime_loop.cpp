@@ -1,0 +1,185 @@
+// realtime_loop: the composed balance controller in a periodic real-time loop, against the
+// simulated floating robot stepped in lock-step, at 1 kHz and then at 10 kHz.
+//
+// Each tick: sleep to an absolute deadline (clock_nanosleep, CLOCK_MONOTONIC,
+// TIMER_ABSTIME), sense (plant outputs onto the bus), compute (Command | PreviewFilter |
+// ZeroInsertion | BalanceLaw | TorqueMap, evaluate + update: the timed "latency"), then let
+// the simulated plant advance one tick under the held torque (RK4 substeps, as a real
+// robot would move between samples). A tick whose work ends after the next deadline is a
+// deadline miss. SCHED_FIFO and mlockall are requested and, when refused (no
+// CAP_SYS_NICE / RLIMIT_MEMLOCK in a container), reported with the errno text: the loop
+// then runs as an ordinary process and its jitter shows it.
+// Nothing is allocated inside the loop: the sample buffers are sized before it starts.
+#include <sched.h>
+#include <sys/mman.h>
+#include <time.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include <monopod/closed_loop.hpp>
+#include <monopod/compose.hpp>
+#include <monopod/integrators/rk4.hpp>
+#include <monopod/laws/laws.hpp>
+#include <monopod/robots/floating_plant.hpp>
+#include <monopod/robots/presets.hpp>
+#include <monopod/robots/static_balance.hpp>
+
+using namespace monopod;
+
+namespace {
+
+using Robot = robots::SpringyDip<double>;
+using Plant = robots::FloatingPlant<Robot>;
+constexpr int NX = Plant::state_size;
+constexpr int kWindow = 2048;  // preview samples (2.048 s at 1 kHz, 0.2048 s at 10 kHz)
+
+std::int64_t now_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+timespec to_timespec(std::int64_t ns) {
+  return timespec{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
+}
+
+auto make_controller(const Robot& robot, double tick) {
+  const laws::BalancePoles<double> poles{-20.0, -20.0, -20.0};
+  const laws::PreviewFilter<kWindow> pf(tick, laws::balanced_tc_table<129>(robot, robots::Angle::relative, -1.5, 1.5));
+  // A gentle command: hold, then 0.3 rad at 1 rad/s and back.
+  laws::Schedule<double, 16> schedule(0.2, 0.0);
+  schedule.ramp(1.0, 0.3).hold(0.5).ramp(1.0, 0.0);
+  const laws::Command<> command(schedule, pf.preview_horizon());
+  return command | pf | laws::ZeroInsertion<>(poles) | laws::BalanceLaw<double, robots::Angle::relative>(robot, poles) |
+         laws::TorqueMap<double>(robot);
+}
+using Chain = decltype(make_controller(std::declval<const Robot&>(), 1e-3));
+using Bus = sim::ClosedLoop<Plant, Chain, integrators::Rk4<NX>>::bus_type;
+
+struct Percentiles {
+  double p50, p99, max;
+};
+Percentiles percentiles(std::vector<std::int64_t>& v) {
+  if (v.empty()) return {NAN, NAN, NAN};
+  std::sort(v.begin(), v.end());
+  const auto at = [&](double q) { return static_cast<double>(v[static_cast<std::size_t>(q * (v.size() - 1))]); };
+  return {at(0.5) * 1e-3, at(0.99) * 1e-3, static_cast<double>(v.back()) * 1e-3};  // us
+}
+
+struct RunResult {
+  double rate_hz;
+  long ticks, misses;
+  Percentiles latency, jitter, plant;
+  double final_q3, final_qc, final_foot_y;
+  bool faulted;
+};
+
+RunResult run(const Plant& plant, double rate_hz, double seconds, double plant_dt) {
+  const double tick = 1.0 / rate_hz;
+  const int substeps = std::max(1, static_cast<int>(std::lround(tick / plant_dt)));
+  const Chain chain = make_controller(plant.robot(), tick);
+  auto cs = chain.initial_state();
+  const auto& command = chain.block<0>();
+  std::get<1>(cs.blocks) = chain.block<1>().primed_state([&](double t) { return command.value(t); }, 0.0);
+
+  // Standing at the balance point, foot at the static contact depth.
+  const Eigen::Vector3d qj = robots::balance_point(plant.robot(), 0.0, robots::Angle::relative).q;
+  const double weight = plant.robot().total_mass() * plant.robot().params().g;
+  Eigen::Matrix<double, 5, 1> q, dq;
+  q << 0.0, -std::cbrt(std::pow(weight / plant.ground().params().Kn, 2.0)), qj(0), qj(1), 0.0;
+  dq.setZero();
+  Plant::vector x = Plant::pack(q, dq);
+
+  Bus bus{};
+  integrators::Rk4<NX> rk4;
+  const auto rhs = [&](double t, const Plant::vector& xs, Plant::vector& dx) {
+    const port_view<Plant, Bus, Plant::inputs, false> u{bus};
+    plant.derivative(t, xs, u, dx);
+  };
+  auto f = rhs;
+
+  const long ticks = static_cast<long>(std::lround(seconds * rate_hz));
+  std::vector<std::int64_t> latency(static_cast<std::size_t>(ticks)), jitter(latency.size()), plant_ns(latency.size());
+  long misses = 0;
+  bool faulted = false;
+  const auto period = static_cast<std::int64_t>(std::llround(tick * 1e9));
+  const std::int64_t start = now_ns() + 10'000'000;  // first deadline 10 ms out
+  for (long k = 0; k < ticks; ++k) {
+    const std::int64_t deadline = start + k * period;
+    const timespec ts = to_timespec(deadline);
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+    }
+    const std::int64_t woke = now_ns();
+    const double t = static_cast<double>(k) * tick;
+    get<sig::t>(bus) = t;
+    const port_view<Plant, Bus, Plant::outputs, true> y{bus};
+    plant.output(t, x, y);
+    const std::int64_t c0 = now_ns();
+    chain.evaluate(cs, bus, t);
+    chain.update(cs, bus, t, tick);
+    const std::int64_t c1 = now_ns();
+    if (!std::isfinite(get<sig::tau3>(bus))) {
+      get<sig::tau3>(bus) = 0.0;
+      faulted = true;
+    }
+    double ts_sim = t;
+    for (int i = 0; i < substeps; ++i)
+      if (rk4.step(f, ts_sim, x, tick / substeps) != integrators::StepStatus::ok) faulted = true;
+    const std::int64_t done = now_ns();
+    latency[static_cast<std::size_t>(k)] = c1 - c0;
+    jitter[static_cast<std::size_t>(k)] = woke - deadline;
+    plant_ns[static_cast<std::size_t>(k)] = done - c1;
+    if (done > deadline + period) ++misses;
+  }
+  RunResult r{rate_hz, ticks, misses, percentiles(latency), percentiles(jitter), percentiles(plant_ns), x(4),
+              get<sig::qc>(bus), x(1), faulted};
+  return r;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"monopod real-time loop: the balance controller at 1 kHz and 10 kHz against the simulated robot"};
+  double seconds = 2.0, plant_dt = 1e-4;
+  int priority = 80;
+  app.add_option("--seconds", seconds, "duration of each run [s]")->check(CLI::PositiveNumber);
+  app.add_option("--plant-dt", plant_dt, "RK4 substep of the simulated plant [s]")->check(CLI::PositiveNumber);
+  app.add_option("--priority", priority, "SCHED_FIFO priority to request (1-99)")->check(CLI::Range(1, 99));
+  CLI11_PARSE(app, argc, argv);
+
+  // Before any large allocation, so that MCL_FUTURE covers the buffers too.
+  if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
+    std::printf("mlockall(MCL_CURRENT|MCL_FUTURE) refused: %s (pages may fault in the loop)\n", std::strerror(errno));
+  else
+    std::printf("mlockall: memory locked\n");
+  sched_param sp{};
+  sp.sched_priority = priority;
+  if (sched_setscheduler(0, SCHED_FIFO, &sp) != 0)
+    std::printf("SCHED_FIFO priority %d refused: %s (running under the default scheduler)\n", priority,
+                std::strerror(errno));
+  else
+    std::printf("SCHED_FIFO priority %d\n", priority);
+
+  const Plant plant{Robot{robots::presets::icra2021()}, contact::Compliant{}};
+  const RunResult runs[] = {run(plant, 1000.0, seconds, plant_dt), run(plant, 10000.0, seconds, plant_dt)};
+
+  std::printf("\n%-8s %7s | %-26s | %-26s | %-10s | %7s | %s\n", "rate", "ticks", "controller latency us",
+              "wake-up jitter us", "plant us", "missed", "end state");
+  std::printf("%-8s %7s | %8s %8s %8s | %8s %8s %8s | %10s | %7s |\n", "", "", "p50", "p99", "max", "p50", "p99",
+              "max", "p50", "");
+  for (const auto& r : runs) {
+    std::printf("%5.0f Hz %7ld | %8.2f %8.2f %8.2f | %8.1f %8.1f %8.1f | %10.2f | %7ld | q3 %.3f (qc %.3f) rad, foot y %.2e m%s\n",
+                r.rate_hz, r.ticks, r.latency.p50, r.latency.p99, r.latency.max, r.jitter.p50, r.jitter.p99,
+                r.jitter.max, r.plant.p50, r.misses, r.final_q3, r.final_qc, r.final_foot_y,
+                r.faulted ? ", FAULT" : "");
+  }
+  return 0;
+}
