@@ -216,13 +216,20 @@ class ImplicitTrapezoidal {
   }
 
   [[nodiscard]] S suggested_step() const noexcept { return h_; }
-  // Forget the cached derivative and the Jacobian (f may have changed). The step size is
-  // kept.
+  // Forget the cached derivative (f may have jumped, e.g. at a controller tick). The
+  // Jacobian is kept as the Newton matrix: a stale one costs iterations, not accuracy, and
+  // solve() re-evaluates it when Newton fails to converge with it. The step size is kept.
   void reset() noexcept {
     cache_valid_ = false;
+    jac_fresh_ = false;
+    eta_prev_ = S(1);
+  }
+  // Forget the Jacobian too: for a system that changed so much that the old one would
+  // mislead Newton (a different plant, an impact map).
+  void invalidate_jacobian() noexcept {
+    reset();
     jac_valid_ = false;
     lu_valid_ = false;
-    eta_prev_ = S(1);
   }
   [[nodiscard]] const StepStats& stats() const noexcept { return stats_; }
   void reset_stats() noexcept { stats_ = {}; }

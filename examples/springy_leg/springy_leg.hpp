@@ -27,6 +27,7 @@
 
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/event.hpp>
+#include <monopod/integrators/trapezoidal.hpp>
 #include <monopod/laws/laws.hpp>
 #include <monopod/monopod.hpp>
 #include <monopod/robots/floating_plant.hpp>
@@ -35,7 +36,12 @@
 
 namespace monopod::scenarios {
 
+// dormand_prince54: explicit, steps limited by the contact's stiffness (about 0.1 ms);
+// trapezoidal: implicit (ode23t-like, the paper's integrator), steps set by accuracy.
+enum class SpringyLegIntegrator { dormand_prince54, trapezoidal };
+
 struct SpringyLegOptions {
+  SpringyLegIntegrator integrator = SpringyLegIntegrator::dormand_prince54;
   double touchdown_speed = 1.9;   // m/s, straight down (see docs/modeling.md: fitted to the bounce)
   double t_touchdown = 2.374;     // s, first landing (paper)
   double t_track = 3.374;         // s, start of the command sequence (paper)
@@ -119,8 +125,9 @@ inline Eigen::Matrix<double, 11, 1> reconstructed_touchdown(const robots::Spring
   return robots::FloatingPlant<robots::SpringyDip<double>>::pack(q, dq, 0.0);
 }
 
-inline SpringyLegResult simulate_springy_leg(const SpringyLegOptions& o) {
-  using namespace springy_leg_detail;
+namespace springy_leg_detail {
+template <template <int, class> class Integrator>
+SpringyLegResult simulate(const SpringyLegOptions& o) {
   const Robot robot{o.robot};
   const contact::Compliant ground{o.ground};
   const robots::FloatingPlant plant{robot, ground};
@@ -140,7 +147,7 @@ inline SpringyLegResult simulate_springy_leg(const SpringyLegOptions& o) {
   const laws::BalancePoles<double> landing_poles{o.landing_pole1, o.landing_pole23, o.landing_pole23};
   const double lz = o.landing_zeros_track ? o.zero : o.landing_pole23;
   auto landing_ctrl = make_controller(robot, tracking_schedule, o.tick, landing_poles, lz, lz);
-  sim::ClosedLoop landing{plant, landing_ctrl, integrators::DormandPrince54<11>{iopt}, lopt};
+  sim::ClosedLoop landing{plant, landing_ctrl, Integrator<11, double>{iopt}, lopt};
   landing.reset(o.t_touchdown, reconstructed_touchdown(robot, o.touchdown_speed));
   const auto& command0 = landing.controller().template block<0>();
   std::get<filter_index>(landing.state().controller.blocks) =
@@ -154,7 +161,7 @@ inline SpringyLegResult simulate_springy_leg(const SpringyLegOptions& o) {
   const double t0 = landing.state().t;
   const laws::BalancePoles<double> track_poles{o.tracking_pole, o.tracking_pole, o.tracking_pole};
   auto track_ctrl = make_controller(robot, tracking_schedule, o.tick, track_poles, o.zero, o.zero);
-  sim::ClosedLoop tracking{plant, track_ctrl, integrators::DormandPrince54<11>{iopt}, lopt};
+  sim::ClosedLoop tracking{plant, track_ctrl, Integrator<11, double>{iopt}, lopt};
   tracking.reset(t0, landing.state().x);
   const auto& command1 = tracking.controller().template block<0>();
   const auto qc_at = [&](double t) { return command1.value(t); };
@@ -176,8 +183,8 @@ inline SpringyLegResult simulate_springy_leg(const SpringyLegOptions& o) {
   const Rigid rigid{robot, result.q2_locked};
   const robots::FloatingPlant rigid_plant{rigid, ground};
   const auto& xs = landing.state().x;
-  const Eigen::Matrix<double, 5, 5> H = robot.mass_matrix(xs.head<5>());
-  const Eigen::Matrix<double, 5, 1> momentum = H * xs.segment<5>(5);
+  const Eigen::Matrix<double, 5, 5> H = robot.mass_matrix(xs.template head<5>());
+  const Eigen::Matrix<double, 5, 1> momentum = H * xs.template segment<5>(5);
   constexpr int keep[4] = {0, 1, 2, 4};
   Eigen::Matrix4d Hrr;
   Eigen::Vector4d pr;
@@ -189,7 +196,7 @@ inline SpringyLegResult simulate_springy_leg(const SpringyLegOptions& o) {
   Eigen::Matrix<double, 9, 1> xr;
   xr << xs(0), xs(1), xs(2), xs(4), dqr, xs(10);
   auto rigid_ctrl = make_controller(rigid, tracking_schedule, o.tick, track_poles, o.zero, o.zero);
-  sim::ClosedLoop rigid_loop{rigid_plant, rigid_ctrl, integrators::DormandPrince54<9>{iopt}, lopt};
+  sim::ClosedLoop rigid_loop{rigid_plant, rigid_ctrl, Integrator<9, double>{iopt}, lopt};
   rigid_loop.reset(t0, xr);
   std::get<filter_index>(rigid_loop.state().controller.blocks) =
       rigid_loop.controller().template block<filter_index>().primed_state(qc_at, t0);
@@ -213,6 +220,17 @@ inline SpringyLegResult simulate_springy_leg(const SpringyLegOptions& o) {
     qt += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
   }
   return result;
+}
+}  // namespace springy_leg_detail
+
+inline SpringyLegResult simulate_springy_leg(const SpringyLegOptions& o) {
+  switch (o.integrator) {
+    case SpringyLegIntegrator::trapezoidal:
+      return springy_leg_detail::simulate<integrators::ImplicitTrapezoidal>(o);
+    case SpringyLegIntegrator::dormand_prince54:
+    default:
+      return springy_leg_detail::simulate<integrators::DormandPrince54>(o);
+  }
 }
 
 // ---- analysis -----------------------------------------------------------------------

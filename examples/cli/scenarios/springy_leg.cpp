@@ -24,6 +24,10 @@ const char* robot_units(std::string_view n) {
 
 scenarios::SpringyLegOptions options_from(const ParameterSet& p) {
   scenarios::SpringyLegOptions o;
+  const double integrator = p["trapezoidal"];
+  if (integrator != 0.0 && integrator != 1.0)
+    throw std::invalid_argument("trapezoidal = " + std::to_string(integrator) + ", should be 0 (Dormand-Prince 5(4)) or 1 (implicit trapezoidal)");
+  o.integrator = integrator == 1.0 ? scenarios::SpringyLegIntegrator::trapezoidal : scenarios::SpringyLegIntegrator::dormand_prince54;
   o.touchdown_speed = p["touchdown_speed"];
   o.gap = p["gap"];
   o.tick = p["tick"];
@@ -65,6 +69,7 @@ std::vector<Parameter> springy_leg_defaults() {
   const scenarios::SpringyLegOptions o;
   std::vector<Parameter> p = {
       {"touchdown_speed", o.touchdown_speed, "m/s", "vertical speed of the reconstructed touchdown"},
+      {"trapezoidal", 0.0, "-", "integrator: 0 Dormand-Prince 5(4), 1 implicit trapezoidal (ode23t-like)"},
       {"gap", o.gap, "s", "hold after each command segment"},
       {"tick", o.tick, "s", "preview sample period (controller continuous within)"},
       {"rtol", o.rtol, "-", "Dormand-Prince 5(4) relative tolerance"},
@@ -126,7 +131,7 @@ int run_springy_leg(const ParameterSet& params, const std::filesystem::path& out
       {"rigid_q2_locked_m", r.q2_locked},
       {"touchdown_speed_mps", o.touchdown_speed},
       {"t_end_s", r.t_end},
-      {"integrator", "Dormand-Prince 5(4)"},
+      {"integrator", o.integrator == scenarios::SpringyLegIntegrator::trapezoidal ? "implicit trapezoidal" : "Dormand-Prince 5(4)"},
       {"steps_landing", steps_json(r.landing)},
       {"steps_tracking_springy", steps_json(r.tracking_springy)},
       {"steps_tracking_rigid", steps_json(r.tracking_rigid)},
