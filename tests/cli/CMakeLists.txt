@@ -25,3 +25,14 @@ monopod_cli_test(balance_point_json 0 "\"Tc\": 0.257" balance-point springy-dip 
 # The paper scenario through the CLI, as a user runs it (label scenario).
 monopod_cli_test(run_springy_leg 0 "Tc min during tracking +0.2112 s +0.21" run springy-leg --out ${out}/springy-leg)
 set_tests_properties(cli:run_springy_leg PROPERTIES LABELS scenario)
+
+# The README's example is the compiled one, and it runs.
+add_test(NAME readme:compose_block_is_the_example
+         COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+                 -DEXAMPLE=${PROJECT_SOURCE_DIR}/examples/compose/compose_pipeline.cpp
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_example.cmake)
+set_tests_properties(readme:compose_block_is_the_example PROPERTIES LABELS unit)
+if(TARGET compose_pipeline)
+  add_test(NAME example:compose_pipeline COMMAND compose_pipeline WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(example:compose_pipeline PROPERTIES LABELS scenario PASS_REGULAR_EXPRESSION "qa = 0.3000 rad after the ramp to 0.3 rad; faults: 0;")
+endif()

@@ -1,0 +1,2 @@
+add_executable(compose_pipeline compose_pipeline.cpp)
+target_link_libraries(compose_pipeline PRIVATE monopod::monopod monopod_warnings)
