@@ -26,24 +26,6 @@ constexpr long kCycle = 4096;  // ticks between restarts
 using Chain = Controller<kWindow>;
 using Loop = sim::ClosedLoop<Plant, Chain, integrators::Rk4<NX>>;
 
-// The hip torque that holds the balanced pose [N m], held constant.
-struct ConstantTorque {
-  using scalar = double;
-  using inputs = signals<>;
-  using outputs = signals<sig::tau3>;
-  static constexpr bool direct_feedthrough = false;
-  struct state {};
-  double torque = 0.0;
-  state initial_state() const { return {}; }
-  template <class In, class Out>
-  void output(const state&, const In&, Out& out, double) const {
-    get<sig::tau3>(out) = torque;
-  }
-};
-ConstantTorque balanced_torque() {
-  const Eigen::Vector3d q = balanced_joints();
-  return {icra_robot().bias_fixed(q, Eigen::Vector3d::Zero())(2)};
-}
 using HoldChain = decltype(as_chain(ConstantTorque{}));
 using HoldLoop = sim::ClosedLoop<Plant, HoldChain, integrators::Rk4<NX>>;
 constexpr long kHoldCycle = 1024;  // 0.1 s: the unbalanced robot has barely started to tip

@@ -4,7 +4,8 @@
 # difference by K, so that setup (Tc tables, priming, process start) cancels out.
 #   bench/callgrind.sh [BUILD_DIR] [K]        default: build, 2000
 # Paths: balance = one BalanceTick (window 2048, 1 kHz); rk4 = one BM_ClosedLoopStepRK4
-# step (RK4, dt 1e-4, controller in Mode::continuous). Set ANNOTATE=1 to also print the
+# step (RK4, dt 1e-4, controller in Mode::continuous); rk4plant = the same step with a
+# constant torque (BM_ClosedLoopStepRK4PlantOnly). Set ANNOTATE=1 to also print the
 # functions with the most inclusive instructions for the K-tick run.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -24,7 +25,7 @@ count() {  # path ticks -> total instructions (Ir)
   sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$out/cg.$1.$2"
 }
 printf '%-10s %14s %14s %8s %16s\n' path "Ir(K ticks)" "Ir(0 ticks)" K "Ir per tick"
-for path in balance rk4; do
+for path in balance rk4 rk4plant; do
   full=$(count "$path" "$K")
   base=$(count "$path" 0)
   per=$(( (full - base) / K ))

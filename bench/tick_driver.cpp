@@ -2,6 +2,7 @@
 // (bench/callgrind.sh): the count of a run with K = 0 is the setup, subtracted there.
 //   monopod_tick_driver balance K    K controller ticks (as BM_BalanceTick)
 //   monopod_tick_driver rk4 K        K closed-loop RK4 steps (as BM_ClosedLoopStepRK4)
+//   monopod_tick_driver rk4plant K   the same with a constant torque (BM_ClosedLoopStepRK4PlantOnly)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -44,16 +45,25 @@ int rk4(long k_max) {
   std::printf("%.17g\n", loop.state().x(2));
   return 0;
 }
+int rk4plant(long k_max) {
+  constexpr double dt = 1e-4;
+  sim::ClosedLoop loop{plant(), as_chain(balanced_torque()), integrators::Rk4<NX>{}, {dt, sim::Mode::continuous, 1}};
+  loop.reset(0.0, standing_state());
+  for (long k = 0; k < k_max; ++k) loop.step();
+  std::printf("%.17g\n", loop.state().x(2));
+  return 0;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 3) {
-    std::fprintf(stderr, "usage: %s balance|rk4 K\n", argv[0]);
+    std::fprintf(stderr, "usage: %s balance|rk4|rk4plant K\n", argv[0]);
     return 2;
   }
   const long k = std::atol(argv[2]);
   if (std::strcmp(argv[1], "balance") == 0) return balance(k);
   if (std::strcmp(argv[1], "rk4") == 0) return rk4(k);
+  if (std::strcmp(argv[1], "rk4plant") == 0) return rk4plant(k);
   std::fprintf(stderr, "unknown path '%s'\n", argv[1]);
   return 2;
 }
