@@ -7,49 +7,17 @@
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
-#include <monopod/monopod.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/presets.hpp>
 
+
+#include "floating_fixtures.hpp"
+
+using namespace floating_fixtures;
 
 namespace {
-using namespace monopod;
-using Robot = robots::SpringyDip<double>;
-using SpringyPlant = robots::FloatingPlant<Robot>;
-
-// Holds the hip torque at a constant.
-struct ConstantTorque {
-  using scalar = double;
-  using inputs = signals<>;
-  using outputs = signals<sig::tau3>;
-  static constexpr bool direct_feedthrough = false;
-  struct state {};
-  double torque = 0.0;
-  state initial_state() const { return {}; }
-  template <class In, class Out>
-  void output(const state&, const In&, Out& out, double) const {
-    get<sig::tau3>(out) = torque;
-  }
-};
-
-SpringyPlant make_plant(double damping) {
-  auto p = robots::presets::icra2021();
-  p.D = damping;
-  return SpringyPlant{Robot{p}, contact::Compliant{}};
-}
-
 SpringyPlant::vector flying_start(double height) {
   Eigen::Matrix<double, 5, 1> q, dq;
   q << 0.1, height, 0.2, -0.01, -0.4;
   dq << 0.7, 1.0, 0.5, 0.2, -1.5;
-  return SpringyPlant::pack(q, dq);
-}
-
-// Standing near the balanced pose with the foot slightly in the ground.
-SpringyPlant::vector standing_start() {
-  Eigen::Matrix<double, 5, 1> q, dq;
-  q << 0.0, -2e-4, 0.53, -0.0097, 0.0;
-  dq.setZero();
   return SpringyPlant::pack(q, dq);
 }
 }  // namespace

@@ -7,46 +7,12 @@
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
-#include <monopod/monopod.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/presets.hpp>
 
 #include "support/alloc_check.hpp"
 
-namespace {
-using namespace monopod;
-using Robot = robots::SpringyDip<double>;
-using SpringyPlant = robots::FloatingPlant<Robot>;
+#include "floating_fixtures.hpp"
 
-// Holds the hip torque at a constant.
-struct ConstantTorque {
-  using scalar = double;
-  using inputs = signals<>;
-  using outputs = signals<sig::tau3>;
-  static constexpr bool direct_feedthrough = false;
-  struct state {};
-  double torque = 0.0;
-  state initial_state() const { return {}; }
-  template <class In, class Out>
-  void output(const state&, const In&, Out& out, double) const {
-    get<sig::tau3>(out) = torque;
-  }
-};
-
-SpringyPlant make_plant(double damping) {
-  auto p = robots::presets::icra2021();
-  p.D = damping;
-  return SpringyPlant{Robot{p}, contact::Compliant{}};
-}
-
-// Standing near the balanced pose with the foot slightly in the ground.
-SpringyPlant::vector standing_start() {
-  Eigen::Matrix<double, 5, 1> q, dq;
-  q << 0.0, -2e-4, 0.53, -0.0097, 0.0;
-  dq.setZero();
-  return SpringyPlant::pack(q, dq);
-}
-}  // namespace
+using namespace floating_fixtures;
 
 TEST_CASE("one step of the floating robot with contact allocates nothing, for every integrator") {
   const SpringyPlant plant = make_plant(15.0);

@@ -1,0 +1,42 @@
+// Shared by the floating-plant tests: a constant-torque block, the ICRA robot as a
+// floating plant, and a standing start.
+#pragma once
+
+#include <monopod/monopod.hpp>
+#include <monopod/robots/floating_plant.hpp>
+#include <monopod/robots/presets.hpp>
+
+namespace floating_fixtures {
+using namespace monopod;
+using Robot = robots::SpringyDip<double>;
+using SpringyPlant = robots::FloatingPlant<Robot>;
+
+// Holds the hip torque at a constant.
+struct ConstantTorque {
+  using scalar = double;
+  using inputs = signals<>;
+  using outputs = signals<sig::tau3>;
+  static constexpr bool direct_feedthrough = false;
+  struct state {};
+  double torque = 0.0;
+  state initial_state() const { return {}; }
+  template <class In, class Out>
+  void output(const state&, const In&, Out& out, double) const {
+    get<sig::tau3>(out) = torque;
+  }
+};
+
+inline SpringyPlant make_plant(double damping) {
+  auto p = robots::presets::icra2021();
+  p.D = damping;
+  return SpringyPlant{Robot{p}, contact::Compliant{}};
+}
+
+// Standing near the balanced pose with the foot slightly in the ground.
+inline SpringyPlant::vector standing_start() {
+  Eigen::Matrix<double, 5, 1> q, dq;
+  q << 0.0, -2e-4, 0.53, -0.0097, 0.0;
+  dq.setZero();
+  return SpringyPlant::pack(q, dq);
+}
+}  // namespace floating_fixtures
