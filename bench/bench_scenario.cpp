@@ -88,6 +88,7 @@ static void BM_ScenarioSpringyLeg(benchmark::State& state) {
   double simulated = 0.0;
   integrators::StepStats total{};
   bool failed = false;
+  const LoopAllocations allocs;  // nonzero: the scenario's loggers are allocated inside the call
   for (auto _ : state) {
     const auto r = scenarios::simulate_springy_leg(options);
     simulated = r.landing.simulated_s + r.tracking_springy.simulated_s + r.tracking_rigid.simulated_s;
@@ -100,6 +101,7 @@ static void BM_ScenarioSpringyLeg(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(r.springy.rows());
   }
+  allocs.report(state);
   set_counters(state, simulated, total);
   state.counters["simulated_s"] = simulated;
   if (failed) state.SkipWithError("an integrator failed in the scenario");

@@ -29,8 +29,9 @@
 //
 // Cost: each interval's coefficients (e, and the input part of y_i) depend only on its two
 // samples, so they are computed once, when the far sample is appended, and kept beside the
-// window: update() is one table lookup and one exp plus a sweep of N - 1 multiply-adds
-// (N is a compile-time constant); output() one lookup pair and one exp. State: 3 N scalars.
+// window: update() is one table lookup, one exp and one expm1, plus a sweep of N - 1
+// multiply-adds in 4 independent runs (N is a compile-time constant); output() one lookup
+// pair and one exp. State: 3 N scalars.
 //
 // Start. initial_state() has an empty window: output is y = qc, y' = y'' = 0 with
 // Fault::preview_underrun until N samples have been pushed. primed_state(qc_at, t0)

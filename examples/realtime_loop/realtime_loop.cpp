@@ -9,6 +9,9 @@
 // deadline miss. SCHED_FIFO and mlockall are requested and, when refused (no
 // CAP_SYS_NICE / RLIMIT_MEMLOCK in a container), reported with the errno text: the loop
 // then runs as an ordinary process and its jitter shows it.
+// The controller output is held between ticks (zero-order hold, as firmware does), unlike
+// the papers' continuous controller: with --command ramp the simulated robot falls at
+// 1 kHz but not at 10 kHz (see bench/README.md); the timing figures are unaffected.
 // Nothing is allocated inside the loop: the sample buffers are sized before it starts.
 #include <sched.h>
 #include <sys/mman.h>
@@ -39,8 +42,8 @@ using namespace monopod;
 namespace {
 
 using Robot = robots::SpringyDip<double>;
-using Plant = robots::FloatingPlant<Robot>;
-constexpr int NX = Plant::state_size;
+using SpringyPlant = robots::FloatingPlant<Robot>;
+constexpr int NX = SpringyPlant::state_size;
 constexpr int kWindow = 2048;  // preview samples (2.048 s at 1 kHz, 0.2048 s at 10 kHz)
 
 std::int64_t now_ns() {
@@ -52,18 +55,19 @@ timespec to_timespec(std::int64_t ns) {
   return timespec{static_cast<time_t>(ns / 1'000'000'000), static_cast<long>(ns % 1'000'000'000)};
 }
 
-auto make_controller(const Robot& robot, double tick) {
+// hold: qc = 0 (the robot stands at its balance point); ramp: after 0.2 s, qc goes to
+// 0.3 rad at 1 rad/s, holds 0.5 s and comes back.
+auto make_controller(const Robot& robot, double tick, bool ramp) {
   const laws::BalancePoles<double> poles{-20.0, -20.0, -20.0};
   const laws::PreviewFilter<kWindow> pf(tick, laws::balanced_tc_table<129>(robot, robots::Angle::relative, -1.5, 1.5));
-  // A gentle command: hold, then 0.3 rad at 1 rad/s and back.
   laws::Schedule<double, 16> schedule(0.2, 0.0);
-  schedule.ramp(1.0, 0.3).hold(0.5).ramp(1.0, 0.0);
+  if (ramp) schedule.ramp(1.0, 0.3).hold(0.5).ramp(1.0, 0.0);
   const laws::Command<> command(schedule, pf.preview_horizon());
   return command | pf | laws::ZeroInsertion<>(poles) | laws::BalanceLaw<double, robots::Angle::relative>(robot, poles) |
          laws::TorqueMap<double>(robot);
 }
-using Chain = decltype(make_controller(std::declval<const Robot&>(), 1e-3));
-using Bus = sim::ClosedLoop<Plant, Chain, integrators::Rk4<NX>>::bus_type;
+using Chain = decltype(make_controller(std::declval<const Robot&>(), 1e-3, false));
+using Bus = sim::ClosedLoop<SpringyPlant, Chain, integrators::Rk4<NX>>::bus_type;
 
 struct Percentiles {
   double p50, p99, max;
@@ -83,10 +87,10 @@ struct RunResult {
   bool faulted;
 };
 
-RunResult run(const Plant& plant, double rate_hz, double seconds, double plant_dt) {
+RunResult run(const SpringyPlant& plant, double rate_hz, double seconds, double plant_dt, bool ramp) {
   const double tick = 1.0 / rate_hz;
   const int substeps = std::max(1, static_cast<int>(std::lround(tick / plant_dt)));
-  const Chain chain = make_controller(plant.robot(), tick);
+  const Chain chain = make_controller(plant.robot(), tick, ramp);
   auto cs = chain.initial_state();
   const auto& command = chain.block<0>();
   std::get<1>(cs.blocks) = chain.block<1>().primed_state([&](double t) { return command.value(t); }, 0.0);
@@ -97,12 +101,12 @@ RunResult run(const Plant& plant, double rate_hz, double seconds, double plant_d
   Eigen::Matrix<double, 5, 1> q, dq;
   q << 0.0, -std::cbrt(std::pow(weight / plant.ground().params().Kn, 2.0)), qj(0), qj(1), 0.0;
   dq.setZero();
-  Plant::vector x = Plant::pack(q, dq);
+  SpringyPlant::vector x = SpringyPlant::pack(q, dq);
 
   Bus bus{};
   integrators::Rk4<NX> rk4;
-  const auto rhs = [&](double t, const Plant::vector& xs, Plant::vector& dx) {
-    const port_view<Plant, Bus, Plant::inputs, false> u{bus};
+  const auto rhs = [&](double t, const SpringyPlant::vector& xs, SpringyPlant::vector& dx) {
+    const port_view<SpringyPlant, Bus, SpringyPlant::inputs, false> u{bus};
     plant.derivative(t, xs, u, dx);
   };
   auto f = rhs;
@@ -121,7 +125,7 @@ RunResult run(const Plant& plant, double rate_hz, double seconds, double plant_d
     const std::int64_t woke = now_ns();
     const double t = static_cast<double>(k) * tick;
     get<sig::t>(bus) = t;
-    const port_view<Plant, Bus, Plant::outputs, true> y{bus};
+    const port_view<SpringyPlant, Bus, SpringyPlant::outputs, true> y{bus};
     plant.output(t, x, y);
     const std::int64_t c0 = now_ns();
     chain.evaluate(cs, bus, t);
@@ -150,11 +154,14 @@ RunResult run(const Plant& plant, double rate_hz, double seconds, double plant_d
 int main(int argc, char** argv) {
   CLI::App app{"monopod real-time loop: the balance controller at 1 kHz and 10 kHz against the simulated robot"};
   double seconds = 2.0, plant_dt = 1e-4;
-  int priority = 80;
+  std::string command = "hold";
   app.add_option("--seconds", seconds, "duration of each run [s]")->check(CLI::PositiveNumber);
+  app.add_option("--command", command, "hold (qc = 0) or ramp (0 -> 0.3 rad -> 0 at 1 rad/s)")
+      ->check(CLI::IsMember({"hold", "ramp"}));
   app.add_option("--plant-dt", plant_dt, "RK4 substep of the simulated plant [s]")->check(CLI::PositiveNumber);
-  app.add_option("--priority", priority, "SCHED_FIFO priority to request (1-99)")->check(CLI::Range(1, 99));
   CLI11_PARSE(app, argc, argv);
+  const bool ramp = command == "ramp";
+  constexpr int priority = 80;  // above ordinary real-time helpers, below the kernel's own
 
   // Before any large allocation, so that MCL_FUTURE covers the buffers too.
   if (mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
@@ -169,8 +176,8 @@ int main(int argc, char** argv) {
   else
     std::printf("SCHED_FIFO priority %d\n", priority);
 
-  const Plant plant{Robot{robots::presets::icra2021()}, contact::Compliant{}};
-  const RunResult runs[] = {run(plant, 1000.0, seconds, plant_dt), run(plant, 10000.0, seconds, plant_dt)};
+  const SpringyPlant plant{Robot{robots::presets::icra2021()}, contact::Compliant{}};
+  const RunResult runs[] = {run(plant, 1000.0, seconds, plant_dt, ramp), run(plant, 10000.0, seconds, plant_dt, ramp)};
 
   std::printf("\n%-8s %7s | %-26s | %-26s | %-10s | %7s | %s\n", "rate", "ticks", "controller latency us",
               "wake-up jitter us", "plant us", "missed", "end state");
