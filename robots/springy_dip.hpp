@@ -285,49 +285,26 @@ class SpringyDip {
 
   // ---------------------------------------------------------------- floating base
   // Joint-space inertia matrix H(q), 5x5, symmetric positive definite.
-  [[nodiscard]] Mat5 mass_matrix(const Vec5& q) const {
-    const Trig t = trig(q(i1), q(i2), q(i3));
-    Mat5 H;
-    const S m = total_mass();
-    const S m23 = p_.m2 + p_.m3;
-    H(ix, ix) = m;
-    H(ix, iy) = S(0);
-    H(iy, iy) = m;
-    H(ix, i1) = t.hx1;
-    H(iy, i1) = t.hy1;
-    H(ix, i2) = -m23 * t.s1;
-    H(iy, i2) = m23 * t.c1;
-    H(ix, i3) = t.hx3;
-    H(iy, i3) = t.hy3;
-    fill_joint_block(t, H.template bottomRightCorner<3, 3>());
-    H.template triangularView<Eigen::StrictlyLower>() = H.transpose();
-    return H;
-  }
+  [[nodiscard]] Mat5 mass_matrix(const Vec5& q) const { return mass_matrix_of(trig(q(i1), q(i2), q(i3))); }
 
   // Bias C(q, dq), 5: velocity products + gravity, so that H ddq + C = tau.
   // Independent of x, y, dx, dy (translation of the whole robot creates no such terms).
-  [[nodiscard]] Vec5 bias(const Vec5& q, const Vec5& dq) const {
-    const Trig t = trig(q(i1), q(i2), q(i3));
-    Vec5 C;
-    const Vec2 a = weighted_bias_acceleration(t, dq(i1), dq(i2), dq(i3));
-    C(ix) = a(0);
-    C(iy) = a(1) + total_mass() * p_.g;
-    joint_bias(t, dq(i1), dq(i2), dq(i3), C(i1), C(i2), C(i3));
-    return C;
-  }
+  [[nodiscard]] Vec5 bias(const Vec5& q, const Vec5& dq) const { return bias_of(trig(q(i1), q(i2), q(i3)), dq); }
 
   // ddq from H ddq + C = (fx, fy, 0, tau_s, tau3), 5. tau3 [N m] is the hip torque,
   // foot_force [N] the ground force on the foot point (zero in flight). Solved by a
   // fixed-size LDL^T on the Schur complement of the foot block (detail::floating_solve):
   // Eigen::LDLT<5x5> with pivoting took ~180 ns of a 200 ns call, this takes a few tens.
+  // The trigonometry is evaluated once for H and C.
   [[nodiscard]] Vec5 forward_dynamics(const Vec5& q, const Vec5& dq, const S& tau3,
                                       const Vec2& foot_force) const {
-    Vec5 rhs = -bias(q, dq);
+    const Trig t = trig(q(i1), q(i2), q(i3));
+    Vec5 rhs = -bias_of(t, dq);
     rhs(ix) += foot_force(0);
     rhs(iy) += foot_force(1);
     rhs(i2) += spring_force(q(i2), dq(i2));
     rhs(i3) += tau3;
-    return detail::floating_solve<S, 3>(mass_matrix(q), rhs);
+    return detail::floating_solve<S, 3>(mass_matrix_of(t), rhs);
   }
 
   [[nodiscard]] Vec2 foot_position(const Vec5& q) const { return q.template head<2>(); }
@@ -429,6 +406,33 @@ class SpringyDip {
     S hx1, hy1;  // H(x, q1), H(y, q1) = d(m c)/dq1
     S hx3, hy3;  // H(x, q3), H(y, q3)
   };
+
+  [[nodiscard]] Mat5 mass_matrix_of(const Trig& t) const {
+    Mat5 H;
+    const S m = total_mass();
+    const S m23 = p_.m2 + p_.m3;
+    H(ix, ix) = m;
+    H(ix, iy) = S(0);
+    H(iy, iy) = m;
+    H(ix, i1) = t.hx1;
+    H(iy, i1) = t.hy1;
+    H(ix, i2) = -m23 * t.s1;
+    H(iy, i2) = m23 * t.c1;
+    H(ix, i3) = t.hx3;
+    H(iy, i3) = t.hy3;
+    fill_joint_block(t, H.template bottomRightCorner<3, 3>());
+    H.template triangularView<Eigen::StrictlyLower>() = H.transpose();
+    return H;
+  }
+
+  [[nodiscard]] Vec5 bias_of(const Trig& t, const Vec5& dq) const {
+    Vec5 C;
+    const Vec2 a = weighted_bias_acceleration(t, dq(i1), dq(i2), dq(i3));
+    C(ix) = a(0);
+    C(iy) = a(1) + total_mass() * p_.g;
+    joint_bias(t, dq(i1), dq(i2), dq(i3), C(i1), C(i2), C(i3));
+    return C;
+  }
 
   [[nodiscard]] Trig trig(const S& q1, const S& q2, const S& q3) const {
     using std::cos;

@@ -209,7 +209,7 @@ class ClosedLoop {
     const double t0 = state_.t;
     const double t1 = t0 + options_.tick;
     const vector x_start = state_.x;
-    if (!integrate(t0, t1)) {
+    if (!integrate(t0, t1, x_start)) {
       state_.x = x_start;
       raised |= Fault::integrator_failure;
     }
@@ -250,18 +250,20 @@ class ClosedLoop {
     return f;
   }
 
-  bool integrate(double t0, double t1) {
+  bool integrate(double t0, double t1, const vector& x_start) {
     if constexpr (!wiring_ok) {
       return false;
     } else {
-      return integrate_checked(t0, t1);
+      return integrate_checked(t0, t1, x_start);
     }
   }
-  bool integrate_checked(double t0, double t1) {
-    auto rhs = [this](double t, const vector& x, vector& dx) {
+  bool integrate_checked(double t0, double t1, const vector& x_start) {
+    auto rhs = [this, t0, &x_start](double t, const vector& x, vector& dx) {
       if (options_.mode == Mode::continuous) {
-        evaluate_on(scratch_, t, x);
-        const port_view<P, bus_type, typename P::inputs, false> u{scratch_};
+        // The first stage of a tick is the point the tick-start bus was computed at.
+        const bool at_tick_start = t == t0 && x == x_start;
+        if (!at_tick_start) evaluate_on(scratch_, t, x);
+        const port_view<P, bus_type, typename P::inputs, false> u{at_tick_start ? state_.bus : scratch_};
         plant_.derivative(t, x, u, dx);
       } else {
         const port_view<P, bus_type, typename P::inputs, false> u{state_.bus};
