@@ -1,7 +1,7 @@
 // Whole-run benchmarks, counters per run: real_time_factor (simulated s per wall s),
 // accepted and rejected steps, rhs_evals (each one a plant + controller evaluation).
 //
-// BM_ScenarioSpringyLeg: the lead's springy-leg scenario, monopod::scenarios::
+// BM_ScenarioSpringyLeg: the springy-leg scenario, monopod::scenarios::
 //   simulate_springy_leg() of examples/springy_leg/springy_leg.hpp, timed whole (landing,
 //   springy tracking, rigid tracking; its setup, Tc tables and logger allocation included).
 //   Compiled only when that header exists.
