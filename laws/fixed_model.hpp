@@ -3,8 +3,8 @@
 // Both laws work on the eq. (7) system of the ICRA paper over joints (0, 1, 2, 3): joint 0 the
 // fictitious x slider at the foot, 1 the foot pivot, 2 the leg spring, 3 the hip. A robot
 // model supplies it through its `fixed_dynamics(q, dq)` (SpringyDip: 4x4 over (0,1,2,3),
-// q = (q1, q2, q3)) and `com_fixed(q)`. The rigid-leg robot (RigidDip, q = (q1, q3), joint 2
-// locked, 3x3 over (0, 1, 3)) is padded to the same 4x4 form with
+// q = (q1, q2, q3)), whose cx comes from the same trigonometry as H and C. The rigid-leg
+// robot (RigidDip, q = (q1, q3), joint 2 locked, 3x3 over (0, 1, 3)) is padded to the same 4x4 form with
 //     H22 = 1, H2j = Hj2 = 0 (j != 2), C2 = 0, q2' = 0, tau_s = 0,
 // which leaves every other row unchanged and makes the joint-2 row read q2'' = 0. So one
 // law serves both robots: its L, L', L'' lose the q2' terms (q2' = 0) and the torque map's
@@ -42,7 +42,7 @@ FixedModel<S> fixed_model(const Robot& robot, const Q& q, const Q& dq) {
     m.H = fd.H;
     m.C = fd.C;
     m.dq = dq;
-    m.cx = robot.com_fixed(q)(0);
+    m.cx = fd.cx;
     m.q1 = q(0);
     m.q3 = q(2);
   } else {
@@ -56,7 +56,7 @@ FixedModel<S> fixed_model(const Robot& robot, const Q& q, const Q& dq) {
     }
     m.H(2, 2) = S(1);
     m.dq << dq(0), S(0), dq(1);
-    m.cx = robot.com_fixed(q)(0);
+    m.cx = fd.cx;
     m.q1 = q(0);
     m.q3 = q(1);
   }

@@ -38,6 +38,7 @@ class RigidDip {
   struct FixedDynamics {
     Mat3 H;
     Vec3 C;
+    S cx;  // CoM x relative to the foot [m]
   };
 
   // q2_locked [m]: the spring deflection at which joint 2 is frozen (see
@@ -109,7 +110,7 @@ class RigidDip {
   }
   [[nodiscard]] FixedDynamics fixed_dynamics(const Vec2& q, const Vec2& dq) const {
     const auto full = springy_.fixed_dynamics(expand_fixed(q), expand_fixed_velocity(dq));
-    return {drop<3>(full.H, 2), drop<3>(full.C, 2)};
+    return {drop<3>(full.H, 2), drop<3>(full.C, 2), full.cx};
   }
   [[nodiscard]] Vec2 com_fixed(const Vec2& q) const {
     return springy_.com_fixed(expand_fixed(q));

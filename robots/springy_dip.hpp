@@ -271,6 +271,8 @@ class SpringyDip {
   struct FixedDynamics {
     Mat4 H;
     Vec4 C;
+    S cx;  // CoM x relative to the foot [m] = H(y, q1)/m (rotating about the foot by dq1
+           // moves m c by m (-cy, cx) dq1), from the same trigonometry as H and C
   };
 
   explicit SpringyDip(const Params& params) : p_(params) { p_.validate(); }
@@ -375,6 +377,7 @@ class SpringyDip {
     out.H.template triangularView<Eigen::StrictlyLower>() = out.H.transpose();
     out.C(0) = weighted_bias_acceleration(t, dq(0), dq(1), dq(2))(0);
     joint_bias(t, dq(0), dq(1), dq(2), out.C(1), out.C(2), out.C(3));
+    out.cx = t.hy1 / total_mass();
     return out;
   }
 

@@ -1,5 +1,6 @@
 // Zero heap allocations on the real-time path of the toy pipeline: closed-loop steps in both
 // modes, and the logger recording from the loop's bus.
+#include "support/eigen_no_malloc.hpp"  // first: arms Eigen's own check
 #include <doctest/doctest.h>
 
 #include <filesystem>

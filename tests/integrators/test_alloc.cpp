@@ -2,6 +2,7 @@
 // one implicit trapezoidal step (adaptive and fixed, with its finite-difference Jacobian
 // and LU), an advance over many steps, and event location, all on the 5-state contact
 // point mass.
+#include "support/eigen_no_malloc.hpp"  // first: arms Eigen's own check
 #include <doctest/doctest.h>
 
 #include "support/alloc_check.hpp"

@@ -1,4 +1,5 @@
 // Zero heap allocations per tick: each laws block, and the composed balance controller.
+#include "support/eigen_no_malloc.hpp"  // first: arms Eigen's own check
 #include <doctest/doctest.h>
 
 #include <cmath>

@@ -1,4 +1,5 @@
 // Zero heap allocations on the hot paths of SpringyDip and RigidDip.
+#include "support/eigen_no_malloc.hpp"  // first: arms Eigen's own check
 #include <doctest/doctest.h>
 
 #include "support/alloc_check.hpp"

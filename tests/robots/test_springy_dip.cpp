@@ -220,3 +220,12 @@ TEST_CASE("all-zero configuration: leg vertical, torso horizontal to +x") {
   q2(3) = 0.01;
   CHECK(r.com(q2).y() == doctest::Approx(c.y() + 0.01 * (p.m2 + p.m3) / r.total_mass()));
 }
+
+TEST_CASE("fixed_dynamics' cx is the CoM x relative to the foot, and H(y, q1) = m cx") {
+  for_random_cases(200, [&](const SpringyDip<double>& r, const State& s) {
+    const auto fd = r.fixed_dynamics(s.q.tail<3>(), s.dq.tail<3>());
+    const double cx = r.com_fixed(s.q.tail<3>())(0);
+    CHECK(fd.cx == doctest::Approx(cx).epsilon(1e-12).scale(1.0));
+    CHECK(r.mass_matrix(s.q)(1, 2) == doctest::Approx(r.total_mass() * cx).epsilon(1e-12).scale(1.0));
+  });
+}

@@ -1,5 +1,6 @@
 // Zero heap allocations per closed-loop step of the full balance controller (command,
 // preview filter, zeros, law, torque map) on the floating springy and rigid robots.
+#include "support/eigen_no_malloc.hpp"  // first: arms Eigen's own check
 #include <doctest/doctest.h>
 
 #include "balance_loops.hpp"

@@ -1,5 +1,6 @@
 // Zero heap allocations per closed-loop step of the floating robot with contact, for every
 // integrator family.
+#include "support/eigen_no_malloc.hpp"  // first: arms Eigen's own check
 #include <doctest/doctest.h>
 
 #include <cmath>

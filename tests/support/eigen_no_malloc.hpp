@@ -1,0 +1,11 @@
+// Include FIRST in an allocation test: arms Eigen's own run-time check
+// (EIGEN_RUNTIME_NO_MALLOC), which works through eigen_assert and so needs assertions on in
+// this translation unit even in a Release build. CHECK_NO_ALLOC then forbids Eigen heap
+// allocation inside the checked code as well as counting global operator new.
+#pragma once
+
+#ifdef EIGEN_WORLD_VERSION
+#error "include support/eigen_no_malloc.hpp before any Eigen header"
+#endif
+#undef NDEBUG
+#define EIGEN_RUNTIME_NO_MALLOC
