@@ -10,7 +10,8 @@
 //             from the springy robot's state at 3.374 s (joint 2 removed).
 // The controller runs in continuous mode (re-evaluated at every integrator stage, as the
 // paper's Simulink subsystem) with its preview window advanced every `tick`; the plant is
-// integrated by Dormand-Prince 5(4) at rtol 1e-6 (the paper: ode23t at rtol 1e-6).
+// integrated by the implicit trapezoidal rule at rtol 1e-6 (the paper: ode23t at rtol
+// 1e-6), or by Dormand-Prince 5(4); the two agree (tests/scenario).
 //
 // The touchdown state is reconstructed (the paper leaves the flight before landing out of
 // scope; see docs/modeling.md, "Springy-leg scenario"): the robot in the pose that puts
@@ -41,13 +42,15 @@ namespace monopod::scenarios {
 enum class SpringyLegIntegrator { dormand_prince54, trapezoidal };
 
 struct SpringyLegOptions {
-  SpringyLegIntegrator integrator = SpringyLegIntegrator::dormand_prince54;
+  // The paper integrated with MATLAB's ode23t (trapezoidal rule) at RelTol 1e-6 and the
+  // default AbsTol 1e-6; we use the trapezoidal rule at rtol 1e-6 and a tighter atol 1e-7.
+  SpringyLegIntegrator integrator = SpringyLegIntegrator::trapezoidal;
   double touchdown_speed = 1.9;   // m/s, straight down (see docs/modeling.md: fitted to the bounce)
   double t_touchdown = 2.374;     // s, first landing (paper)
   double t_track = 3.374;         // s, start of the command sequence (paper)
   double gap = 0.5;               // s, hold after each command segment
   double tick = 1e-3;             // s, preview-window sample period
-  double rtol = 1e-6, atol = 1e-9;
+  double rtol = 1e-6, atol = 1e-7;
   double landing_pole1 = -20, landing_pole23 = -7;  // rad/s
   double tracking_pole = -20, zero = -20;           // rad/s
   // Landing zeros at the landing poles 2 and 3 (true: at `zero`). With them at the poles

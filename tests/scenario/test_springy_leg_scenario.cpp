@@ -47,3 +47,22 @@ TEST_CASE("springy-leg: landing, bounce and tracking reproduce the paper within 
   CHECK(s.tracking_spring_range_m < 0.035);
   CHECK(s.foot_drift_m < 0.01);  // the foot may creep, not slide away
 }
+
+TEST_CASE("springy-leg: the implicit trapezoidal rule and Dormand-Prince 5(4) agree") {
+  scenarios::SpringyLegOptions trap;
+  trap.integrator = scenarios::SpringyLegIntegrator::trapezoidal;
+  scenarios::SpringyLegOptions dp = trap;
+  dp.integrator = scenarios::SpringyLegIntegrator::dormand_prince54;
+  dp.atol = 1e-9;
+  const auto a = scenarios::summarize(scenarios::simulate_springy_leg(trap), trap);
+  const auto b = scenarios::summarize(scenarios::simulate_springy_leg(dp), dp);
+  // Two integrators of different families and orders, each at rtol 1e-6: the figures the
+  // paper reports agree far below the tolerances held against the paper.
+  CHECK(a.bounce_liftoff_s == doctest::Approx(b.bounce_liftoff_s).epsilon(1e-4));
+  CHECK(a.bounce_touchdown_s == doctest::Approx(b.bounce_touchdown_s).epsilon(1e-4));
+  CHECK(a.bounce_max_foot_height_m == doctest::Approx(b.bounce_max_foot_height_m).epsilon(1e-3));
+  CHECK(a.landing_peak_compression_m == doctest::Approx(b.landing_peak_compression_m).epsilon(1e-3));
+  CHECK(a.tracking_rms_springy_vs_theory_rad == doctest::Approx(b.tracking_rms_springy_vs_theory_rad).epsilon(1e-3));
+  CHECK(a.tracking_rms_rigid_vs_theory_rad == doctest::Approx(b.tracking_rms_rigid_vs_theory_rad).epsilon(1e-3));
+  CHECK(a.tracking_spring_range_m == doctest::Approx(b.tracking_spring_range_m).epsilon(1e-3));
+}

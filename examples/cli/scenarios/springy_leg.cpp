@@ -69,11 +69,11 @@ std::vector<Parameter> springy_leg_defaults() {
   const scenarios::SpringyLegOptions o;
   std::vector<Parameter> p = {
       {"touchdown_speed", o.touchdown_speed, "m/s", "vertical speed of the reconstructed touchdown"},
-      {"trapezoidal", 0.0, "-", "integrator: 0 Dormand-Prince 5(4), 1 implicit trapezoidal (ode23t-like)"},
+      {"trapezoidal", 1.0, "-", "integrator: 1 implicit trapezoidal (ode23t-like), 0 Dormand-Prince 5(4)"},
       {"gap", o.gap, "s", "hold after each command segment"},
       {"tick", o.tick, "s", "preview sample period (controller continuous within)"},
-      {"rtol", o.rtol, "-", "Dormand-Prince 5(4) relative tolerance"},
-      {"atol", o.atol, "-", "Dormand-Prince 5(4) absolute tolerance"},
+      {"rtol", o.rtol, "-", "integrator relative tolerance"},
+      {"atol", o.atol, "-", "integrator absolute tolerance"},
       {"landing_pole1", o.landing_pole1, "rad/s", "landing: bandwidth pole"},
       {"landing_pole23", o.landing_pole23, "rad/s", "landing: poles 2 and 3"},
       {"tracking_pole", o.tracking_pole, "rad/s", "tracking: poles 1, 2, 3"},
