@@ -154,7 +154,12 @@ int run_springy_leg(const ParameterSet& params, const std::filesystem::path& out
   row("bounce second touchdown", "2.7182 s", s.bounce_touchdown_s, "s");
   row("bounce flight time", "0.2091 s", s.bounce_touchdown_s - s.bounce_liftoff_s, "s");
   row("bounce max foot height", "5.0973 cm", 100 * s.bounce_max_foot_height_m, "cm");
-  row("at rest after the second landing within", "about 0.48 s", s.settle_time_s, "s");
+  if (s.settled_before_tracking) {
+    row("at rest after the second landing within", "about 0.48 s", s.settle_time_s, "s");
+  } else {
+    std::printf("  %-44s %-22s %s\n", "at rest after the second landing within", "about 0.48 s",
+                "not before tracking starts (spring still rings)");
+  }
   row("spring range during tracking", "about 2 cm", 100 * s.tracking_spring_range_m, "cm");
   row("Tc min during tracking", "0.2112 s", s.Tc_min_s, "s");
   row("  at qa", "-1.0087 rad", s.qa_at_Tc_min_rad, "rad");
