@@ -2,7 +2,6 @@
 // Prints the SpringyDip's H, C, CoM and angular momentum about the foot at one state, as
 // JSON: {"H": [[...]] (5x5 floating, 3x3 fixed, row-major), "C": [...], "com": [x, y],
 // "L": number}. Floating q = x,y,q1,q2,q3; fixed q = q1,q2,q3 (foot at the origin).
-#include <charconv>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -16,24 +15,14 @@
 #include <monopod/robots/springy_dip.hpp>
 
 #include "commands.hpp"
+#include "robot_options.hpp"
+#include "scenario.hpp"
 
 namespace monopod::cli {
 
 namespace {
 
 using robots::SpringyDip;
-using robots::SpringyDipParams;
-
-double parse_number(std::string_view option, std::string_view word) {
-  double v = 0;
-  const char* end = word.data() + word.size();
-  const auto [ptr, ec] = std::from_chars(word.data(), end, v);
-  if (word.empty() || ec != std::errc{} || ptr != end) {
-    throw std::invalid_argument(std::string(option) + ": '" + std::string(word) +
-                                "' is not a number");
-  }
-  return v;
-}
 
 // "a,b,c" -> exactly n numbers.
 std::vector<double> parse_list(std::string_view option, const std::string& text,
@@ -42,7 +31,7 @@ std::vector<double> parse_list(std::string_view option, const std::string& text,
   std::string_view rest = text;
   while (true) {
     const auto comma = rest.find(',');
-    out.push_back(parse_number(option, rest.substr(0, comma)));
+    out.push_back(parse_number(rest.substr(0, comma), option));
     if (comma == std::string_view::npos) break;
     rest.remove_prefix(comma + 1);
   }
@@ -52,21 +41,6 @@ std::vector<double> parse_list(std::string_view option, const std::string& text,
                                 std::to_string(out.size()));
   }
   return out;
-}
-
-SpringyDipParams<double> params_from(const std::string& preset,
-                                     const std::vector<std::string>& sets) {
-  auto p = robots::presets::by_name(preset);
-  for (const auto& s : sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw std::invalid_argument("--set '" + s + "': expected NAME=VALUE, NAME one of " +
-                                  SpringyDipParams<double>::accepted_names());
-    }
-    p.set(std::string_view(s).substr(0, eq),
-          parse_number("--set " + s.substr(0, eq), std::string_view(s).substr(eq + 1)));
-  }
-  return p;
 }
 
 template <class M>
@@ -91,9 +65,7 @@ nlohmann::json vector_json(const V& v) {
 
 void add_inspect(CLI::App& app) {
   struct Args {
-    std::string robot;
-    std::string preset = "icra2021";
-    std::vector<std::string> sets;
+    RobotOptions robot;
     std::string base = "floating";
     std::string q;
     std::string dq;
@@ -101,20 +73,14 @@ void add_inspect(CLI::App& app) {
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
       "inspect", "Print H, C, CoM and angular momentum about the foot at one state (JSON)");
-  cmd->add_option("robot", args->robot, "Robot model")
-      ->required()
-      ->check(CLI::IsMember({"springy-dip"}));
-  cmd->add_option("--preset", args->preset, "Parameter set: icra2021, hosm, hosm-failed")
-      ->capture_default_str();
-  cmd->add_option("--set", args->sets, "Override a parameter, NAME=VALUE (repeatable)")
-      ->take_all();
+  add_robot_options(cmd, args->robot);
   cmd->add_option("--base", args->base, "floating (q = x,y,q1,q2,q3) or fixed (q = q1,q2,q3)")
       ->check(CLI::IsMember({"floating", "fixed"}))
       ->capture_default_str();
   cmd->add_option("--q", args->q, "Configuration, comma-separated [m, rad]")->required();
   cmd->add_option("--dq", args->dq, "Velocities, comma-separated (default: zero)");
   cmd->callback([args] {
-    const SpringyDip<double> robot(params_from(args->preset, args->sets));
+    const SpringyDip<double> robot(robot_params(args->robot));
     nlohmann::json out;
     if (args->base == "floating") {
       const auto qv = parse_list("--q", args->q, 5, "x,y,q1,q2,q3 for --base floating");
