@@ -88,19 +88,7 @@ inline Plant::vector standing_state() {
 
 // The hip torque that holds the balanced pose [N m], held constant: the controller
 // replaced by nothing, to time the plant side alone.
-struct ConstantTorque {
-  using scalar = double;
-  using inputs = signals<>;
-  using outputs = signals<sig::tau3>;
-  static constexpr bool direct_feedthrough = false;
-  struct state {};
-  double torque = 0.0;
-  state initial_state() const { return {}; }
-  template <class In, class Out>
-  void output(const state&, const In&, Out& out, double) const {
-    get<sig::tau3>(out) = torque;
-  }
-};
+using ConstantTorque = Constant<sig::tau3>;
 inline ConstantTorque balanced_torque() {
   const Eigen::Vector3d q = balanced_joints();
   return {icra_robot().bias_fixed(q, Eigen::Vector3d::Zero())(2)};

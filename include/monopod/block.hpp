@@ -72,4 +72,22 @@ struct UnitDelay {
   }
 };
 
+// Constant<Sig>: y = value. A source block (a held set point, an open-loop torque).
+// Ports: out Sig. No inputs, no direct feedthrough, no state.
+template <class Sig, class S = double>
+struct Constant {
+  using scalar = S;
+  using inputs = signals<>;
+  using outputs = signals<Sig>;
+  static constexpr bool direct_feedthrough = false;
+  struct state {};
+  value_t<Sig, S> value = detail::zero_value<value_t<Sig, S>>();
+
+  state initial_state() const { return {}; }
+  template <class In, class Out>
+  void output(const state&, const In&, Out& out, double) const {
+    get<Sig>(out) = value;
+  }
+};
+
 }  // namespace monopod

@@ -98,3 +98,12 @@ TEST_CASE("bus values are reached by tag and default to zero") {
   CHECK(get<sig::qa>(cb) == 4.0);
   static_assert(decltype(b)::has<sig::qa> && !decltype(b)::has<sig::tau3>);
 }
+
+TEST_CASE("Constant publishes its value and reads nothing") {
+  auto c = as_chain(Constant<sig::q<3>>{Eigen::Vector3d(1, 2, 3)});
+  auto s = c.initial_state();
+  bus<double, sig::q<3>> b;
+  c.evaluate(s, b, 0.0);
+  CHECK(get<sig::q<3>>(b) == Eigen::Vector3d(1, 2, 3));
+  static_assert(decltype(c)::inputs::count == 0 && !decltype(c)::direct_feedthrough);
+}

@@ -1,4 +1,4 @@
-// Shared by the floating-plant tests: a constant-torque block, the ICRA robot as a
+// Shared by the floating-plant tests: a constant hip torque, the ICRA robot as a
 // floating plant, and a standing start.
 #pragma once
 
@@ -12,19 +12,7 @@ using Robot = robots::SpringyDip<double>;
 using SpringyPlant = robots::FloatingPlant<Robot>;
 
 // Holds the hip torque at a constant.
-struct ConstantTorque {
-  using scalar = double;
-  using inputs = signals<>;
-  using outputs = signals<sig::tau3>;
-  static constexpr bool direct_feedthrough = false;
-  struct state {};
-  double torque = 0.0;
-  state initial_state() const { return {}; }
-  template <class In, class Out>
-  void output(const state&, const In&, Out& out, double) const {
-    get<sig::tau3>(out) = torque;
-  }
-};
+using ConstantTorque = Constant<sig::tau3>;
 
 inline SpringyPlant make_plant(double damping) {
   auto p = robots::presets::icra2021();
