@@ -19,8 +19,8 @@
 // integrators take `substeps` equal steps per tick.
 //
 // Faults: a non-finite plant input from the controller is replaced by zero and flagged
-// (Fault::nonfinite_output); an integrator failure leaves the state at the tick start and
-// is flagged (Fault::integrator_failure). Nothing here allocates.
+// (Fault::nonfinite_output); an integrator failure leaves time, plant and controller state
+// at the tick start and is flagged (Fault::integrator_failure). Nothing here allocates.
 #pragma once
 
 #include <cmath>
@@ -210,8 +210,11 @@ class ClosedLoop {
     const double t1 = t0 + options_.tick;
     const vector x_start = state_.x;
     if (!integrate(t0, t1, x_start)) {
+      // Nothing moves: plant state, time and controller stay at the tick start.
       state_.x = x_start;
       raised |= Fault::integrator_failure;
+      state_.faults |= raised;
+      return raised;
     }
     controller_.update(state_.controller, state_.bus, t0, options_.tick);
     state_.t = t1;

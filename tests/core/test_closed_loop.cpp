@@ -79,3 +79,25 @@ TEST_CASE("bad loop options are rejected with the value named") {
   CHECK_THROWS_WITH_AS(make_loop(sim::Mode::continuous, 1e-3, 0), "substeps = 0, should be >= 1", std::invalid_argument);
 }
 
+
+namespace {
+// The oscillator with a derivative that turns NaN from t = 0.0105 s on.
+struct FailingPlant : toy::DampedOscillator {
+  template <class In>
+  void derivative(double t, const Vec<double, 2>& x, const In& u, Vec<double, 2>& dx) const {
+    toy::DampedOscillator::derivative(t, x, u, dx);
+    if (t > 0.0105) dx(1) = std::numeric_limits<double>::quiet_NaN();
+  }
+};
+}  // namespace
+
+TEST_CASE("an integrator failure stops the run with time, plant and controller at the tick start") {
+  sim::ClosedLoop loop{FailingPlant{}, toy::PdLaw{}, integrators::Rk4<2>{}, {1e-3, sim::Mode::continuous, 1}};
+  loop.reset(0.0, Vec<double, 2>::Zero());
+  const Fault f = loop.run_until(0.1);
+  CHECK(f == Fault::integrator_failure);
+  CHECK(loop.state().t == doctest::Approx(0.010));  // the tick [0.010, 0.011] failed
+  CHECK(loop.state().ticks == 10);
+  CHECK(loop.state().x.allFinite());
+  CHECK(loop.state().x(0) == doctest::Approx(exact_position({}, {}, 0.010)).epsilon(1e-9));
+}
