@@ -180,18 +180,11 @@ class EmbeddedRk {
     }
   }
 
-  // Repeated step() until t == t_end exactly. Bounded: every accepted step advances t by at
-  // least min(h_min, t_end - t), and a step that would not change t is step_size_underflow.
-  // On a failure (t, x) are those after the last accepted step.
+  // Repeated step() until t == t_end exactly (bounded; see detail::advance_by_steps).
   template <class F>
   StepStatus advance_to(F& f, S& t, vector& x, S t_end) {
     detail::check_system<F, N, S>();
-    if (!(t_end >= t)) return StepStatus::step_size_underflow;
-    while (t < t_end) {
-      const StepStatus s = step(f, t, x, t_end);
-      if (s != StepStatus::ok) return s;
-    }
-    return StepStatus::ok;
+    return detail::advance_by_steps(*this, f, t, x, t_end);
   }
 
   // One step of exactly h with no error control (order tests, fixed-rate loops). Keeps the

@@ -153,6 +153,20 @@ constexpr void check_size() {
                        "constant (no Eigen::Dynamic)");
 }
 
+// Repeated stepper.step(f, t, x, t_end) until t == t_end exactly: the advance_to of every
+// adaptive stepper. Bounded: each accepted step advances t by at least min(h_min, t_end - t),
+// and a step that would not change t is step_size_underflow. On a failure (t, x) are those
+// after the last accepted step.
+template <class Stepper, class F, class S, class Vector>
+StepStatus advance_by_steps(Stepper& stepper, F& f, S& t, Vector& x, S t_end) {
+  if (!(t_end >= t)) return StepStatus::step_size_underflow;
+  while (t < t_end) {
+    const StepStatus s = stepper.step(f, t, x, t_end);
+    if (s != StepStatus::ok) return s;
+  }
+  return StepStatus::ok;
+}
+
 }  // namespace detail
 
 }  // namespace monopod::integrators

@@ -163,16 +163,11 @@ class ImplicitTrapezoidal {
     }
   }
 
-  // Repeated step() until t == t_end exactly (bounded as in EmbeddedRk::advance_to).
+  // Repeated step() until t == t_end exactly (bounded; see detail::advance_by_steps).
   template <class F>
   StepStatus advance_to(F& f, S& t, vector& x, S t_end) {
     detail::check_system<F, N, S>();
-    if (!(t_end >= t)) return StepStatus::step_size_underflow;
-    while (t < t_end) {
-      const StepStatus s = step(f, t, x, t_end);
-      if (s != StepStatus::ok) return s;
-    }
-    return StepStatus::ok;
+    return detail::advance_by_steps(*this, f, t, x, t_end);
   }
 
   // Advance (t, x) by exactly h with no error control. If Newton fails, [t, t + h] is
