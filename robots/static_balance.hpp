@@ -146,7 +146,7 @@ template <class S>
     const auto q = detail::make_q(q1, q2, qa, angle);
     const auto fd = robot.fixed_dynamics(q, rest);
     const auto& H = fd.H;
-    const S r1 = m * robot.com_fixed(q)(0);
+    const S r1 = m * fd.cx;
     const S r2 = p.K * q2 + w23 * cos(q1);
     const S j11 = angle == Angle::relative ? H(0, 1) : S(H(0, 1) - H(0, 3));
     const S j12 = H(0, 2);
@@ -190,8 +190,9 @@ template <class S>
   for (int it = 1; it <= max_iterations; ++it) {
     bp.iterations = it;
     const auto q = detail::make_q(q1, q2, qa, angle);
-    const auto H = springy.fixed_dynamics(q, rest).H;
-    const S r1 = m * springy.com_fixed(q)(0);
+    const auto fd = springy.fixed_dynamics(q, rest);
+    const auto& H = fd.H;
+    const S r1 = m * fd.cx;
     const S j11 = angle == Angle::relative ? H(0, 1) : S(H(0, 1) - H(0, 3));
     const S d1 = r1 / j11;
     q1 -= d1;

@@ -4,9 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
-bash scripts/install-deps.sh
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
-cmake --build "$build" -j"$(nproc)"
+bash scripts/build.sh "$build"
 for scenario in $("$build/bin/monopod" list | awk '/^[^ ]/ {print $1}'); do
   echo "== monopod run $scenario --out out/$scenario"
   "$build/bin/monopod" run "$scenario" --out "out/$scenario"

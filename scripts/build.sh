@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs what is missing (scripts/install-deps.sh) and builds everything in Release.
+# Usage: bash scripts/build.sh [BUILD_DIR]   (default: build). Used by test.sh and quickstart.sh.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${1:-build}
+bash scripts/install-deps.sh
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$build" -j"$(nproc)"
