@@ -4,7 +4,8 @@ project(monopod VERSION 0.1.0 LANGUAGES CXX
 
 option(MONOPOD_BUILD_TESTS "Build the doctest suites" ON)
 option(MONOPOD_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
-option(MONOPOD_BUILD_EXAMPLES "Build the examples and the monopod CLI" ON)
+option(MONOPOD_BUILD_EXAMPLES "Build the example programs" ON)
+option(MONOPOD_BUILD_APPS "Build the monopod CLI" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -34,14 +35,24 @@ target_compile_options(monopod_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 include(GNUInstallDirs)
 install(DIRECTORY include/monopod/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/monopod
-        PATTERN robots EXCLUDE PATTERN laws EXCLUDE PATTERN integrators EXCLUDE)
-foreach(family robots laws integrators)
+        PATTERN robots EXCLUDE PATTERN laws EXCLUDE PATTERN integrators EXCLUDE
+        PATTERN scenarios EXCLUDE)
+foreach(family robots laws integrators scenarios)
   install(DIRECTORY ${family}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/monopod/${family}
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(TARGETS monopod EXPORT monopodTargets)
 install(EXPORT monopodTargets NAMESPACE monopod:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/monopod)
 
+# Shared by tests and benchmarks (the MJCF writer, the benchmark robot and controller, the
+# MuJoCo loop): reached as <monopod_support/...>; neither includes the other's folders.
+add_library(monopod_support INTERFACE)
+target_include_directories(monopod_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(monopod_support INTERFACE monopod::monopod)
+
+if(MONOPOD_BUILD_APPS)
+  add_subdirectory(apps/monopod)
+endif()
 if(MONOPOD_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

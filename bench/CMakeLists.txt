@@ -6,12 +6,11 @@ include(MonopodMujoco)
 
 add_executable(monopod_bench
   bench_main.cpp bench_dynamics.cpp bench_closed_loop.cpp bench_balance_tick.cpp bench_preview.cpp bench_scenario.cpp)
-target_link_libraries(monopod_bench PRIVATE monopod::monopod monopod_warnings benchmark::benchmark mujoco::mujoco)
-# tests/ for the shared MJCF writer; examples/ for the scenario headers.
-target_include_directories(monopod_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests
-                           ${PROJECT_SOURCE_DIR}/examples)
+target_link_libraries(monopod_bench PRIVATE monopod::monopod monopod_support monopod_warnings benchmark::benchmark
+                      mujoco::mujoco)
+target_include_directories(monopod_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # Instruction-count driver for bench/callgrind.sh: K ticks of one path, no timing code.
 add_executable(monopod_tick_driver tick_driver.cpp)
-target_link_libraries(monopod_tick_driver PRIVATE monopod::monopod monopod_warnings)
+target_link_libraries(monopod_tick_driver PRIVATE monopod::monopod monopod_support monopod_warnings)
 target_include_directories(monopod_tick_driver PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

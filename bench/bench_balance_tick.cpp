@@ -10,7 +10,7 @@
 #include <cstdio>
 
 #include "support/alloc_counter.hpp"
-#include "support/balance_setup.hpp"
+#include <monopod_support/balance_setup.hpp>
 #include "support/dynamic_baseline.hpp"
 
 namespace monopod::bench {

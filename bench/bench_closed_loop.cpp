@@ -13,8 +13,8 @@
 #include <cstdio>
 
 #include "support/alloc_counter.hpp"
-#include "support/balance_setup.hpp"
-#include "support/mujoco_loop.hpp"
+#include <monopod_support/balance_setup.hpp>
+#include <monopod_support/mujoco_loop.hpp>
 
 namespace monopod::bench {
 

@@ -9,8 +9,8 @@
 #include <mujoco/mujoco.h>
 
 #include "support/alloc_counter.hpp"
-#include "support/balance_setup.hpp"
-#include "support/springy_dip_mjcf.hpp"
+#include <monopod_support/balance_setup.hpp>
+#include <monopod_support/springy_dip_mjcf.hpp>
 
 namespace monopod::bench {
 

@@ -5,7 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "support/alloc_counter.hpp"
-#include "support/balance_setup.hpp"
+#include <monopod_support/balance_setup.hpp>
 
 namespace monopod::bench {
 namespace {

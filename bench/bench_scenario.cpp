@@ -2,7 +2,7 @@
 // accepted and rejected steps, rhs_evals (each one a plant + controller evaluation).
 //
 // BM_ScenarioSpringyLeg: the springy-leg scenario, monopod::scenarios::
-//   simulate_springy_leg() of examples/springy_leg/springy_leg.hpp, timed whole (landing,
+//   simulate_springy_leg() of scenarios/springy_leg.hpp, timed whole (landing,
 //   springy tracking, rigid tracking; its setup, Tc tables and logger allocation included).
 //   Compiled only when that header exists.
 // BM_ClosedLoopLanding2s: the stand-in the bench brief specifies for when the scenario is
@@ -14,13 +14,13 @@
 // BM_ClosedLoopLanding2sZeroOrderHold: the same in Mode::zero_order_hold.
 #include <benchmark/benchmark.h>
 
-#if __has_include(<springy_leg/springy_leg.hpp>)
-#include <springy_leg/springy_leg.hpp>
+#if __has_include(<monopod/scenarios/springy_leg.hpp>)
+#include <monopod/scenarios/springy_leg.hpp>
 #define MONOPOD_BENCH_HAVE_SPRINGY_LEG 1
 #endif
 
 #include "support/alloc_counter.hpp"
-#include "support/balance_setup.hpp"
+#include <monopod_support/balance_setup.hpp>
 
 namespace monopod::bench {
 

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "support/balance_setup.hpp"
+#include <monopod_support/balance_setup.hpp>
 
 using namespace monopod;
 using namespace monopod::bench;

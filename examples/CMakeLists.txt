@@ -1,4 +1,4 @@
-foreach(dir cli compose realtime_loop)
+foreach(dir compose realtime_loop)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

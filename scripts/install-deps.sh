@@ -11,6 +11,7 @@ packages=(
   libmujoco-dev                  # independent dynamics cross-check and speed reference
   libcli11-dev                   # CLI argument parsing
   nlohmann-json3-dev             # JSON output and --config files
+  libtoml11-dev                  # TOML config files (--config, --print-config)
   python3 python3-matplotlib     # figures from the scenario logs
 )
 missing=()

@@ -8,8 +8,8 @@ bash scripts/build.sh "$build"
 for scenario in $("$build/bin/monopod" list | awk '/^[^ ]/ {print $1}'); do
   echo "== monopod run $scenario --out out/$scenario"
   "$build/bin/monopod" run "$scenario" --out "out/$scenario"
-  if [ -f "examples/plots/$scenario.py" ]; then
-    /usr/bin/python3 "examples/plots/$scenario.py" "out/$scenario"
+  if [ -f "scenarios/plots/$scenario.py" ]; then
+    /usr/bin/python3 "scenarios/plots/$scenario.py" "out/$scenario"
   fi
 done
 echo "results in out/"

@@ -11,7 +11,7 @@
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/monopod.hpp>
 
-#include "toy/damped_oscillator.hpp"
+#include <monopod/scenarios/damped_oscillator.hpp>
 
 namespace {
 using namespace monopod;

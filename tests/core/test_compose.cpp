@@ -5,7 +5,7 @@
 
 #include <monopod/monopod.hpp>
 
-#include "toy/damped_oscillator.hpp"
+#include <monopod/scenarios/damped_oscillator.hpp>
 
 namespace {
 using namespace monopod;

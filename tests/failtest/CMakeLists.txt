@@ -1,6 +1,6 @@
 # Compile-fail tests: each source must not compile with -DMONOPOD_FAILTEST and must say why
 # in one line. They run the compiler at test time (label failtest).
-set(failtest_flags "-fmessage-length=0 -fdiagnostics-color=never -I${PROJECT_SOURCE_DIR}/include -I${EIGEN3_INCLUDE_DIR} -I${CMAKE_CURRENT_SOURCE_DIR}/../core -I${PROJECT_SOURCE_DIR}/examples")
+set(failtest_flags "-fmessage-length=0 -fdiagnostics-color=never -I${PROJECT_SOURCE_DIR}/include -I${EIGEN3_INCLUDE_DIR} -I${CMAKE_CURRENT_SOURCE_DIR}/../core")
 function(monopod_failtest name expect names)
   add_test(NAME failtest:${name}
            COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DFLAGS=${failtest_flags}"

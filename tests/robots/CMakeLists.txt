@@ -7,10 +7,9 @@ monopod_test(NAME robots_alloc SOURCES test_alloc.cpp LABEL alloc)
 
 # H and C against MuJoCo 2.2.2 (random states and random parameter sets).
 monopod_test(NAME robots_mujoco_crosscheck SOURCES test_mujoco_crosscheck.cpp
-             LABEL crosscheck LIBS mujoco::mujoco)
+             LABEL crosscheck LIBS mujoco::mujoco monopod_support)
 
 # The closed loop with contact and controller against MuJoCo's RK4 (shares the MuJoCo loop
-# of the benchmarks, bench/support/mujoco_loop.hpp).
+# of the benchmarks, support/monopod_support/mujoco_loop.hpp).
 monopod_test(NAME robots_mujoco_closed_loop SOURCES test_mujoco_closed_loop.cpp
-             LABEL crosscheck LIBS mujoco::mujoco)
-target_include_directories(robots_mujoco_closed_loop PRIVATE ${PROJECT_SOURCE_DIR}/bench ${PROJECT_SOURCE_DIR}/examples)
+             LABEL crosscheck LIBS mujoco::mujoco monopod_support)

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "support/mujoco_loop.hpp"
+#include <monopod_support/mujoco_loop.hpp>
 
 using namespace monopod;
 using namespace monopod::bench;

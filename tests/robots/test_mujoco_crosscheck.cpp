@@ -16,7 +16,7 @@
 #include <monopod/robots/springy_dip.hpp>
 
 #include "sdip_reference.hpp"
-#include "support/springy_dip_mjcf.hpp"
+#include <monopod_support/springy_dip_mjcf.hpp>
 
 using monopod::robots::SpringyDip;
 using namespace sdip_test;

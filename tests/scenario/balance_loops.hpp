@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "springy_leg/springy_leg.hpp"
+#include <monopod/scenarios/springy_leg.hpp>
 
 namespace balance_test {
 using namespace monopod;

@@ -14,7 +14,7 @@
 
 #include <cmath>
 
-#include "springy_leg/springy_leg.hpp"
+#include <monopod/scenarios/springy_leg.hpp>
 
 using namespace monopod;
 

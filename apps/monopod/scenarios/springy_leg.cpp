@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "../../springy_leg/springy_leg.hpp"
+#include <monopod/scenarios/springy_leg.hpp>
 #include "scenarios.hpp"
 
 namespace monopod::cli {

@@ -8,4 +8,4 @@ add_executable(monopod_cli
   scenarios/registry.cpp scenarios/damped_oscillator.cpp scenarios/springy_leg.cpp)
 set_target_properties(monopod_cli PROPERTIES OUTPUT_NAME monopod)
 target_link_libraries(monopod_cli PRIVATE monopod::monopod monopod_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_include_directories(monopod_cli PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+install(TARGETS monopod_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

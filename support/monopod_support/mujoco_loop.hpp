@@ -21,8 +21,8 @@
 
 #include <string>
 
-#include "support/balance_setup.hpp"
-#include "support/springy_dip_mjcf.hpp"
+#include <monopod_support/balance_setup.hpp>
+#include <monopod_support/springy_dip_mjcf.hpp>
 
 namespace monopod::bench {
 

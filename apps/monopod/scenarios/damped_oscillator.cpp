@@ -10,7 +10,7 @@
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/monopod.hpp>
 
-#include "../../toy/damped_oscillator.hpp"
+#include <monopod/scenarios/damped_oscillator.hpp>
 #include "scenarios.hpp"
 
 namespace monopod::cli {
