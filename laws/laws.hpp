@@ -10,3 +10,4 @@
 #include <monopod/laws/zero_insertion.hpp>
 #include <monopod/laws/balance_law.hpp>
 #include <monopod/laws/torque_map.hpp>
+#include <monopod/laws/icra_balance.hpp>

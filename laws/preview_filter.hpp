@@ -182,6 +182,8 @@ struct PreviewFilter {
   // Span of one window, (N - 1) h [s].
   [[nodiscard]] double window_span() const noexcept { return static_cast<double>(h_) * (N - 1); }
   [[nodiscard]] const TcTable<S, M>& tc_table() const noexcept { return table_; }
+  // Ticks of warm-up that fill the window (Chain::prime runs them before t0).
+  [[nodiscard]] int preroll_ticks() const noexcept { return N; }
 
   state initial_state() const { return state{}; }
 

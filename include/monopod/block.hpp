@@ -24,11 +24,16 @@
 
 namespace monopod {
 
+// What every block must have, checked one member at a time so that a block missing one
+// gets one line naming it (see check_block below); the concept is the conjunction.
 template <class B>
-concept Block = requires(const B& b) {
-  typename B::scalar;
+concept HasPorts = requires {
   typename B::inputs;
   typename B::outputs;
+};
+template <class B>
+concept Block = HasPorts<B> && requires(const B& b) {
+  typename B::scalar;
   typename B::state;
   { B::direct_feedthrough } -> std::convertible_to<bool>;
   { b.initial_state() } -> std::same_as<typename B::state>;
@@ -38,6 +43,83 @@ template <class B, class In>
 concept HasUpdate = requires(const B& b, typename B::state& s, const In& in, double t) {
   b.update(s, in, t, t);
 };
+
+// Continuous block state (optional). A block with continuous state declares
+//     static constexpr int continuous_size = NZ;                        // > 0
+//     Eigen::Matrix<S, NZ, 1> initial_continuous() const;
+//     template <class In, class Out>
+//     void output(const state&, const Eigen::Matrix<S, NZ, 1>& z, const In&, Out&, double t) const;
+//     template <class In>
+//     void derivative(const state&, const Eigen::Matrix<S, NZ, 1>& z, const In&,
+//                     Eigen::Matrix<S, NZ, 1>& dz, double t) const;
+// The closed loop joins every block's z to the plant's state into one fixed-size vector that
+// its integrator advances (see closed_loop.hpp); discrete update() stays for sampled parts.
+template <class B>
+constexpr int continuous_size_of() {
+  if constexpr (requires { B::continuous_size; }) {
+    return B::continuous_size;
+  } else {
+    return 0;
+  }
+}
+
+// Warm-up (optional): a block whose discrete state is a window of past inputs (a preview
+// buffer) declares `int preroll_ticks() const`; the chain's prime() then runs that many
+// ticks of the plant-independent blocks before t0, so the window is full at t0.
+template <class B>
+int preroll_ticks_of(const B& b) {
+  if constexpr (requires { { b.preroll_ticks() } -> std::convertible_to<int>; }) {
+    return b.preroll_ticks();
+  } else {
+    return 0;
+  }
+}
+
+namespace check {
+template <class B>
+struct block_declares_scalar { static constexpr bool value = false; };
+template <class B>
+struct block_declares_state { static constexpr bool value = false; };
+template <class B>
+struct block_declares_direct_feedthrough { static constexpr bool value = false; };
+template <class B>
+struct block_has_initial_state { static constexpr bool value = false; };
+template <class B>
+struct block_has_continuous_interface { static constexpr bool value = false; };
+}  // namespace check
+
+// The block concept, one member at a time: the first missing member gives the one error,
+// naming the block in the note (check::block_declares_...<B>).
+template <class B>
+constexpr bool check_block() {
+  if constexpr (!requires { typename B::scalar; }) {
+    static_assert(check::block_declares_scalar<B>::value,
+                  "monopod: block concept: a block must declare `using scalar = S;`");
+    return false;
+  } else if constexpr (!requires { typename B::state; }) {
+    static_assert(check::block_declares_state<B>::value,
+                  "monopod: block concept: a block must declare `struct state {...};` (may be empty)");
+    return false;
+  } else if constexpr (!requires { { B::direct_feedthrough } -> std::convertible_to<bool>; }) {
+    static_assert(check::block_declares_direct_feedthrough<B>::value,
+                  "monopod: block concept: a block must declare `static constexpr bool direct_feedthrough`");
+    return false;
+  } else if constexpr (!requires(const B& b) { { b.initial_state() } -> std::same_as<typename B::state>; }) {
+    static_assert(check::block_has_initial_state<B>::value,
+                  "monopod: block concept: a block must have `state initial_state() const`");
+    return false;
+  } else if constexpr (continuous_size_of<B>() > 0 &&
+                       !requires(const B& b) {
+                         { b.initial_continuous() } -> std::convertible_to<Eigen::Matrix<typename B::scalar, continuous_size_of<B>(), 1>>;
+                       }) {
+    static_assert(check::block_has_continuous_interface<B>::value,
+                  "monopod: block concept: a block with continuous_size > 0 must have initial_continuous(), "
+                  "output(s, z, in, out, t) and derivative(s, z, in, dz, t)");
+    return false;
+  } else {
+    return true;
+  }
+}
 
 // Marks a signal as the previous tick's value of another: the output of UnitDelay.
 template <class Tag>

@@ -1,34 +1,49 @@
-// The closed-loop runner: plant, controller and integrator in one copyable value.
+// The closed-loop runner: plant, controller and integrator in one copyable value, with
+// hybrid events.
 //
-// ClosedLoop<Plant, Controller, Integrator> holds the plant and controller descriptions,
-// the integrator (with its stage buffers and step statistics) and the whole mutable state
-// (time, plant state x including any contact state, controller state, the signal bus).
-// Copy it to branch a simulation, or run one copy per thread.
+// ClosedLoop<Plant, Controller, Integrator> holds the plant and controller descriptions and
+// the whole mutable state in one struct (State): time, the integrated vector x = (plant
+// state, the controller blocks' continuous states z), the plant's mode, the controller's
+// discrete state, the signal bus, the integrator with its buffers and step statistics, the
+// last StepStatus and the faults. Copy the State to branch or to replay: a copy continues
+// bit-identically. Copy the whole loop to run one per thread.
 //
 // Each call to step() advances one controller tick of length `tick`:
 //   1. y = plant outputs at (t, x); the controller evaluates on the bus -> plant inputs u.
-//   2. The plant is integrated over [t, t + tick]:
+//   2. x is integrated over [t, t + tick], one integrator step at a time:
 //        Mode::zero_order_hold: u held at its tick-start value (a sampled controller);
 //        Mode::continuous:      the controller is re-evaluated at every right-hand-side
 //                               evaluation on a scratch bus, with its discrete state held
 //                               (the papers' continuous controller; discrete parts such as
 //                               a preview ring buffer still advance once per tick).
+//      After every accepted step each guard (the plant's guards(), the loop's time events;
+//      see hybrid.hpp) is tested across the step; the earliest crossing is located on the
+//      step's interpolant, x is cut back to it, the guard's reset applied, the event
+//      reported, the integrator restarted, and the tick goes on from there. At most
+//      max_events_per_tick events per tick: one more is Fault::event_overflow (a Zeno
+//      chatter is an error, not a hang), and the run stops.
 //   3. Discrete controller state advances one tick (update), from the tick-start bus.
-// Adaptive integrators are asked to land exactly on the tick boundary (advance_to) and
-// forget their first-same-as-last derivative there (the input may jump); fixed-step
-// integrators take `substeps` equal steps per tick.
+// Adaptive integrators step with step(f, t, x, t_limit) up to the tick end and forget their
+// first-same-as-last derivative at each tick (the input may jump); fixed-step integrators
+// take `substeps` equal steps per tick.
 //
 // Faults: a non-finite plant input from the controller is replaced by zero and flagged
 // (Fault::nonfinite_output); an integrator failure leaves time, plant and controller state
-// at the tick start and is flagged (Fault::integrator_failure). Nothing here allocates.
+// at the tick start, keeps the StepStatus (last_status()) and is flagged
+// (Fault::integrator_failure). Nothing here allocates.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <tuple>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
 #include <monopod/compose.hpp>
+#include <monopod/hybrid.hpp>
+#include <monopod/integrators/step_status.hpp>
 #include <monopod/plant.hpp>
 
 namespace monopod::sim {
@@ -39,11 +54,18 @@ struct LoopOptions {
   double tick = 1e-3;  // controller period, s
   Mode mode = Mode::zero_order_hold;
   int substeps = 1;    // fixed-step integrators: steps per tick
+  int max_events_per_tick = 16;  // guard crossings located in one tick before event_overflow
+  double event_time_tolerance = 1e-12;  // s, bracket width at which an event is located
   void validate() const {
     if (!(tick > 0.0) || !std::isfinite(tick))
       throw std::invalid_argument("tick = " + std::to_string(tick) + ", should be a finite number > 0 (s)");
     if (substeps < 1)
       throw std::invalid_argument("substeps = " + std::to_string(substeps) + ", should be >= 1");
+    if (max_events_per_tick < 1)
+      throw std::invalid_argument("max_events_per_tick = " + std::to_string(max_events_per_tick) + ", should be >= 1");
+    if (!(event_time_tolerance > 0.0) || !std::isfinite(event_time_tolerance))
+      throw std::invalid_argument("event_time_tolerance = " + std::to_string(event_time_tolerance) +
+                                  ", should be a finite number > 0 (s)");
   }
 };
 
@@ -115,15 +137,52 @@ void set_zero(T& v) {
 
 template <class Integ, class F, class X>
 concept AdaptiveIntegrator = requires(Integ& i, F& f, double& t, X& x) {
-  i.advance_to(f, t, x, t);
+  i.step(f, t, x, t);
+  i.last_step();
 };
 
-template <Plant P, Block Controller, class Integrator>
+namespace check {
+template <class Integrator, int IntegratorSize, int LoopSize>
+struct integrator_sized_for_loop {
+  static constexpr bool value = false;
+};
+template <class P>
+struct plant_declares_state_size {
+  static constexpr bool value = false;
+};
+}  // namespace check
+
+// The size of the vector a loop integrates: the plant's state plus the controller blocks'
+// continuous states. Size an integrator with it: DormandPrince54<sim::state_size<P, C>>.
+template <class P, class Controller>
+inline constexpr int state_size = P::state_size + decltype(as_chain(std::declval<Controller>()))::continuous_size;
+
+template <class P, class Controller, class Integrator>
 class ClosedLoop {
  public:
+  static_assert(Plant<P> || check::plant_declares_state_size<P>::value,
+                "monopod: plant concept: a plant must declare scalar, inputs, outputs and "
+                "`static constexpr int state_size`");
   using chain_type = decltype(as_chain(std::declval<Controller>()));
   using scalar = typename P::scalar;
-  using vector = plant_vector<P>;
+  static constexpr int plant_size = P::state_size;
+  static constexpr int continuous_size = chain_type::continuous_size;
+  static constexpr int size = plant_size + continuous_size;
+  using vector = Vec<scalar, size>;          // what the integrator advances: (x_plant, z)
+  using plant_vector_type = plant_vector<P>;
+  using event_type = Event<plant_vector_type>;
+  static constexpr int max_time_events = 8;
+  static constexpr bool integrator_size_ok = [] {
+    if constexpr (requires { Integrator::size; }) {
+      static_assert(Integrator::size == size ||
+                        check::integrator_sized_for_loop<Integrator, Integrator::size, size>::value,
+                    "monopod: integrator size: the integrator's N is not the loop's state size "
+                    "(plant state + controller continuous states); use sim::state_size<Plant, Controller>");
+      return Integrator::size == size;
+    } else {
+      return true;
+    }
+  }();
   // The bus carries time, the plant's outputs and every controller output.
   // (Deduplicated by tag: a wiring error is reported by its own check, not by the bus.)
   using signal_list = typename monopod::detail::subtract_unique<
@@ -134,38 +193,65 @@ class ClosedLoop {
 
   struct State {
     double t = 0.0;
-    vector x = vector::Zero();
+    vector x = vector::Zero();  // (plant state, controller continuous states)
+    int mode = 0;               // the plant's discrete mode (0 for a plant without modes)
     typename chain_type::state controller{};
-    bus_type bus{};  // values at the start of the current tick
+    bus_type bus{};             // values at the start of the current tick
+    Integrator integrator;      // its buffers and statistics: a copied State replays exactly
+    integrators::StepStatus status = integrators::StepStatus::ok;  // last integrator outcome
     Fault faults = Fault::none;
     long ticks = 0;
+    long events = 0;            // events located since reset
+    std::array<TimeEvent, max_time_events> time_events{};
+    int time_event_count = 0;
   };
 
   // Every controller input is provided, every plant input is produced, sizes agree, and
   // the chain's own joins passed. Evaluation code is instantiated only when true, so a
   // wiring error gives its one static_assert and nothing else.
-  static constexpr bool wiring_ok =
-      chain_type::wiring_ok &&
-      detail::check_all_provided<chain_type, typename P::outputs>(
-          static_cast<const typename chain_type::blocks_type*>(nullptr)) &&
-      detail::check_plant_inputs<P, typename chain_type::outputs>(typename P::inputs{});
+  static constexpr bool wiring_ok = [] {
+    if constexpr (chain_type::wiring_ok) {
+      return detail::check_all_provided<chain_type, typename P::outputs>(
+                 static_cast<const typename chain_type::blocks_type*>(nullptr)) &&
+             detail::check_plant_inputs<P, typename chain_type::outputs>(typename P::inputs{});
+    } else {
+      return false;
+    }
+  }();
 
   ClosedLoop(P plant, Controller controller, Integrator integrator, LoopOptions options = {})
       : plant_{std::move(plant)},
         controller_{as_chain(std::move(controller))},
-        integrator_{std::move(integrator)},
-        options_{options} {
+        options_{options},
+        state_{State{0.0, vector::Zero(), 0, {}, {}, std::move(integrator)}} {
     options_.validate();
     state_.controller = controller_.initial_state();
   }
 
-  void reset(double t0, const vector& x0) {
-    state_ = State{};
-    state_.t = t0;
-    state_.x = x0;
-    state_.controller = controller_.initial_state();
-    if constexpr (requires { integrator_.reset(); }) integrator_.reset();
+  // Starts a run at (t0, x0, mode): the controller's discrete and continuous states are
+  // initialised and its plant-independent part (command, preview window) primed for t0
+  // (Chain::prime), the integrator restarted, the time events kept.
+  void reset(double t0, const plant_vector_type& x0, int mode = 0) {
+    Integrator integ = std::move(state_.integrator);
+    const auto events = state_.time_events;
+    const int n_events = state_.time_event_count;
+    state_ = State{t0, vector::Zero(), mode, controller_.initial_state(), {}, std::move(integ)};
+    state_.time_events = events;
+    state_.time_event_count = n_events;
+    state_.x.template head<plant_size>() = x0;
+    if constexpr (continuous_size > 0) state_.x.template tail<continuous_size>() = controller_.initial_continuous();
+    restart_integrator();
+    controller_.prime(state_.controller, state_.bus, t0, options_.tick);
     refresh_outputs();
+  }
+
+  // A time event: a guard g = t - T located like any other (e.g. a pole switch). Not for
+  // the hot loop; throws std::length_error when max_time_events are already set.
+  void add_time_event(const char* name, double t) {
+    if (state_.time_event_count >= max_time_events)
+      throw std::length_error("time events = " + std::to_string(state_.time_event_count + 1) +
+                              ", should be <= " + std::to_string(max_time_events));
+    state_.time_events[static_cast<std::size_t>(state_.time_event_count++)] = TimeEvent{name, t};
   }
 
   // Advances one tick. Returns the faults raised during it (Fault::none when clean).
@@ -174,16 +260,20 @@ class ClosedLoop {
     return advance(nothing);
   }
 
-  // Steps until t >= t_end (within half a tick). Each tick, `observe(loop)` is called
-  // with the tick-start bus filled in, before the plant moves (use it to log). Stops
-  // early on an integrator failure.
+  // Steps until t >= t_end (within half a tick). Each tick, the observer sees the loop with
+  // the tick-start bus filled in, before the plant moves (use it to log): `observe(loop)`
+  // for a callable, or `observe.on_tick(loop)`; an observer with
+  // `on_event(loop, const event_type&)` is also told of every event as it is applied.
+  // Stops early on an integrator failure or an event overflow.
   template <class Observer>
   Fault run_until(double t_end, Observer&& observe) {
     Fault all = Fault::none;
     while (state_.t < t_end - 0.5 * options_.tick) {
       const Fault f = advance(observe);
       all |= f;
-      if ((static_cast<std::uint32_t>(f) & static_cast<std::uint32_t>(Fault::integrator_failure)) != 0u) break;
+      constexpr auto stop = static_cast<std::uint32_t>(Fault::integrator_failure) |
+                            static_cast<std::uint32_t>(Fault::event_overflow);
+      if ((static_cast<std::uint32_t>(f) & stop) != 0u) break;
     }
     refresh_outputs();
     return all;
@@ -197,22 +287,47 @@ class ClosedLoop {
   const bus_type& bus() const noexcept { return state_.bus; }
   const P& plant() const noexcept { return plant_; }
   const chain_type& controller() const noexcept { return controller_; }
-  const Integrator& integrator() const noexcept { return integrator_; }
-  Integrator& integrator() noexcept { return integrator_; }
+  const Integrator& integrator() const noexcept { return state_.integrator; }
+  Integrator& integrator() noexcept { return state_.integrator; }
   const LoopOptions& options() const noexcept { return options_; }
+  integrators::StepStatus last_status() const noexcept { return state_.status; }
+  // The plant part of the integrated vector, and the controller's continuous part.
+  plant_vector_type plant_state() const { return state_.x.template head<plant_size>(); }
+  auto continuous_state() const { return state_.x.template tail<continuous_size>(); }
 
  private:
   template <class Observer>
+  static void notify_tick(Observer& o, const ClosedLoop& l) {
+    if constexpr (requires { o.on_tick(l); }) {
+      o.on_tick(l);
+    } else if constexpr (std::is_invocable_v<Observer&, const ClosedLoop&>) {
+      o(l);
+    }
+  }
+  template <class Observer>
+  static void notify_event(Observer& o, const ClosedLoop& l, const event_type& e) {
+    if constexpr (requires { o.on_event(l, e); }) o.on_event(l, e);
+  }
+
+  void restart_integrator() {
+    if constexpr (requires { state_.integrator.reset(); }) state_.integrator.reset();
+  }
+
+  template <class Observer>
   Fault advance(Observer& observe) {
     Fault raised = refresh_outputs();
-    observe(static_cast<const ClosedLoop&>(*this));
+    notify_tick(observe, static_cast<const ClosedLoop&>(*this));
     const double t0 = state_.t;
     const double t1 = t0 + options_.tick;
     const vector x_start = state_.x;
-    if (!integrate(t0, t1, x_start)) {
-      // Nothing moves: plant state, time and controller stay at the tick start.
+    const int mode_start = state_.mode;
+    const Fault f = integrate(t0, t1, x_start, observe);
+    if (any(f)) {
+      // Nothing moves: plant state, mode, time and controller stay at the tick start.
       state_.x = x_start;
-      raised |= Fault::integrator_failure;
+      state_.mode = mode_start;
+      state_.t = t0;
+      raised |= f;
       state_.faults |= raised;
       return raised;
     }
@@ -226,12 +341,26 @@ class ClosedLoop {
   // Recomputes the tick-start bus from (t, x) and the controller state.
   Fault refresh_outputs() { return evaluate_on(state_.bus, state_.t, state_.x); }
 
+  void plant_output(bus_type& b, double t, const plant_vector_type& x) const {
+    const port_view<P, bus_type, typename P::outputs, true> y{b};
+    if constexpr (requires { plant_.output(t, x, state_.mode, y); }) {
+      plant_.output(t, x, state_.mode, y);
+    } else {
+      plant_.output(t, x, y);
+    }
+  }
+
   Fault evaluate_on(bus_type& b, double t, const vector& x) const {
     if constexpr (wiring_ok) {
       get<sig::t>(b) = t;
-      const port_view<P, bus_type, typename P::outputs, true> y{b};
-      plant_.output(t, x, y);
-      controller_.evaluate(state_.controller, b, t);
+      const plant_vector_type xp = x.template head<plant_size>();
+      plant_output(b, t, xp);
+      if constexpr (continuous_size > 0) {
+        const typename chain_type::cvector z = x.template tail<continuous_size>();
+        controller_.evaluate(state_.controller, z, b, t);
+      } else {
+        controller_.evaluate(state_.controller, b, t);
+      }
       return sanitize_plant_inputs(b, typename P::inputs{});
     } else {
       return Fault::none;
@@ -253,47 +382,205 @@ class ClosedLoop {
     return f;
   }
 
-  bool integrate(double t0, double t1, const vector& x_start) {
-    if constexpr (!wiring_ok) {
-      return false;
+  // dx/dt of the joined vector on bus b (inputs read from b).
+  void derivative_on(const bus_type& b, double t, const vector& x, vector& dx) const {
+    const plant_vector_type xp = x.template head<plant_size>();
+    plant_vector_type dxp;
+    const port_view<P, bus_type, typename P::inputs, false> u{b};
+    if constexpr (requires { plant_.derivative(t, xp, state_.mode, u, dxp); }) {
+      plant_.derivative(t, xp, state_.mode, u, dxp);
     } else {
-      return integrate_checked(t0, t1, x_start);
+      plant_.derivative(t, xp, u, dxp);
+    }
+    dx.template head<plant_size>() = dxp;
+    if constexpr (continuous_size > 0) {
+      const typename chain_type::cvector z = x.template tail<continuous_size>();
+      typename chain_type::cvector dz;
+      controller_.derivative(state_.controller, z, b, dz, t);
+      dx.template tail<continuous_size>() = dz;
     }
   }
-  bool integrate_checked(double t0, double t1, const vector& x_start) {
-    auto rhs = [this, t0, &x_start](double t, const vector& x, vector& dx) {
-      if (options_.mode == Mode::continuous) {
-        // The first stage of a tick is the point the tick-start bus was computed at.
-        const bool at_tick_start = t == t0 && x == x_start;
-        if (!at_tick_start) evaluate_on(scratch_, t, x);
-        const port_view<P, bus_type, typename P::inputs, false> u{at_tick_start ? state_.bus : scratch_};
-        plant_.derivative(t, x, u, dx);
-      } else {
-        const port_view<P, bus_type, typename P::inputs, false> u{state_.bus};
-        plant_.derivative(t, x, u, dx);
+
+  // ---- guards ---------------------------------------------------------------------------
+  static constexpr int plant_guard_count = static_cast<int>(std::tuple_size_v<decltype(detail::guards_of(std::declval<const P&>()))>);
+
+  // Value of guard k (plant guards first, then time events) at (t, x).
+  double guard_value(int k, double t, const vector& x) const {
+    if (k >= plant_guard_count) return t - state_.time_events[static_cast<std::size_t>(k - plant_guard_count)].t;
+    double v = 0.0;
+    const plant_vector_type xp = x.template head<plant_size>();
+    for_each_guard([&](int i, const auto& g) {
+      if (i == k) v = detail::guard_value(g, t, xp, state_.mode);
+    });
+    return v;
+  }
+  template <class F>
+  void for_each_guard(F&& f) const {
+    if constexpr (plant_guard_count > 0) {
+      const auto gs = detail::guards_of(plant_);
+      std::apply([&](const auto&... g) {
+        int i = 0;
+        (f(i++, g), ...);
+      }, gs);
+    }
+  }
+  bool guard_watched(int k) const {
+    if (k >= plant_guard_count) return true;
+    bool on = true;
+    for_each_guard([&](int i, const auto& g) {
+      if (i == k) on = detail::guard_active(g, state_.mode);
+    });
+    return on;
+  }
+  integrators::Direction guard_direction(int k) const {
+    if (k >= plant_guard_count) return integrators::Direction::rising;
+    integrators::Direction d = integrators::Direction::either;
+    for_each_guard([&](int i, const auto& g) {
+      if (i == k) d = std::remove_cvref_t<decltype(g)>::direction;
+    });
+    return d;
+  }
+  const char* guard_name(int k) const {
+    if (k >= plant_guard_count) return state_.time_events[static_cast<std::size_t>(k - plant_guard_count)].name;
+    const char* n = "";
+    for_each_guard([&](int i, const auto& g) {
+      if (i == k) n = std::remove_cvref_t<decltype(g)>::name;
+    });
+    return n;
+  }
+  int guard_count() const { return plant_guard_count + state_.time_event_count; }
+
+  // The earliest guard crossing over the step record r, or found == false.
+  struct Crossing {
+    bool found = false;
+    int guard = 0;
+    double t = 0.0;
+    vector x = vector::Zero();
+  };
+  Crossing earliest_crossing(const integrators::StepRecord<size, scalar>& r) const {
+    Crossing c;
+    for (int k = 0; k < guard_count(); ++k) {
+      if (!guard_watched(k)) continue;
+      const double g0 = guard_value(k, r.t0, r.x0), g1 = guard_value(k, r.t1, r.x1);
+      const auto dir = guard_direction(k);
+      if (!detail::crossed(g0, g1, dir)) continue;
+      const auto hit = integrators::locate_event(
+          r, [&](double t, const vector& x) { return guard_value(k, t, x); }, dir,
+          options_.event_time_tolerance, 64);
+      if (hit.found && (!c.found || hit.t < c.t)) {
+        c = Crossing{true, k, hit.t, hit.x};
       }
-    };
-    double t = t0;
-    if constexpr (AdaptiveIntegrator<Integrator, decltype(rhs), vector>) {
-      if constexpr (requires { integrator_.reset(); }) integrator_.reset();
-      const auto status = integrator_.advance_to(rhs, t, state_.x, t1);
-      return static_cast<int>(status) == 0;
+    }
+    return c;
+  }
+  // Any crossing between two points (cheap pre-test before building a record).
+  bool any_crossing(double ta, const vector& xa, double tb, const vector& xb) const {
+    for (int k = 0; k < guard_count(); ++k)
+      if (guard_watched(k) && detail::crossed(guard_value(k, ta, xa), guard_value(k, tb, xb), guard_direction(k)))
+        return true;
+    return false;
+  }
+
+  template <class Observer>
+  void apply_event(const Crossing& c, Observer& observe) {
+    event_type e;
+    e.t = c.t;
+    e.guard = c.guard < plant_guard_count ? c.guard : -1 - (c.guard - plant_guard_count);
+    e.name = guard_name(c.guard);
+    e.mode_before = state_.mode;
+    state_.x = c.x;
+    plant_vector_type xp = state_.x.template head<plant_size>();
+    e.x_before = xp;
+    int mode = state_.mode;
+    for_each_guard([&](int i, const auto& g) {
+      if (i == c.guard) detail::guard_reset(g, c.t, xp, mode);
+    });
+    state_.x.template head<plant_size>() = xp;
+    state_.mode = mode;
+    e.x_after = xp;
+    e.mode_after = mode;
+    ++state_.events;
+    restart_integrator();
+    if constexpr (requires { state_.integrator.invalidate_jacobian(); }) {
+      if (e.mode_after != e.mode_before || e.x_after != e.x_before) state_.integrator.invalidate_jacobian();
+    }
+    notify_event(observe, static_cast<const ClosedLoop&>(*this), e);
+  }
+
+  template <class Observer>
+  Fault integrate(double t0, double t1, const vector& x_start, Observer& observe) {
+    if constexpr (!wiring_ok) {
+      return Fault::integrator_failure;
     } else {
-      const double h = (t1 - t0) / options_.substeps;
-      for (int k = 0; k < options_.substeps; ++k) {
-        const auto status = integrator_.step(rhs, t, state_.x, h);
-        if (static_cast<int>(status) != 0) return false;
+      auto rhs = [this, t0, &x_start](double t, const vector& x, vector& dx) {
+        if (options_.mode == Mode::continuous) {
+          // The first stage of a tick is the point the tick-start bus was computed at.
+          const bool at_tick_start = t == t0 && x == x_start;
+          if (!at_tick_start) evaluate_on(scratch_, t, x);
+          derivative_on(at_tick_start ? state_.bus : scratch_, t, x, dx);
+        } else {
+          derivative_on(state_.bus, t, x, dx);
+        }
+      };
+      double t = t0;
+      int events = 0;
+      auto& integ = state_.integrator;
+      const bool has_guards = guard_count() > 0;
+      if constexpr (AdaptiveIntegrator<Integrator, decltype(rhs), vector>) {
+        restart_integrator();
+        while (t < t1) {
+          const auto status = integ.step(rhs, t, state_.x, t1);
+          state_.status = status;
+          if (status != integrators::StepStatus::ok) return Fault::integrator_failure;
+          if (!has_guards) continue;
+          const Crossing c = earliest_crossing(integ.last_step());
+          if (!c.found) continue;
+          if (++events > options_.max_events_per_tick) return Fault::event_overflow;
+          t = c.t;
+          apply_event(c, observe);
+        }
+        return Fault::none;
+      } else {
+        const double h = (t1 - t0) / options_.substeps;
+        for (int k = 0; k < options_.substeps; ++k) {
+          const double tb = k + 1 == options_.substeps ? t1 : t0 + (k + 1) * h;
+          // One step to tb; after an event, one more from the event to tb (checked again).
+          while (t < tb) {
+            const double ta = t;
+            const vector xa = state_.x;
+            const auto status = integ.step(rhs, t, state_.x, tb - t);
+            if (static_cast<int>(status) != 0) {
+              if constexpr (std::is_same_v<std::remove_cvref_t<decltype(status)>, integrators::StepStatus>)
+                state_.status = status;
+              return Fault::integrator_failure;
+            }
+            t = tb;
+            if (!has_guards || !any_crossing(ta, xa, t, state_.x)) continue;
+            // A fixed-step integrator keeps no record: build the Hermite one from the ends.
+            integrators::StepRecord<size, scalar> r;
+            r.t0 = ta;
+            r.t1 = t;
+            r.x0 = xa;
+            r.x1 = state_.x;
+            rhs(ta, xa, r.f0);
+            rhs(t, state_.x, r.f1);
+            r.valid = true;
+            const Crossing c = earliest_crossing(r);
+            if (!c.found) continue;
+            if (++events > options_.max_events_per_tick) return Fault::event_overflow;
+            t = c.t;
+            apply_event(c, observe);
+          }
+        }
+        return Fault::none;
       }
-      return true;
     }
   }
 
   P plant_;
   chain_type controller_;
-  Integrator integrator_;
   LoopOptions options_;
-  State state_{};
+  State state_;
   mutable bus_type scratch_{};
 };
-
 }  // namespace monopod::sim

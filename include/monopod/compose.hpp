@@ -13,6 +13,8 @@
 // checks that the plant provides it ("missing signal", naming the block that reads it).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <tuple>
 #include <type_traits>
@@ -143,57 +145,221 @@ constexpr bool check_chain(std::index_sequence<K...>) {
            check_block_outputs<static_cast<int>(K), Bs, Bs...>(typename Bs::outputs{})) && ...);
 }
 
+template <class B>
+struct state_or_empty {
+  struct type {};
+};
+template <class B>
+  requires requires { typename B::state; }
+struct state_or_empty<B> {
+  using type = typename B::state;
+};
+template <class B>
+struct scalar_or_double {
+  using type = double;
+};
+template <class B>
+  requires requires { typename B::scalar; }
+struct scalar_or_double<B> {
+  using type = typename B::scalar;
+};
+template <class B>
+constexpr bool feedthrough_of() {
+  if constexpr (requires { { B::direct_feedthrough } -> std::convertible_to<bool>; }) {
+    return B::direct_feedthrough;
+  } else {
+    return true;
+  }
+}
 template <class First, class... Rest>
 struct first_scalar {
-  using type = typename First::scalar;
+  using type = typename scalar_or_double<First>::type;
 };
+
+// reads[k][j]: block k reads a signal that block j writes; external[k]: block k reads a
+// signal no block of the chain writes (a plant output or another outside input; time is
+// not counted: every block may read it).
+template <class... Bs>
+struct dependency_table {
+  static constexpr int n = sizeof...(Bs);
+  template <class Ins, class Outs>
+  struct reads_any;
+  template <class... Ins, class Outs>
+  struct reads_any<signals<Ins...>, Outs>
+      : std::bool_constant<(list_has_tag<typename Ins::tag, Outs>::value || ...)> {};
+  template <class Ins, class AllOuts>
+  struct reads_outside;
+  template <class... Ins, class AllOuts>
+  struct reads_outside<signals<Ins...>, AllOuts>
+      : std::bool_constant<((!list_has_tag<typename Ins::tag, AllOuts>::value &&
+                             !std::is_same_v<typename Ins::tag, tag::t>) || ...)> {};
+  using all_outputs = typename concat<typename Bs::outputs...>::type;
+  template <class Reader>
+  static constexpr std::array<bool, sizeof...(Bs)> row() {
+    return {reads_any<typename Reader::inputs, typename Bs::outputs>::value...};
+  }
+  static constexpr std::array<std::array<bool, sizeof...(Bs)>, sizeof...(Bs)> reads{row<Bs>()...};
+  static constexpr std::array<bool, sizeof...(Bs)> external{
+      reads_outside<typename Bs::inputs, all_outputs>::value...};
+
+  // Blocks whose inputs come, through the chain, from sources alone (no plant signal):
+  // a command generator and the filters behind it. A fixed point over the table.
+  static constexpr std::array<bool, sizeof...(Bs)> plant_independent() {
+    std::array<bool, sizeof...(Bs)> dep{};  // dep[k]: k depends on something outside
+    for (int k = 0; k < n; ++k) dep[static_cast<std::size_t>(k)] = external[static_cast<std::size_t>(k)];
+    for (int pass = 0; pass < n; ++pass)
+      for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+          if (reads[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] && dep[static_cast<std::size_t>(j)])
+            dep[static_cast<std::size_t>(k)] = true;
+    std::array<bool, sizeof...(Bs)> out{};
+    for (int k = 0; k < n; ++k) out[static_cast<std::size_t>(k)] = !dep[static_cast<std::size_t>(k)];
+    return out;
+  }
+};
+
+template <class T, class... Bs>
+constexpr int count_type() {
+  return (static_cast<int>(std::is_same_v<T, Bs>) + ... + 0);
+}
+template <class T, class... Bs>
+constexpr int index_of_type() {
+  constexpr bool hits[] = {std::is_same_v<T, Bs>..., false};
+  for (int i = 0; i < static_cast<int>(sizeof...(Bs)); ++i)
+    if (hits[i]) return i;
+  return -1;
+}
 }  // namespace detail
 
-template <Block... Bs>
+namespace check {
+template <class Wanted, class Chain>
+struct chain_holds_block_once {
+  static constexpr bool value = false;
+};
+}  // namespace check
+
+template <class... Bs>
 class Chain {
   static_assert(sizeof...(Bs) >= 1, "monopod: a chain holds at least one block");
 
  public:
+  // Every block satisfies the block concept (one readable error for the first that does not).
+  static constexpr bool blocks_ok = (check_block<Bs>() && ...);
   using scalar = typename detail::first_scalar<Bs...>::type;
   using outputs = typename detail::concat<typename Bs::outputs...>::type;
   using inputs = typename detail::subtract_unique<typename detail::concat<typename Bs::inputs...>::type,
                                                   outputs>::type;
   using blocks_type = std::tuple<Bs...>;
-  static constexpr bool direct_feedthrough = (Bs::direct_feedthrough || ...);
+  static constexpr bool direct_feedthrough = (detail::feedthrough_of<Bs>() || ...);
   static constexpr std::size_t size = sizeof...(Bs);
+  // The blocks' continuous states, joined in chain order: z = (z_0, z_1, ...).
+  static constexpr int continuous_size = (continuous_size_of<Bs>() + ... + 0);
+  using cvector = Eigen::Matrix<scalar, continuous_size, 1>;
+
+ private:
+  static constexpr bool compute_wiring() {
+    if constexpr (blocks_ok) {
+      return detail::check_chain<Bs...>(std::index_sequence_for<Bs...>{});
+    } else {
+      return false;
+    }
+  }
+  static constexpr std::array<int, sizeof...(Bs) + 1> offsets() {
+    constexpr int sizes[] = {continuous_size_of<Bs>()...};
+    std::array<int, sizeof...(Bs) + 1> o{};
+    for (std::size_t k = 0; k < sizeof...(Bs); ++k) o[k + 1] = o[k] + sizes[k];
+    return o;
+  }
+  static constexpr std::array<int, sizeof...(Bs) + 1> z_offset = offsets();
+
+ public:
   // True when every join check passed; the evaluation code is only instantiated then, so
   // a wiring error yields its one static_assert and nothing else.
-  static constexpr bool wiring_ok = detail::check_chain<Bs...>(std::index_sequence_for<Bs...>{});
+  static constexpr bool wiring_ok = compute_wiring();
+  // Blocks fed by sources alone (see detail::dependency_table): prime() warms them up.
+  static constexpr std::array<bool, sizeof...(Bs)> plant_independent =
+      detail::dependency_table<Bs...>::plant_independent();
 
   struct state {
-    std::tuple<typename Bs::state...> blocks;
+    std::tuple<typename detail::state_or_empty<Bs>::type...> blocks;
   };
 
   constexpr explicit Chain(Bs... bs) : blocks_{std::move(bs)...} {
-    static_assert(((std::is_same_v<typename Bs::scalar, scalar> ||
-                    check::scalars_agree<Bs, typename Bs::scalar, scalar>::value) && ...),
-                  "monopod: scalar mismatch: the blocks of a chain use different scalar types");
+    if constexpr (blocks_ok) {
+      static_assert(((std::is_same_v<typename Bs::scalar, scalar> ||
+                      check::scalars_agree<Bs, typename Bs::scalar, scalar>::value) && ...),
+                    "monopod: scalar mismatch: the blocks of a chain use different scalar types");
+    }
     [[maybe_unused]] constexpr bool checked = wiring_ok;  // runs the join checks here
   }
   constexpr explicit Chain(std::tuple<Bs...> bs) : Chain(std::make_from_tuple<Chain>(std::move(bs))) {}
 
   state initial_state() const {
-    return std::apply([](const Bs&... b) { return state{{b.initial_state()...}}; }, blocks_);
+    if constexpr (blocks_ok) {
+      return std::apply([](const Bs&... b) { return state{{b.initial_state()...}}; }, blocks_);
+    } else {
+      return state{};
+    }
+  }
+  cvector initial_continuous() const {
+    cvector z = cvector::Zero();
+    if constexpr (continuous_size > 0 && blocks_ok) init_z(z, std::index_sequence_for<Bs...>{});
+    return z;
   }
 
   // Computes every block's outputs on `bus`, which must hold the chain's inputs and outputs.
   template <class Bus>
-  void evaluate(const state& s, Bus& bus, double t) const {
+  void evaluate(const state& s, Bus& bus, double t) const
+    requires(continuous_size == 0)
+  {
+    evaluate(s, cvector{}, bus, t);
+  }
+  template <class Bus>
+  void evaluate(const state& s, const cvector& z, Bus& bus, double t) const {
     if constexpr (wiring_ok) {
-      evaluate_pass<false>(s, bus, t, std::index_sequence_for<Bs...>{});
-      evaluate_pass<true>(s, bus, t, std::index_sequence_for<Bs...>{});
+      evaluate_pass<false, false>(s, z, bus, t, std::index_sequence_for<Bs...>{});
+      evaluate_pass<true, false>(s, z, bus, t, std::index_sequence_for<Bs...>{});
     }
+  }
+
+  // dz/dt of every block with continuous state, from the bus evaluate() filled.
+  template <class Bus>
+  void derivative(const state& s, const cvector& z, const Bus& bus, cvector& dz, double t) const {
+    if constexpr (wiring_ok && continuous_size > 0) derivative_all(s, z, bus, dz, t, std::index_sequence_for<Bs...>{});
   }
 
   // One discrete tick of every block that has state to advance.
   template <class Bus>
   void update(state& s, const Bus& bus, double t, double dt) const {
-    if constexpr (wiring_ok) update_all(s, bus, t, dt, std::index_sequence_for<Bs...>{});
+    if constexpr (wiring_ok) update_all<false>(s, bus, t, dt, std::index_sequence_for<Bs...>{});
+  }
+
+  // Ticks the warm-up needs: the largest preroll_ticks() of the plant-independent blocks.
+  int preroll_ticks() const {
+    int n = 0;
+    std::apply([&](const Bs&... b) {
+      std::size_t k = 0;
+      ((n = plant_independent[k++] ? std::max(n, preroll_ticks_of(b)) : n), ...);
+    }, blocks_);
+    return n;
+  }
+
+  // Warm-up before t0: runs preroll_ticks() ticks of period `tick` of the plant-independent
+  // blocks only (evaluate, then update, at t0 - n tick, ..., t0 - tick), so that a preview
+  // window is full at t0 with the command's values at t0, t0 + tick, ... Blocks that read
+  // plant signals keep their state. Not for the hot loop: call it once, at start.
+  template <class Bus>
+  void prime(state& s, Bus& bus, double t0, double tick) const {
+    if constexpr (wiring_ok) {
+      const int n = preroll_ticks();
+      const cvector z = initial_continuous();
+      for (int k = n; k >= 1; --k) {
+        const double t = t0 - k * tick;
+        evaluate_pass<false, true>(s, z, bus, t, std::index_sequence_for<Bs...>{});
+        evaluate_pass<true, true>(s, z, bus, t, std::index_sequence_for<Bs...>{});
+        update_all<true>(s, bus, t, tick, std::index_sequence_for<Bs...>{});
+      }
+    }
   }
 
   const blocks_type& blocks() const noexcept { return blocks_; }
@@ -201,30 +367,86 @@ class Chain {
   const auto& block() const noexcept {
     return std::get<I>(blocks_);
   }
+  // The block of type B (it must appear exactly once), and its state in s.
+  template <class B>
+  const B& block() const noexcept {
+    static_assert(detail::count_type<B, Bs...>() == 1 || check::chain_holds_block_once<B, Chain>::value,
+                  "monopod: block lookup: the chain must hold exactly one block of the type asked for");
+    return std::get<static_cast<std::size_t>(detail::index_of_type<B, Bs...>())>(blocks_);
+  }
+  template <class B>
+  static auto& state_of(state& s) noexcept {
+    static_assert(detail::count_type<B, Bs...>() == 1 || check::chain_holds_block_once<B, Chain>::value,
+                  "monopod: block lookup: the chain must hold exactly one block of the type asked for");
+    return std::get<static_cast<std::size_t>(detail::index_of_type<B, Bs...>())>(s.blocks);
+  }
+  template <class B>
+  static const auto& state_of(const state& s) noexcept {
+    return state_of<B>(const_cast<state&>(s));
+  }
+  // Block B's part of the joined continuous state.
+  template <class B>
+  static auto continuous_of(const cvector& z) noexcept {
+    constexpr auto k = static_cast<std::size_t>(detail::index_of_type<B, Bs...>());
+    return z.template segment<continuous_size_of<B>()>(z_offset[k]);
+  }
 
  private:
-  template <bool Feedthrough, class Bus, std::size_t... K>
-  void evaluate_pass(const state& s, Bus& bus, double t, std::index_sequence<K...>) const {
-    (evaluate_one<Feedthrough, K>(s, bus, t), ...);
+  template <std::size_t... K>
+  void init_z(cvector& z, std::index_sequence<K...>) const {
+    (
+        [&] {
+          using B = std::tuple_element_t<K, blocks_type>;
+          if constexpr (continuous_size_of<B>() > 0)
+            z.template segment<continuous_size_of<B>()>(z_offset[K]) = std::get<K>(blocks_).initial_continuous();
+        }(),
+        ...);
   }
-  template <bool Feedthrough, std::size_t K, class Bus>
-  void evaluate_one(const state& s, Bus& bus, double t) const {
+  template <bool Feedthrough, bool OnlyIndependent, class Bus, std::size_t... K>
+  void evaluate_pass(const state& s, const cvector& z, Bus& bus, double t, std::index_sequence<K...>) const {
+    (evaluate_one<Feedthrough, OnlyIndependent, K>(s, z, bus, t), ...);
+  }
+  template <bool Feedthrough, bool OnlyIndependent, std::size_t K, class Bus>
+  void evaluate_one(const state& s, const cvector& z, Bus& bus, double t) const {
     using B = std::tuple_element_t<K, blocks_type>;
-    if constexpr (B::direct_feedthrough == Feedthrough) {
+    if constexpr (B::direct_feedthrough == Feedthrough && (!OnlyIndependent || plant_independent[K])) {
       const port_view<B, Bus, typename B::inputs, false> in{bus};
       const port_view<B, Bus, typename B::outputs, true> out{bus};
-      std::get<K>(blocks_).output(std::get<K>(s.blocks), in, out, t);
+      constexpr int nz = continuous_size_of<B>();
+      if constexpr (nz > 0) {
+        const Eigen::Matrix<scalar, nz, 1> zk = z.template segment<nz>(z_offset[K]);
+        std::get<K>(blocks_).output(std::get<K>(s.blocks), zk, in, out, t);
+      } else {
+        std::get<K>(blocks_).output(std::get<K>(s.blocks), in, out, t);
+      }
     }
   }
   template <class Bus, std::size_t... K>
-  void update_all(state& s, const Bus& bus, double t, double dt, std::index_sequence<K...>) const {
-    (update_one<K>(s, bus, t, dt), ...);
+  void derivative_all(const state& s, const cvector& z, const Bus& bus, cvector& dz, double t,
+                      std::index_sequence<K...>) const {
+    (
+        [&] {
+          using B = std::tuple_element_t<K, blocks_type>;
+          constexpr int nz = continuous_size_of<B>();
+          if constexpr (nz > 0) {
+            const port_view<B, Bus, typename B::inputs, false> in{bus};
+            const Eigen::Matrix<scalar, nz, 1> zk = z.template segment<nz>(z_offset[K]);
+            Eigen::Matrix<scalar, nz, 1> dzk;
+            std::get<K>(blocks_).derivative(std::get<K>(s.blocks), zk, in, dzk, t);
+            dz.template segment<nz>(z_offset[K]) = dzk;
+          }
+        }(),
+        ...);
   }
-  template <std::size_t K, class Bus>
+  template <bool OnlyIndependent, class Bus, std::size_t... K>
+  void update_all(state& s, const Bus& bus, double t, double dt, std::index_sequence<K...>) const {
+    (update_one<OnlyIndependent, K>(s, bus, t, dt), ...);
+  }
+  template <bool OnlyIndependent, std::size_t K, class Bus>
   void update_one(state& s, const Bus& bus, double t, double dt) const {
     using B = std::tuple_element_t<K, blocks_type>;
     using In = port_view<B, Bus, typename B::inputs, false>;
-    if constexpr (HasUpdate<B, In>) {
+    if constexpr (HasUpdate<B, In> && (!OnlyIndependent || plant_independent[K])) {
       const In in{bus};
       std::get<K>(blocks_).update(std::get<K>(s.blocks), in, t, dt);
     }
@@ -238,12 +460,14 @@ struct is_chain : std::false_type {};
 template <class... Bs>
 struct is_chain<Chain<Bs...>> : std::true_type {};
 
-template <Block A, Block B>
+// Operands need only declare their ports here; the rest of the block concept is checked
+// inside Chain, one readable line per missing member.
+template <HasPorts A, HasPorts B>
   requires(!is_chain<A>::value && !is_chain<B>::value)
 constexpr auto operator|(A a, B b) {
   return Chain<A, B>{std::move(a), std::move(b)};
 }
-template <class... As, Block B>
+template <class... As, HasPorts B>
   requires(!is_chain<B>::value)
 constexpr auto operator|(Chain<As...> a, B b) {
   return Chain<As..., B>{std::tuple_cat(a.blocks(), std::tuple<B>{std::move(b)})};
@@ -254,7 +478,7 @@ constexpr auto operator|(Chain<As...> a, Chain<Bs...> b) {
 }
 
 // A single block used where a chain is expected.
-template <Block B>
+template <HasPorts B>
 constexpr auto as_chain(B b) {
   if constexpr (is_chain<B>::value) {
     return b;

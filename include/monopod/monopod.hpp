@@ -1,5 +1,5 @@
-// Umbrella header of the monopod core: signals, blocks, composition, the closed-loop
-// runner and the logger. Families have their own: <monopod/robots/robots.hpp>,
+// Umbrella header of the monopod core: signals, blocks, composition and port renaming,
+// the embeddable Controller, the hybrid closed-loop runner and the logger. Families have their own: <monopod/robots/robots.hpp>,
 // <monopod/laws/laws.hpp>, <monopod/integrators/integrators.hpp>.
 #pragma once
 
@@ -7,7 +7,10 @@
 #include <monopod/bus.hpp>
 #include <monopod/closed_loop.hpp>
 #include <monopod/compose.hpp>
+#include <monopod/controller.hpp>
+#include <monopod/hybrid.hpp>
 #include <monopod/logger.hpp>
 #include <monopod/plant.hpp>
+#include <monopod/rename.hpp>
 #include <monopod/signal.hpp>
 #include <monopod/types.hpp>

@@ -25,6 +25,7 @@ enum class Fault : std::uint32_t {
   nonfinite_output = 1u << 2,     // a computed output was not finite; a safe value was used
   integrator_failure = 1u << 3,   // the integrator refused the step (see its StepStatus)
   preview_underrun = 1u << 4,     // the preview window ran short of command samples
+  event_overflow = 1u << 5,       // more guard crossings in one tick than the runner allows (Zeno)
 };
 constexpr Fault operator|(Fault a, Fault b) noexcept {
   return static_cast<Fault>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b));

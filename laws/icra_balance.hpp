@@ -1,0 +1,41 @@
+// The ICRA 2021 balance controller as one chain, built in one place:
+//     Command | PreviewFilter<N> | ZeroInsertion | BalanceLaw<A> | TorqueMap
+// Gamba & Featherstone, "Balancing on a Springy Leg", ICRA 2021, Sections IV-V: the
+// command qc (a Schedule), the acausal preview filter over an N-sample window of period
+// `tick` with Tc(qa) from the robot's static balance over [qa_min, qa_max], the two zeros,
+// the pole-placement law (poles lambda1..3, lambda4 = -1/Tc) and the torque map.
+// Ports of the chain: inputs sig::q<n>, sig::dq<n> (n = Robot::fixed_dofs); outputs include
+// sig::tau3 (the hip torque) and every intermediate signal (qc, af, u, L, qa, tc, Lddd, ...).
+// Works for SpringyDip and RigidDip. Throws std::invalid_argument (from the Tc table) when
+// the robot cannot balance somewhere in [qa_min, qa_max].
+#pragma once
+
+#include <monopod/compose.hpp>
+#include <monopod/laws/balance_law.hpp>
+#include <monopod/laws/command.hpp>
+#include <monopod/laws/preview_filter.hpp>
+#include <monopod/laws/torque_map.hpp>
+#include <monopod/laws/zero_insertion.hpp>
+
+namespace monopod::laws {
+
+struct IcraBalanceOptions {
+  BalancePoles<double> poles{-20.0, -20.0, -20.0};  // rad/s, lambda1..3
+  double zero2 = -20.0, zero3 = -20.0;              // rad/s, the inserted zeros
+  double qa_min = -1.3, qa_max = 1.3;               // rad, range of the Tc(qa) table
+};
+
+template <int N, Angle A = Angle::relative, class Robot, int Cap = 16>
+[[nodiscard]] auto icra_balance(const Robot& robot, const Schedule<double, Cap>& schedule, double tick,
+                                const IcraBalanceOptions& o = {}) {
+  const auto table = balanced_tc_table(robot, A, o.qa_min, o.qa_max);
+  const PreviewFilter<N> filter{tick, table};
+  const Command<double, Cap> command{schedule, filter.preview_horizon()};
+  return command | filter | ZeroInsertion<double>{o.zero2, o.zero3} |
+         BalanceLaw<double, A, Robot>{robot, o.poles} | TorqueMap<double, Robot>{robot};
+}
+
+template <int N, class Robot, Angle A = Angle::relative, int Cap = 16>
+using IcraBalance = decltype(icra_balance<N, A>(std::declval<const Robot&>(), std::declval<const Schedule<double, Cap>&>(), 1.0));
+
+}  // namespace monopod::laws
