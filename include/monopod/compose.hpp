@@ -355,6 +355,7 @@ class Chain {
       const cvector z = initial_continuous();
       for (int k = n; k >= 1; --k) {
         const double t = t0 - k * tick;
+        if constexpr (Bus::template has<sig::t>) get<sig::t>(bus) = t;
         evaluate_pass<false, true>(s, z, bus, t, std::index_sequence_for<Bs...>{});
         evaluate_pass<true, true>(s, z, bus, t, std::index_sequence_for<Bs...>{});
         update_all<true>(s, bus, t, tick, std::index_sequence_for<Bs...>{});

@@ -12,3 +12,5 @@ target_include_directories(eigen_malloc_denied PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 set_target_properties(eigen_malloc_denied PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME alloc:eigen_malloc_denied_aborts COMMAND eigen_malloc_denied)
 set_tests_properties(alloc:eigen_malloc_denied_aborts PROPERTIES WILL_FAIL TRUE LABELS alloc)
+monopod_test(NAME test_core_hybrid SOURCES test_hybrid.cpp LABEL unit)
+monopod_test(NAME test_core_rename_controller SOURCES test_rename_controller.cpp LABEL unit)
