@@ -509,7 +509,7 @@ class ClosedLoop {
 
   template <class Observer>
   Fault integrate(double t0, double t1, const vector& x_start, Observer& observe) {
-    if constexpr (!wiring_ok) {
+    if constexpr (!wiring_ok || !integrator_size_ok) {
       return Fault::integrator_failure;
     } else {
       auto rhs = [this, t0, &x_start](double t, const vector& x, vector& dx) {

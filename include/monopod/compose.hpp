@@ -373,13 +373,18 @@ class Chain {
   const B& block() const noexcept {
     static_assert(detail::count_type<B, Bs...>() == 1 || check::chain_holds_block_once<B, Chain>::value,
                   "monopod: block lookup: the chain must hold exactly one block of the type asked for");
-    return std::get<static_cast<std::size_t>(detail::index_of_type<B, Bs...>())>(blocks_);
+    if constexpr (detail::count_type<B, Bs...>() == 1) {
+      return std::get<static_cast<std::size_t>(detail::index_of_type<B, Bs...>())>(blocks_);
+    } else {
+      return *static_cast<const B*>(nullptr);  // unreachable: the static_assert fired
+    }
   }
   template <class B>
   static auto& state_of(state& s) noexcept {
     static_assert(detail::count_type<B, Bs...>() == 1 || check::chain_holds_block_once<B, Chain>::value,
                   "monopod: block lookup: the chain must hold exactly one block of the type asked for");
-    return std::get<static_cast<std::size_t>(detail::index_of_type<B, Bs...>())>(s.blocks);
+    constexpr int k = detail::count_type<B, Bs...>() == 1 ? detail::index_of_type<B, Bs...>() : 0;
+    return std::get<static_cast<std::size_t>(k)>(s.blocks);
   }
   template <class B>
   static const auto& state_of(const state& s) noexcept {

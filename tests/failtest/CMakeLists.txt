@@ -19,3 +19,21 @@ monopod_failtest(undeclared_port "static assertion failed: monopod: undeclared p
                  "port_is_declared<failtest::Sneaky")
 monopod_failtest(duplicate_output "static assertion failed: monopod: duplicate output"
                  "single_producer<toy::PdLaw, toy::PdLaw")
+monopod_failtest(missing_feedthrough "static assertion failed: monopod: block concept: a block must declare `static constexpr bool direct_feedthrough`"
+                 "block_declares_direct_feedthrough<failtest::Forgetful>")
+monopod_failtest(missing_initial_state "static assertion failed: monopod: block concept: a block must have `state initial_state\\(\\) const`"
+                 "block_has_initial_state<failtest::Stateless>")
+monopod_failtest(integrator_size "static assertion failed: monopod: integrator size"
+                 "integrator_sized_for_loop<monopod::integrators::Rk4<3")
+monopod_failtest(rename_missing_port "static assertion failed: monopod: rename: the block has no port"
+                 "block_has_port_to_rename<toy::PdLaw, monopod::signal<monopod::tag::ddq, 1> >")
+monopod_failtest(rename_to_existing "static assertion failed: monopod: rename: the new tag is already"
+                 "renamed_tag_is_new<toy::PdLaw, monopod::tag::q>")
+monopod_failtest(block_lookup "static assertion failed: monopod: block lookup"
+                 "chain_holds_block_once<monopod::UnitDelay<monopod::signal<monopod::tag::q, 1>")
+monopod_failtest(controller_input "static assertion failed: monopod: Controller: the chain does not read this signal"
+                 "controller_reads_signal<monopod::Controller<toy::PdLaw>, monopod::signal<monopod::tag::ddq, 1> >")
+monopod_failtest(scalar_mismatch "static assertion failed: monopod: scalar mismatch"
+                 "scalars_agree<monopod::UnitDelay<monopod::signal<monopod::tag::tau, 1>, float>, float, double>")
+monopod_failtest(duplicate_bus_signal "static assertion failed: monopod: duplicate signal"
+                 "signals_are_unique<monopod::bus<double, monopod::signal<monopod::tag::q, 1>, monopod::signal<monopod::tag::q, 2> >")

@@ -1,0 +1,16 @@
+// Renaming a port to a tag the block already uses (tau onto q).
+#include <monopod/scenarios/damped_oscillator.hpp>
+
+namespace failtest {
+MONOPOD_SIGNAL_TAG(tau_raw, "N", "torque before a limit");
+}
+
+int main() {
+#ifdef MONOPOD_FAILTEST
+  auto law = monopod::rename<monopod::sig::tau<1>, monopod::tag::q>(toy::PdLaw{});
+#else
+  auto law = monopod::rename<monopod::sig::tau<1>, failtest::tau_raw>(toy::PdLaw{});
+#endif
+  (void)law;
+  return 0;
+}

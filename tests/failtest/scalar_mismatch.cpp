@@ -1,0 +1,13 @@
+// A float block chained to a double block.
+#include <monopod/scenarios/damped_oscillator.hpp>
+
+int main() {
+  using namespace monopod;
+#ifdef MONOPOD_FAILTEST
+  auto chain = toy::PdLaw{} | UnitDelay<sig::tau<1>, float>{};
+#else
+  auto chain = toy::PdLaw{} | UnitDelay<sig::tau<1>, double>{};
+#endif
+  (void)chain;
+  return 0;
+}
