@@ -29,11 +29,11 @@ const std::vector<JointState>& states() {
 
 template <int W>
 struct DslTick {
-  using Chain = Controller<W>;
+  using Chain = BalanceChain<W>;
   using TickBus =
       bus_of<double, typename monopod::detail::concat<signals<sig::q<3>, sig::dq<3>>, typename Chain::outputs>::type>;
   Chain chain = make_controller<W>(kTick);
-  typename Chain::state primed = primed_controller_state(chain, 0.0);
+  typename Chain::state primed = primed_controller_state(chain, 0.0, kTick);
   typename Chain::state s = primed;
   TickBus bus{};
   long k = 0;

@@ -23,7 +23,7 @@ constexpr double kDt = 1e-4;   // s: RK4 step = controller tick
 constexpr int kWindow = 2048;  // preview samples of kDt
 constexpr long kCycle = 4096;  // ticks between restarts
 
-using Chain = Controller<kWindow>;
+using Chain = BalanceChain<kWindow>;
 using Loop = sim::ClosedLoop<Plant, Chain, integrators::Rk4<NX>>;
 
 using HoldChain = decltype(as_chain(ConstantTorque{}));
@@ -33,7 +33,7 @@ constexpr long kHoldCycle = 1024;  // 0.1 s: the unbalanced robot has barely sta
 Loop make_loop() {
   Loop loop{plant(), make_controller<kWindow>(kDt), integrators::Rk4<NX>{}, {kDt, sim::Mode::continuous, 1}};
   loop.reset(0.0, standing_state());
-  loop.state().controller = primed_controller_state(loop.controller(), 0.0);
+  loop.state().controller = primed_controller_state(loop.controller(), 0.0, kDt);
   return loop;
 }
 }  // namespace
@@ -44,7 +44,7 @@ void check_mujoco_loop_matches() {
   Loop a = make_loop();
   MujocoLoop<Chain> b(a.controller(), kDt);
   b.install();
-  b.reset(0.0, standing_state(), primed_controller_state(a.controller(), 0.0));
+  b.reset(0.0, standing_state(), primed_controller_state(a.controller(), 0.0, kDt));
   const int steps = 1000;
   for (int i = 0; i < steps; ++i) {
     a.step();
@@ -81,7 +81,7 @@ BENCHMARK(BM_ClosedLoopStepRK4);
 
 static void BM_MuJoCoStepRK4(benchmark::State& state) {
   const Chain chain = make_controller<kWindow>(kDt);
-  const auto primed = primed_controller_state(chain, 0.0);
+  const auto primed = primed_controller_state(chain, 0.0, kDt);
   MujocoLoop<Chain> loop(chain, kDt);
   loop.install();
   loop.reset(0.0, standing_state(), primed);

@@ -57,7 +57,7 @@ static void landing(benchmark::State& state, sim::Mode mode) {
   integrators::AdaptiveOptions opts;
   opts.rtol = 1e-6;
   Loop loop{plant(), landing_controller(), Integrator{opts}, {kTick, mode, 1}};
-  const auto primed = primed_controller_state(loop.controller(), 0.0);
+  const auto primed = primed_controller_state(loop.controller(), 0.0, kTick);
   integrators::StepStats last{};
   Fault faults = Fault::none;
   const LoopAllocations allocs;

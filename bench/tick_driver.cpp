@@ -16,10 +16,10 @@ namespace {
 constexpr int kWindow = 2048;
 
 int balance(long k_max) {
-  using Chain = Controller<kWindow>;
+  using Chain = BalanceChain<kWindow>;
   using TickBus = bus_of<double, monopod::detail::concat<signals<sig::q<3>, sig::dq<3>>, Chain::outputs>::type>;
   const Chain chain = make_controller<kWindow>(1e-3);
-  auto s = primed_controller_state(chain, 0.0);
+  auto s = primed_controller_state(chain, 0.0, 1e-3);
   const auto states = near_balance_states(1024, 7);
   TickBus bus{};
   double sum = 0.0;
@@ -40,7 +40,6 @@ int rk4(long k_max) {
   constexpr double dt = 1e-4;
   sim::ClosedLoop loop{plant(), make_controller<kWindow>(dt), integrators::Rk4<NX>{}, {dt, sim::Mode::continuous, 1}};
   loop.reset(0.0, standing_state());
-  loop.state().controller = primed_controller_state(loop.controller(), 0.0);
   for (long k = 0; k < k_max; ++k) loop.step();
   std::printf("%.17g\n", loop.state().x(2));
   return 0;

@@ -1,5 +1,6 @@
-// Compose a balance controller from blocks, close the loop on the floating springy robot
-// standing on compliant ground, step the command, log, and write a CSV.
+// Compose a balance controller from blocks, insert a torque limit on its output, close the
+// loop on the floating springy robot standing on compliant ground, ramp the command, log,
+// and write a CSV.
 #include <cstdio>
 
 #include <monopod/integrators/embedded_rk.hpp>
@@ -7,6 +8,9 @@
 #include <monopod/monopod.hpp>
 #include <monopod/robots/floating_plant.hpp>
 #include <monopod/robots/presets.hpp>
+
+// A signal of our own: the torque map's output before the limit.
+MONOPOD_SIGNAL_TAG(tau3_raw, "N m", "hip torque before the limit");
 
 int main() {
   using namespace monopod;
@@ -22,7 +26,8 @@ int main() {
                         | preview                                                 // -> y, y', y''
                         | laws::ZeroInsertion<double>{-20.0, -20.0}              // -> u
                         | laws::BalanceLaw<double, Angle::relative>{robot, {-20, -20, -20}}  // -> L'''
-                        | laws::TorqueMap<double>{robot};                         // -> tau3
+                        | rename<sig::tau3, tau3_raw>(laws::TorqueMap<double>{robot})  // -> tau3_raw
+                        | Saturation<signal<tau3_raw, 1>, sig::tau3>{-8.0, 8.0};   // -> tau3, |.| <= 8 N m
 
   const robots::FloatingPlant plant{robot, contact::Compliant{}};
   integrators::AdaptiveOptions tolerances;
@@ -30,15 +35,14 @@ int main() {
   sim::ClosedLoop loop{plant, controller, integrators::DormandPrince54<decltype(plant)::state_size>{tolerances},
                        {tick, sim::Mode::continuous, 1}};
 
-  // Start balanced, foot at the depth where the ground carries the weight.
+  // Start balanced, foot at the depth where the ground carries the weight. reset() also
+  // primes the command and the preview window for t = 0.
   const auto balance = robots::balance_point(robot, 0.0, Angle::relative);
   Eigen::Matrix<double, 5, 1> q, dq = Eigen::Matrix<double, 5, 1>::Zero();
   q << 0.0, -2.02e-4, balance.q;
   loop.reset(0.0, decltype(plant)::pack(q, dq));
-  const auto& command = loop.controller().block<0>();
-  std::get<1>(loop.state().controller.blocks) = preview.primed_state([&](double t) { return command.value(t); }, 0.0);
 
-  sim::Logger<sig::t, sig::qc, sig::qa, sig::q<3>, sig::tau3> log{4000};
+  sim::Logger<sig::t, sig::qc, sig::qa, sig::q<3>, signal<tau3_raw, 1>, sig::tau3> log{4000};
   const Fault faults = loop.run_until(plan.t_end(), [&](const auto& l) { log.record(l.bus()); });
   log.write_csv("compose_pipeline.csv");
   std::printf("qa = %.4f rad after the ramp to 0.3 rad; faults: %u; %zu rows in compose_pipeline.csv\n",

@@ -2,8 +2,9 @@
 // simulated floating robot stepped in lock-step, at 1 kHz and then at 10 kHz.
 //
 // Each tick: sleep to an absolute deadline (clock_nanosleep, CLOCK_MONOTONIC,
-// TIMER_ABSTIME), sense (plant outputs onto the bus), compute (Command | PreviewFilter |
-// ZeroInsertion | BalanceLaw | TorqueMap, evaluate + update: the timed "latency"), then let
+// TIMER_ABSTIME), sense (plant outputs into a sensor bus), compute (monopod::Controller
+// over laws::icra_balance: Command | PreviewFilter | ZeroInsertion | BalanceLaw |
+// TorqueMap, one tick() = evaluate + update: the timed "latency"), then let
 // the simulated plant advance one tick under the held torque (RK4 substeps, as a real
 // robot would move between samples). A tick whose work ends after the next deadline is a
 // deadline miss. SCHED_FIFO and mlockall are requested and, when refused (no
@@ -31,6 +32,7 @@
 
 #include <monopod/closed_loop.hpp>
 #include <monopod/compose.hpp>
+#include <monopod/controller.hpp>
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/laws/laws.hpp>
 #include <monopod/robots/floating_plant.hpp>
@@ -58,16 +60,15 @@ timespec to_timespec(std::int64_t ns) {
 // hold: qc = 0 (the robot stands at its balance point); ramp: after 0.2 s, qc goes to
 // 0.3 rad at 1 rad/s, holds 0.5 s and comes back.
 auto make_controller(const Robot& robot, double tick, bool ramp) {
-  const laws::BalancePoles<double> poles{-20.0, -20.0, -20.0};
-  const laws::PreviewFilter<kWindow> pf(tick, laws::balanced_tc_table<129>(robot, robots::Angle::relative, -1.5, 1.5));
   laws::Schedule<double, 16> schedule(0.2, 0.0);
   if (ramp) schedule.ramp(1.0, 0.3).hold(0.5).ramp(1.0, 0.0);
-  const laws::Command<> command(schedule, pf.preview_horizon());
-  return command | pf | laws::ZeroInsertion<>(poles) | laws::BalanceLaw<double, robots::Angle::relative>(robot, poles) |
-         laws::TorqueMap<double>(robot);
+  laws::IcraBalanceOptions o;
+  o.qa_min = -1.5;
+  o.qa_max = 1.5;
+  return Controller{laws::icra_balance<kWindow>(robot, schedule, tick, o), tick};
 }
-using Chain = decltype(make_controller(std::declval<const Robot&>(), 1e-3, false));
-using Bus = sim::ClosedLoop<SpringyPlant, Chain, integrators::Rk4<NX>>::bus_type;
+using Sensors = bus_of<double, SpringyPlant::outputs>;  // what the robot's sensors give
+using Actuators = bus<double, sig::tau3>;               // what the controller commands
 
 struct Percentiles {
   double p50, p99, max;
@@ -90,10 +91,8 @@ struct RunResult {
 RunResult run(const SpringyPlant& plant, double rate_hz, double seconds, double plant_dt, bool ramp) {
   const double tick = 1.0 / rate_hz;
   const int substeps = std::max(1, static_cast<int>(std::lround(tick / plant_dt)));
-  const Chain chain = make_controller(plant.robot(), tick, ramp);
-  auto cs = chain.initial_state();
-  const auto& command = chain.block<0>();
-  std::get<1>(cs.blocks) = chain.block<1>().primed_state([&](double t) { return command.value(t); }, 0.0);
+  auto ctrl = make_controller(plant.robot(), tick, ramp);
+  ctrl.initialize(0.0);  // states reset, command and preview window primed
 
   // Standing at the balance point, foot at the static contact depth.
   const Eigen::Vector3d qj = robots::balance_point(plant.robot(), 0.0, robots::Angle::relative).q;
@@ -103,10 +102,11 @@ RunResult run(const SpringyPlant& plant, double rate_hz, double seconds, double 
   dq.setZero();
   SpringyPlant::vector x = SpringyPlant::pack(q, dq);
 
-  Bus bus{};
+  Sensors sensors{};
+  Actuators actuators{};
   integrators::Rk4<NX> rk4;
   const auto rhs = [&](double t, const SpringyPlant::vector& xs, SpringyPlant::vector& dx) {
-    const port_view<SpringyPlant, Bus, SpringyPlant::inputs, false> u{bus};
+    const port_view<SpringyPlant, Actuators, SpringyPlant::inputs, false> u{actuators};
     plant.derivative(t, xs, u, dx);
   };
   auto f = rhs;
@@ -124,15 +124,14 @@ RunResult run(const SpringyPlant& plant, double rate_hz, double seconds, double 
     }
     const std::int64_t woke = now_ns();
     const double t = static_cast<double>(k) * tick;
-    get<sig::t>(bus) = t;
-    const port_view<SpringyPlant, Bus, SpringyPlant::outputs, true> y{bus};
+    const port_view<SpringyPlant, Sensors, SpringyPlant::outputs, true> y{sensors};
     plant.output(t, x, y);
     const std::int64_t c0 = now_ns();
-    chain.evaluate(cs, bus, t);
-    chain.update(cs, bus, t, tick);
+    ctrl.tick(sensors);  // evaluate at t, advance one period
     const std::int64_t c1 = now_ns();
-    if (!std::isfinite(get<sig::tau3>(bus))) {
-      get<sig::tau3>(bus) = 0.0;
+    get<sig::tau3>(actuators) = ctrl.output<sig::tau3>();
+    if (!std::isfinite(get<sig::tau3>(actuators))) {
+      get<sig::tau3>(actuators) = 0.0;
       faulted = true;
     }
     double ts_sim = t;
@@ -145,7 +144,7 @@ RunResult run(const SpringyPlant& plant, double rate_hz, double seconds, double 
     if (done > deadline + period) ++misses;
   }
   RunResult r{rate_hz, ticks, misses, percentiles(latency), percentiles(jitter), percentiles(plant_ns), x(4),
-              get<sig::qc>(bus), x(1), faulted};
+              ctrl.output<sig::qc>(), x(1), faulted};
   return r;
 }
 

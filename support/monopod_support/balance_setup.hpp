@@ -16,6 +16,7 @@
 
 #include <monopod/closed_loop.hpp>
 #include <monopod/compose.hpp>
+#include <monopod/controller.hpp>
 #include <monopod/integrators/compliant_contact.hpp>
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
@@ -50,22 +51,24 @@ inline laws::Schedule<double, 16> tracking_schedule() { return laws::icra2021_tr
 template <int N>
 auto make_controller(double tick, const laws::Schedule<double, 16>& schedule = tracking_schedule(),
                      const laws::BalancePoles<double>& p = poles()) {
-  const laws::PreviewFilter<N> pf(tick, tc_table());
-  const laws::Command<> command(schedule, pf.preview_horizon());
-  return command | pf | laws::ZeroInsertion<>(p.lambda2, p.lambda3) |
-         laws::BalanceLaw<double, Angle::relative>(icra_robot(), p) | laws::TorqueMap<double>(icra_robot());
+  laws::IcraBalanceOptions o;
+  o.poles = p;
+  o.zero2 = p.lambda2;
+  o.zero3 = p.lambda3;
+  o.qa_min = -1.5;
+  o.qa_max = 1.5;
+  return laws::icra_balance<N>(icra_robot(), schedule, tick, o);
 }
 template <int N>
-using Controller = decltype(make_controller<N>(1e-3));
+using BalanceChain = decltype(make_controller<N>(1e-3));
 
 // A controller state with a full preview window at t0, as a running controller has: the
 // initial (empty-window) state would take the cheap under-run branch for N ticks.
 template <class Chain>
-typename Chain::state primed_controller_state(const Chain& c, double t0) {
-  auto s = c.initial_state();
-  const auto& command = c.template block<0>();
-  std::get<1>(s.blocks) = c.template block<1>().primed_state([&](double t) { return command.value(t); }, t0);
-  return s;
+typename Chain::state primed_controller_state(const Chain& c, double t0, double tick) {
+  monopod::Controller<Chain> ctl{c, tick};
+  ctl.initialize(t0);
+  return ctl.state();
 }
 
 // The balance point for qa = q3 = 0 (q1 ~ 0.539 rad, q2 ~ -0.00968 m).

@@ -55,7 +55,7 @@ TEST_CASE("the balance controller on the floating robot matches MuJoCo's RK4 to 
   const auto chain = make_controller<2048>(kDt);
   Plant::vector end;
   const double diff = max_state_difference(
-      chain, standing_state(), 1000, [](const auto& c) { return primed_controller_state(c, 0.0); }, &end);
+      chain, standing_state(), 1000, [](const auto& c) { return primed_controller_state(c, 0.0, kDt); }, &end);
   MESSAGE("0.1 s of balancing: max |x_monopod - x_mujoco| = " << diff);
   CHECK(diff < 1e-9);
 }

@@ -4,11 +4,16 @@
 
 #include <cmath>
 
-#include <monopod/scenarios/springy_leg.hpp>
+#include <monopod/integrators/compliant_contact.hpp>
+#include <monopod/integrators/embedded_rk.hpp>
+#include <monopod/laws/laws.hpp>
+#include <monopod/monopod.hpp>
+#include <monopod/robots/floating_plant.hpp>
+#include <monopod/robots/presets.hpp>
+#include <monopod/robots/static_balance.hpp>
 
 namespace balance_test {
 using namespace monopod;
-using scenarios::springy_leg_detail::make_controller;
 
 inline constexpr double tick = 1e-3;
 
@@ -23,7 +28,7 @@ auto make_loop(const Robot& robot, const laws::Schedule<double, 16>& schedule) {
   integrators::AdaptiveOptions io;
   io.rtol = 1e-6;
   io.atol = 1e-9;
-  auto ctrl = make_controller(robot, schedule, tick, {-20, -20, -20}, -20, -20);
+  auto ctrl = laws::icra_balance<2048>(robot, schedule, tick);  // poles and zeros at -20
   using Plant = decltype(plant);
   sim::ClosedLoop loop{plant, ctrl, integrators::DormandPrince54<Plant::state_size>{io},
                        {tick, sim::Mode::continuous, 1}};
@@ -35,10 +40,7 @@ auto make_loop(const Robot& robot, const laws::Schedule<double, 16>& schedule) {
     q << 0, -static_depth(robot.total_mass() * robot.params().g), bp.q(0), bp.q(2);
   }
   dq.setZero();
-  loop.reset(0.0, Plant::pack(q, dq));
-  const auto& command = loop.controller().template block<0>();
-  std::get<1>(loop.state().controller.blocks) =
-      loop.controller().template block<1>().primed_state([&](double t) { return command.value(t); }, 0.0);
+  loop.reset(0.0, Plant::pack(q, dq));  // also primes the command and the preview window
   return loop;
 }
 
