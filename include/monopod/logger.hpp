@@ -1,4 +1,5 @@
-// A preallocated logger of named signals, written to CSV after the run.
+// A preallocated logger of named signals, written to CSV after the run, and a log of the
+// hybrid runner's events (EventLog, at the end).
 //
 // Logger<Sigs...> reserves `capacity` rows at construction; record(bus) copies the
 // listed signals out of any bus that carries them (a missing one is a compile-time
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -107,6 +109,70 @@ class Logger {
   std::size_t rows_ = 0;
   std::size_t dropped_ = 0;
   std::vector<double> data_;
+};
+
+// EventLog<Vector>: the events a hybrid run reported (see hybrid.hpp), preallocated like the
+// Logger. Pass it as the observer's on_event target (or call record() from one). Columns
+// of write_csv(): t, guard, name, mode_before, mode_after, x_before_0.., x_after_0..
+template <class Vector>
+class EventLog {
+ public:
+  explicit EventLog(std::size_t capacity) : capacity_{capacity} {
+    if (capacity == 0) throw std::invalid_argument("capacity = 0, should be >= 1");
+    events_.reserve(capacity);
+  }
+  template <class E>
+  bool record(const E& e) noexcept {
+    if (events_.size() == capacity_) {
+      ++dropped_;
+      return false;
+    }
+    events_.push_back(Entry{e.t, e.guard, e.name, e.mode_before, e.mode_after, e.x_before, e.x_after});
+    return true;
+  }
+  struct Entry {
+    double t;
+    int guard;
+    const char* name;
+    int mode_before, mode_after;
+    Vector x_before, x_after;
+  };
+  const std::vector<Entry>& entries() const noexcept { return events_; }
+  std::size_t size() const noexcept { return events_.size(); }
+  std::size_t dropped() const noexcept { return dropped_; }
+  void clear() noexcept {
+    events_.clear();
+    dropped_ = 0;
+  }
+  // Times of the events called `name`, in order.
+  std::vector<double> times(std::string_view name) const {
+    std::vector<double> t;
+    for (const auto& e : events_)
+      if (name == e.name) t.push_back(e.t);
+    return t;
+  }
+
+  void write_csv(const std::string& path) const {
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error("cannot open " + path + " for writing");
+    out << "t,guard,name,mode_before,mode_after";
+    for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ",x_before_" << i;
+    for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ",x_after_" << i;
+    out << '\n';
+    out.precision(17);
+    for (const auto& e : events_) {
+      out << e.t << ',' << e.guard << ',' << e.name << ',' << e.mode_before << ',' << e.mode_after;
+      for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ',' << e.x_before(i);
+      for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ',' << e.x_after(i);
+      out << '\n';
+    }
+    if (!out) throw std::runtime_error("write failed: " + path);
+  }
+
+ private:
+  std::size_t capacity_;
+  std::size_t dropped_ = 0;
+  std::vector<Entry> events_;
 };
 
 }  // namespace monopod::sim

@@ -219,3 +219,21 @@ TEST_CASE("a copied state continues bit-identically, integrator buffers included
   CHECK(loop.state().x == first);  // exactly
   CHECK(loop.integrator().stats().accepted == steps);
 }
+
+TEST_CASE("an EventLog keeps every event, bounded by its capacity") {
+  sim::ClosedLoop loop{BouncingBall{}, Idle{}, integrators::DormandPrince54<2>{}, {1e-2, sim::Mode::continuous, 1}};
+  loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
+  sim::EventLog<Vec<double, 2>> log{3};
+  struct {
+    sim::EventLog<Vec<double, 2>>* log;
+    void on_tick(const decltype(loop)&) {}
+    void on_event(const decltype(loop)&, const decltype(loop)::event_type& e) { log->record(e); }
+  } observer{&log};
+  loop.run_until(2.5, observer);
+  CHECK(log.size() == 3);
+  CHECK(log.dropped() > 0);
+  const auto impacts = log.times("impact");
+  REQUIRE(!impacts.empty());
+  CHECK(impacts[0] == doctest::Approx(std::sqrt(2 / g)).epsilon(1e-12));
+  CHECK(loop.state().events == static_cast<long>(log.size() + log.dropped()));
+}
