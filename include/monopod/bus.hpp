@@ -148,6 +148,9 @@ class port_view<Block, Bus, signals<Declared...>, Mutable> {
                   "monopod: undeclared port: a block reaches a signal missing from its inputs/outputs lists");
     return monopod::get<Sig>(bus_);
   }
+  // The whole bus, for combinators that evaluate a sub-chain in place (monopod::Switch);
+  // a block reaches its ports through get<Sig>, never through this.
+  constexpr bus_type& underlying_bus() const noexcept { return bus_; }
 
  private:
   bus_type& bus_;

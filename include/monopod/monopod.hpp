@@ -13,4 +13,5 @@
 #include <monopod/plant.hpp>
 #include <monopod/rename.hpp>
 #include <monopod/signal.hpp>
+#include <monopod/switch.hpp>
 #include <monopod/types.hpp>
