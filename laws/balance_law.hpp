@@ -23,7 +23,7 @@
 // Fault::nonfinite_input and give L = 0, qa = 0, L''' = 0.
 //
 // Robots: SpringyDip<S> (q = (q1, q2, q3)) or RigidDip<S> (q = (q1, q3), joint 2 locked): the
-// rigid model is padded to the same eq. (7) form with q2' = 0 (see fixed_model.hpp).
+// rigid model is padded to the same eq. (7) form with q2' = 0 (see robots/dip_fixed_model.hpp).
 //
 // Ports (n = Robot::fixed_dofs: 3 springy, 2 rigid)
 //   inputs   sig::q<n>   [rad, m, rad]         fixed-base joint positions
@@ -44,7 +44,7 @@
 #include <Eigen/Core>
 
 #include <monopod/block.hpp>
-#include <monopod/laws/fixed_model.hpp>
+#include <monopod/robots/dip_fixed_model.hpp>
 #include <monopod/laws/pole_placement.hpp>
 #include <monopod/laws/preview_filter.hpp>
 #include <monopod/laws/signals.hpp>
@@ -61,13 +61,13 @@ struct BalanceLawOptions {
   S tc_max = S(10);                 // [s] largest (Y1 -> 0 sends Tc to infinity)
   S singular_tolerance = S(1e-6);   // relative threshold on D
   void validate() const {
-    const double a = static_cast<double>(tc_min), b = static_cast<double>(tc_max);
+    const double a = monopod::value_of(tc_min), b = monopod::value_of(tc_max);
     if (!(a > 0.0) || !std::isfinite(a))
       throw std::invalid_argument("tc_min = " + detail::number(a) + ", should be > 0 (s)");
     if (!(b > a) || !std::isfinite(b))
       throw std::invalid_argument("tc_max = " + detail::number(b) + ", should be finite and > tc_min = " +
                                   detail::number(a) + " (s)");
-    const double e = static_cast<double>(singular_tolerance);
+    const double e = monopod::value_of(singular_tolerance);
     if (!(e >= 0.0) || !(e < 1.0))
       throw std::invalid_argument("singular_tolerance = " + detail::number(e) + ", should be in [0, 1)");
   }
@@ -149,7 +149,7 @@ struct BalanceLaw {
       e.fault = Fault::nonfinite_input;
       return e;
     }
-    const auto m = detail::fixed_model<S>(robot_, q, dq);
+    const auto m = robots::dip::fixed_model<S>(robot_, q, dq);
     const S g = robot_.params().g;
     const S mass = robot_.total_mass();
     e.L(0) = m.H.row(1).template tail<3>().dot(m.dq);
@@ -192,7 +192,7 @@ struct BalanceLaw {
   void update(state& s, const In& in, double, double) const {
     const Vec& q = get<sig::q<n>>(in);
     if (!detail::all_finite(q)) return;
-    const auto m = detail::fixed_model<S>(robot_, q, Vec::Zero().eval());
+    const auto m = robots::dip::fixed_model<S>(robot_, q, Vec::Zero().eval());
     const auto ys = plant_ys<A>(m.H, robot_.params().g, opt_);
     if (ys.safe) s = state{ys.Y1, ys.Y2, ys.Tc};
   }
@@ -215,7 +215,7 @@ template <int M = 129, class Robot, class S = typename Robot::Scalar>
   return TcTable<S, M>(qa_min, qa_max, [&](S qa) {
     const auto bp = robots::balance_point(robot, qa, angle);
     if (!bp.converged)
-      throw std::invalid_argument("qa = " + detail::number(static_cast<double>(qa)) +
+      throw std::invalid_argument("qa = " + detail::number(monopod::value_of(qa)) +
                                   ": the static balance did not converge");
     return bp.Tc;
   });

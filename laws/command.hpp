@@ -53,7 +53,7 @@ class Schedule {
   Schedule(double t_start, S q_initial) : t_start_(t_start), q_initial_(q_initial), t_end_(t_start), q_end_(q_initial) {
     if (!std::isfinite(t_start)) throw std::invalid_argument("t_start = " + detail::number(t_start) + ", should be finite (s)");
     if (!detail::finite(q_initial))
-      throw std::invalid_argument("q_initial = " + detail::number(static_cast<double>(q_initial)) + ", should be finite (rad)");
+      throw std::invalid_argument("q_initial = " + detail::number(monopod::value_of(q_initial)) + ", should be finite (rad)");
   }
 
   Schedule& hold(double duration) {
@@ -62,11 +62,11 @@ class Schedule {
     return *this;
   }
   Schedule& ramp(S rate, S target) {
-    positive("rate", static_cast<double>(rate));
+    positive("rate", monopod::value_of(rate));
     if (!detail::finite(target))
-      throw std::invalid_argument("target = " + detail::number(static_cast<double>(target)) + ", should be finite (rad)");
+      throw std::invalid_argument("target = " + detail::number(monopod::value_of(target)) + ", should be finite (rad)");
     const S dq = target - q_end_;
-    const double duration = std::abs(static_cast<double>(dq)) / static_cast<double>(rate);
+    const double duration = std::abs(monopod::value_of(dq)) / monopod::value_of(rate);
     if (duration == 0.0) return *this;  // already there
     const S signed_rate = dq > S(0) ? rate : S(-rate);
     push({SegmentKind::ramp, t_end_, duration, q_end_, target, signed_rate, S(0), S(0)});
@@ -74,10 +74,10 @@ class Schedule {
   }
   Schedule& sine(S amplitude, S frequency, int cycles) {
     if (!detail::finite(amplitude))
-      throw std::invalid_argument("amplitude = " + detail::number(static_cast<double>(amplitude)) + ", should be finite (rad)");
-    positive("frequency", static_cast<double>(frequency));
+      throw std::invalid_argument("amplitude = " + detail::number(monopod::value_of(amplitude)) + ", should be finite (rad)");
+    positive("frequency", monopod::value_of(frequency));
     if (cycles < 1) throw std::invalid_argument("cycles = " + std::to_string(cycles) + ", should be >= 1");
-    const double duration = cycles / static_cast<double>(frequency);
+    const double duration = cycles / monopod::value_of(frequency);
     push({SegmentKind::sine, t_end_, duration, q_end_, q_end_, S(0), amplitude,
           S(2 * std::numbers::pi) * frequency});
     return *this;

@@ -26,6 +26,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <monopod/scalar.hpp>
+
 namespace monopod::laws {
 
 // a = (a0, a1, a2, a3) with prod_{i=1..4} (s - lambda_i) = s^4 + a3 s^3 + a2 s^2 + a1 s + a0.
@@ -92,9 +94,9 @@ template <class S>
 struct BalancePoles {
   S lambda1 = S(-20), lambda2 = S(-20), lambda3 = S(-20);
   void validate() const {
-    detail::require_stable_pole("lambda1", static_cast<double>(lambda1));
-    detail::require_stable_pole("lambda2", static_cast<double>(lambda2));
-    detail::require_stable_pole("lambda3", static_cast<double>(lambda3));
+    detail::require_stable_pole("lambda1", monopod::value_of(lambda1));
+    detail::require_stable_pole("lambda2", monopod::value_of(lambda2));
+    detail::require_stable_pole("lambda3", monopod::value_of(lambda3));
   }
 };
 

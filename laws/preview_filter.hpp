@@ -79,18 +79,18 @@ class TcTable {
   // Samples tc_of_qa(qa) at the M nodes (construction time only: may be expensive).
   template <class F>
   TcTable(S qa_min, S qa_max, F&& tc_of_qa) : qa_min_(qa_min), qa_max_(qa_max) {
-    if (!(static_cast<double>(qa_max) > static_cast<double>(qa_min)) || !detail::finite(qa_min) ||
+    if (!(monopod::value_of(qa_max) > monopod::value_of(qa_min)) || !detail::finite(qa_min) ||
         !detail::finite(qa_max))
-      throw std::invalid_argument("qa_max = " + detail::number(static_cast<double>(qa_max)) +
+      throw std::invalid_argument("qa_max = " + detail::number(monopod::value_of(qa_max)) +
                                   ", should be finite and > qa_min = " +
-                                  detail::number(static_cast<double>(qa_min)));
+                                  detail::number(monopod::value_of(qa_min)));
     step_ = (qa_max_ - qa_min_) / S(M - 1);
     for (int i = 0; i < M; ++i) {
       const S qa = qa_min_ + S(i) * step_;
       values_[idx(i)] = S(tc_of_qa(qa));
-      const double v = static_cast<double>(values_[idx(i)]);
+      const double v = monopod::value_of(values_[idx(i)]);
       if (!(v > 0.0) || !std::isfinite(v))
-        throw std::invalid_argument("Tc(qa = " + detail::number(static_cast<double>(qa)) +
+        throw std::invalid_argument("Tc(qa = " + detail::number(monopod::value_of(qa)) +
                                     ") = " + detail::number(v) + ", should be > 0 and finite (s)");
     }
     for (int i = 0; i < M; ++i) {
@@ -168,7 +168,7 @@ struct PreviewFilter {
 
   // h: sample period of the window [s] = the controller tick; table: Tc(qa).
   PreviewFilter(S sample_period, TcTable<S, M> table) : h_(sample_period), table_(std::move(table)) {
-    const double h = static_cast<double>(sample_period);
+    const double h = monopod::value_of(sample_period);
     if (!(h > 0.0) || !std::isfinite(h))
       throw std::invalid_argument("sample_period = " + detail::number(h) +
                                   ", should be > 0 and finite (s)");
@@ -178,9 +178,9 @@ struct PreviewFilter {
 
   [[nodiscard]] S sample_period() const noexcept { return h_; }
   // The lead that sig::qc_ahead must have: qc_ahead(t) = qc(t + preview_horizon()).
-  [[nodiscard]] double preview_horizon() const noexcept { return static_cast<double>(h_) * N; }
+  [[nodiscard]] double preview_horizon() const noexcept { return monopod::value_of(h_) * N; }
   // Span of one window, (N - 1) h [s].
-  [[nodiscard]] double window_span() const noexcept { return static_cast<double>(h_) * (N - 1); }
+  [[nodiscard]] double window_span() const noexcept { return monopod::value_of(h_) * (N - 1); }
   [[nodiscard]] const TcTable<S, M>& tc_table() const noexcept { return table_; }
 
   state initial_state() const { return state{}; }
@@ -190,7 +190,7 @@ struct PreviewFilter {
   state primed_state(F&& qc_at, double t0) const {
     state s{};
     for (int i = 0; i < N; ++i) {
-      const S w = S(qc_at(t0 + static_cast<double>(h_) * i));
+      const S w = S(qc_at(t0 + monopod::value_of(h_) * i));
       s.ring[static_cast<std::size_t>(i)] = detail::finite(w) ? w : (i > 0 ? s.ring[static_cast<std::size_t>(i - 1)] : S(0));
       if (!detail::finite(w)) s.bad_ticks = i + 1;
     }
@@ -241,7 +241,7 @@ struct PreviewFilter {
       w = s.count > 0 ? far_end(s) : S(0);
       s.bad_ticks = N;
     }
-    const double h = static_cast<double>(h_);
+    const double h = monopod::value_of(h_);
     if (!(std::abs(dt - h) <= 1e-9 * h)) s.mistimed_ticks = N;
     if (s.count < N) {
       s.ring[static_cast<std::size_t>((s.head + s.count) % N)] = w;
@@ -326,7 +326,7 @@ struct PreviewFilter {
 
   // y(t) inside the first interval [t_front, t_front + h]: the exact step from y1 back to t.
   [[nodiscard]] S value_at(const state& s, double t) const noexcept {
-    const double h = static_cast<double>(h_);
+    const double h = monopod::value_of(h_);
     double tau = t - s.t_front;  // position inside the first interval
     if (tau < 0.0) tau = 0.0;
     if (tau > h) tau = h;

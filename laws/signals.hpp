@@ -1,4 +1,6 @@
-// Signal tags added by the laws family (the core tags live in <monopod/signal.hpp>).
+// Signal tags added by the laws family (the core tags live in <monopod/signal.hpp>, the
+// double inverted pendulum's qa, qc, af, u, tc, L, Lddd, tau3, tau_s in
+// <monopod/robots/dip_signals.hpp>, included here because every law of this family reads them).
 //
 //   sig::qc_ahead        [rad] the command at the far end of the preview window,
 //                        qc(t + horizon); published by laws::Command, read by
@@ -11,8 +13,8 @@
 // "duplicate output"), so blocks that sit in the same chain cannot all write sig::status.
 #pragma once
 
-#include <cmath>
-
+#include <monopod/robots/dip_signals.hpp>
+#include <monopod/scalar.hpp>
 #include <monopod/signal.hpp>
 
 namespace monopod {
@@ -33,10 +35,10 @@ using torque_status = fault_signal<tag::torque_status>;
 }  // namespace sig
 
 namespace laws::detail {
-// Finite-value test for any scalar that converts to double.
+// Finite-value test for any scalar, dual numbers included (the value part).
 template <class S>
 inline bool finite(const S& x) noexcept {
-  return std::isfinite(static_cast<double>(x));
+  return monopod::is_finite(x);
 }
 template <class Derived>
 inline bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {

@@ -39,7 +39,7 @@
 #include <Eigen/Core>
 
 #include <monopod/block.hpp>
-#include <monopod/laws/fixed_model.hpp>
+#include <monopod/robots/dip_fixed_model.hpp>
 #include <monopod/laws/signals.hpp>
 #include <monopod/robots/springy_dip.hpp>
 
@@ -90,7 +90,7 @@ struct TorqueMap {
       r.fault = Fault::nonfinite_input;
       return r;
     }
-    const auto m = detail::fixed_model<S>(robot_, q, dq);
+    const auto m = robots::dip::fixed_model<S>(robot_, q, dq);
     const S g = robot_.params().g;
     S tau_s = S(0);
     if constexpr (n == 3) tau_s = Src == SpringSource::model ? robot_.spring_force(q(1), dq(1)) : tau_s_in;
@@ -103,7 +103,7 @@ struct TorqueMap {
     const Eigen::Matrix<S, 3, 1> c0 = cross(r1, r2), c1 = cross(r2, r0), c2 = cross(r0, r1);
     const S det = r0.dot(c0);
     const S scale = sqrt(r0.squaredNorm() * r1.squaredNorm() * r2.squaredNorm());
-    if (!(std::abs(static_cast<double>(det)) > 1e-9 * static_cast<double>(scale))) {
+    if (!(std::abs(monopod::value_of(det)) > 1e-9 * monopod::value_of(scale))) {
       r.fault = Fault::singular_configuration;
       return r;
     }

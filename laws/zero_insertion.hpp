@@ -38,8 +38,8 @@ struct ZeroInsertion {
 
   // lambda2, lambda3 [rad/s] < 0: the same values as the balance law's lambda2, lambda3.
   ZeroInsertion(S lambda2, S lambda3) : l2_(lambda2), l3_(lambda3) {
-    detail::require_stable_pole("lambda2", static_cast<double>(lambda2));
-    detail::require_stable_pole("lambda3", static_cast<double>(lambda3));
+    detail::require_stable_pole("lambda2", monopod::value_of(lambda2));
+    detail::require_stable_pole("lambda3", monopod::value_of(lambda3));
     c1_ = S(1) / l2_ + S(1) / l3_;
     c2_ = S(1) / (l2_ * l3_);
   }

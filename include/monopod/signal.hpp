@@ -1,6 +1,6 @@
 // Named signals: the ports by which blocks connect.
 //
-// A signal is a type `signal<Tag, N>`: Tag names the quantity (q, dq, tau3, ...), N is its
+// A signal is a type `signal<Tag, N>`: Tag names the quantity (q, dq, foot, ...), N is its
 // size. Ports connect by tag; two blocks that disagree on the size of the same tag fail to
 // compile with "size mismatch" (see <monopod/compose.hpp>). The value carried for a scalar
 // type S is S when N == 1 and Eigen::Matrix<S, N, 1> otherwise.
@@ -72,25 +72,16 @@ struct signals {
     static constexpr const char* description = WHAT; \
   }
 
-// The standard tags. Angles in rad, lengths in m, time in s.
+// The core tags: those any robot or runner may use. Angles in rad, lengths in m, time in s.
+// Tags of one robot family live with it (the double inverted pendulum's qa, tau3, L, ... in
+// <monopod/robots/dip_signals.hpp>).
 namespace tag {
 MONOPOD_SIGNAL_TAG(t, "s", "time");
-MONOPOD_SIGNAL_TAG(q, "m|rad", "joint positions (floating: x, y, q1, q2, q3; fixed: q1, q2, q3)");
+MONOPOD_SIGNAL_TAG(q, "m|rad", "joint positions (the robot's sensor order)");
 MONOPOD_SIGNAL_TAG(dq, "m/s|rad/s", "joint velocities, same order as q");
-MONOPOD_SIGNAL_TAG(qa, "rad", "actuated-joint angle the balance law controls (q3 or q1+q3)");
-MONOPOD_SIGNAL_TAG(qc, "rad", "commanded qa");
-MONOPOD_SIGNAL_TAG(qc_rate, "rad/s", "time derivative of the command");
-MONOPOD_SIGNAL_TAG(qc_accel, "rad/s^2", "second time derivative of the command");
-MONOPOD_SIGNAL_TAG(af, "rad", "acausal-filter output y and its derivatives (y, y', y'')");
-MONOPOD_SIGNAL_TAG(u, "rad", "balance-law input after zero insertion");
-MONOPOD_SIGNAL_TAG(tc, "s", "toppling time constant Tc used by the filter and the law");
-MONOPOD_SIGNAL_TAG(L, "N m s", "angular momentum about the support point and its derivatives");
-MONOPOD_SIGNAL_TAG(Lddd, "N m/s", "third derivative of L commanded by the balance law");
 MONOPOD_SIGNAL_TAG(tau, "N|N m", "generalised actuator forces");
-MONOPOD_SIGNAL_TAG(tau3, "N m", "torque at the actuated joint 3");
-MONOPOD_SIGNAL_TAG(tau_s, "N", "spring force on joint 2 (measured or estimated)");
-MONOPOD_SIGNAL_TAG(spring_hat, "N/m, N s/m", "estimated spring stiffness and damping");
 MONOPOD_SIGNAL_TAG(ddq, "m/s^2|rad/s^2", "joint accelerations");
+MONOPOD_SIGNAL_TAG(foot, "m, m/s", "foot point (contact point 0) position and velocity (x, y, dx, dy)");
 MONOPOD_SIGNAL_TAG(foot_force, "N", "ground force on the foot (fx, fy)");
 MONOPOD_SIGNAL_TAG(status, "-", "fault bits");
 }  // namespace tag
@@ -105,18 +96,7 @@ template <int N>
 using ddq = signal<tag::ddq, N>;
 template <int N>
 using tau = signal<tag::tau, N>;
-using qa = signal<tag::qa, 1>;
-using qc = signal<tag::qc, 1>;
-using qc_rate = signal<tag::qc_rate, 1>;
-using qc_accel = signal<tag::qc_accel, 1>;
-using af = signal<tag::af, 3>;
-using u = signal<tag::u, 1>;
-using tc = signal<tag::tc, 1>;
-using L = signal<tag::L, 3>;  // (L, L', L'')
-using Lddd = signal<tag::Lddd, 1>;
-using tau3 = signal<tag::tau3, 1>;
-using tau_s = signal<tag::tau_s, 1>;
-using spring_hat = signal<tag::spring_hat, 2>;
+using foot = signal<tag::foot, 4>;
 using foot_force = signal<tag::foot_force, 2>;
 using status = fault_signal<tag::status>;
 }  // namespace sig

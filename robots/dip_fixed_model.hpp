@@ -1,4 +1,7 @@
-// The fixed-base model the balance law and the torque map read, for either robot.
+// The DIP family's fixed-base model: what the balance law and the torque map read, for
+// SpringyDip and RigidDip alike. It belongs to this robot family (the eq. (7) system with the
+// fictitious joint 0 exists only for the double inverted pendulum), not to the generic model
+// concept of <monopod/robots/model.hpp>.
 //
 // Both laws work on the eq. (7) system of the ICRA paper over joints (0, 1, 2, 3): joint 0 the
 // fictitious x slider at the foot, 1 the foot pivot, 2 the leg spring, 3 the hip. A robot
@@ -13,7 +16,7 @@
 
 #include <Eigen/Core>
 
-namespace monopod::laws::detail {
+namespace monopod::robots::dip {
 
 template <class S>
 struct FixedModel {
@@ -24,18 +27,15 @@ struct FixedModel {
   S q1, q3;
 };
 
+// A member of the DIP family: a robot with the eq. (7) fixed-base form over 3 (springy leg)
+// or 2 (rigid leg) joints.
 template <class Robot>
-concept SpringyFixedRobot = (Robot::fixed_dofs == 3);
-template <class Robot>
-concept RigidFixedRobot = (Robot::fixed_dofs == 2);
-
-template <class Robot>
-inline constexpr int fixed_dofs_v = Robot::fixed_dofs;
+concept DipFamily = requires { Robot::fixed_dofs; } && (Robot::fixed_dofs == 3 || Robot::fixed_dofs == 2);
 
 template <class S, class Robot, class Q>
 FixedModel<S> fixed_model(const Robot& robot, const Q& q, const Q& dq) {
-  static_assert(Robot::fixed_dofs == 3 || Robot::fixed_dofs == 2,
-                "monopod: the balance laws need a robot with fixed_dofs 3 (SpringyDip) or 2 (RigidDip)");
+  static_assert(DipFamily<Robot>,
+                "monopod: the balance laws need a DIP-family robot (SpringyDip or RigidDip)");
   FixedModel<S> m;
   if constexpr (Robot::fixed_dofs == 3) {
     const auto fd = robot.fixed_dynamics(q, dq);
@@ -63,4 +63,4 @@ FixedModel<S> fixed_model(const Robot& robot, const Q& q, const Q& dq) {
   return m;
 }
 
-}  // namespace monopod::laws::detail
+}  // namespace monopod::robots::dip

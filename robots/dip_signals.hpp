@@ -1,0 +1,50 @@
+// Signal tags of the double-inverted-pendulum family (SpringyDip, RigidDip) and of its
+// balance controller (Gamba & Featherstone, ICRA 2021): the quantities of that robot and
+// that law, not of every robot, so they live here and not in <monopod/signal.hpp>.
+// The names stay in monopod::sig / monopod::tag, so wiring reads get<sig::tau3>(...) as before.
+//
+//   sig::qa        1  rad        actuated angle the law controls: q3 or q1 + q3
+//   sig::qc        1  rad        commanded qa;  sig::qc_rate rad/s, sig::qc_accel rad/s^2
+//   sig::af        3  rad, rad/s, rad/s^2   acausal-filter output (y, y', y'')
+//   sig::u         1  rad        balance-law input after zero insertion
+//   sig::tc        1  s          toppling time constant Tc
+//   sig::L         3  N m s, N m, N m/s     angular momentum about the foot (L, L', L'')
+//   sig::Lddd      1  N m/s^2    L''' commanded by the balance law
+//   sig::tau3      1  N m        hip torque (the DIP's single actuator)
+//   sig::tau_s     1  N          leg spring force on joint 2 (measured or estimated)
+//   sig::spring_hat 2 N/m, N s/m estimated spring stiffness and damping
+#pragma once
+
+#include <monopod/signal.hpp>
+
+namespace monopod {
+namespace tag {
+MONOPOD_SIGNAL_TAG(qa, "rad", "actuated-joint angle the balance law controls (q3 or q1+q3)");
+MONOPOD_SIGNAL_TAG(qc, "rad", "commanded qa");
+MONOPOD_SIGNAL_TAG(qc_rate, "rad/s", "time derivative of the command");
+MONOPOD_SIGNAL_TAG(qc_accel, "rad/s^2", "second time derivative of the command");
+MONOPOD_SIGNAL_TAG(af, "rad", "acausal-filter output y and its derivatives (y, y', y'')");
+MONOPOD_SIGNAL_TAG(u, "rad", "balance-law input after zero insertion");
+MONOPOD_SIGNAL_TAG(tc, "s", "toppling time constant Tc used by the filter and the law");
+MONOPOD_SIGNAL_TAG(L, "N m s", "angular momentum about the support point and its derivatives");
+MONOPOD_SIGNAL_TAG(Lddd, "N m/s^2", "third derivative of L commanded by the balance law");
+MONOPOD_SIGNAL_TAG(tau3, "N m", "torque at the actuated joint 3");
+MONOPOD_SIGNAL_TAG(tau_s, "N", "spring force on joint 2 (measured or estimated)");
+MONOPOD_SIGNAL_TAG(spring_hat, "N/m, N s/m", "estimated spring stiffness and damping");
+}  // namespace tag
+
+namespace sig {
+using qa = signal<tag::qa, 1>;
+using qc = signal<tag::qc, 1>;
+using qc_rate = signal<tag::qc_rate, 1>;
+using qc_accel = signal<tag::qc_accel, 1>;
+using af = signal<tag::af, 3>;
+using u = signal<tag::u, 1>;
+using tc = signal<tag::tc, 1>;
+using L = signal<tag::L, 3>;  // (L, L', L'')
+using Lddd = signal<tag::Lddd, 1>;
+using tau3 = signal<tag::tau3, 1>;
+using tau_s = signal<tag::tau_s, 1>;
+using spring_hat = signal<tag::spring_hat, 2>;
+}  // namespace sig
+}  // namespace monopod
