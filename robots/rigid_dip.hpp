@@ -8,6 +8,10 @@
 //   floating q = (x, y, q1, q3)   [m, m, rad, rad]; H 4x4, C 4, tau = (fx, fy, 0, tau3)
 //   fixed    q = (q1, q3);         H 2x2, C 2, tau = (0, tau3)
 //   joint 0  eq. (7) with joint 2 deleted: 3x3 over (0, 1, 3).
+// Robot model (robots/model.hpp), floating base: nq = nv = 4, nu = 1 (tau3 on the q3 row),
+// one contact point, the foot (x, y), J = [I2 0]; no passive forces (the spring is locked);
+// potential_energy = gravity only. Same actuation signal (sig::tau3) as SpringyDip; sensors
+// sig::q<2>, sig::dq<2> = (q1, q3) and their rates, sig::foot, sig::foot_force.
 // Allocation-free, const, scalar-templated like SpringyDip.
 #pragma once
 
@@ -25,6 +29,10 @@ class RigidDip {
   using Params = SpringyDipParams<S>;
   static constexpr int floating_dofs = 4;
   static constexpr int fixed_dofs = 2;
+  // Model concept sizes (floating base).
+  static constexpr int nq = 4, nv = 4, nu = 1, contact_points = 1;
+  using actuation_signal = sig::tau3;
+  using sensor_signals = signals<sig::q<2>, sig::dq<2>, sig::foot, sig::foot_force>;
   static constexpr int ix = 0, iy = 1, i1 = 2, i3 = 3;
 
   using Vec2 = Eigen::Matrix<S, 2, 1>;
@@ -82,6 +90,31 @@ class RigidDip {
     rhs(i3) += tau3;
     return detail::floating_solve<S, 2>(mass_matrix(q), rhs);
   }
+  [[nodiscard]] Vec4 forward_dynamics(const Vec4& q, const Vec4& dq, const Eigen::Matrix<S, 1, 1>& u,
+                                      const Vec2& foot_force) const {
+    return forward_dynamics(q, dq, u(0), foot_force);
+  }
+  [[nodiscard]] Vec4 passive_forces(const Vec4& /*q*/, const Vec4& /*dq*/) const { return Vec4::Zero(); }
+  [[nodiscard]] Vec4 actuation() const {
+    Vec4 B = Vec4::Zero();
+    B(i3) = S(1);
+    return B;
+  }
+  [[nodiscard]] Vec2 contact_position(const Vec4& q, int /*i*/) const { return foot_position(q); }
+  [[nodiscard]] Eigen::Matrix<S, 2, 4> contact_jacobian(const Vec4& /*q*/, int /*i*/) const {
+    Eigen::Matrix<S, 2, 4> J = Eigen::Matrix<S, 2, 4>::Zero();
+    J(0, ix) = S(1);
+    J(1, iy) = S(1);
+    return J;
+  }
+  template <class Out>
+  void sense(const Vec4& q, const Vec4& dq, const Vec2& foot_force, Out& y) const {
+    get<sig::q<2>>(y) = q.template tail<2>();
+    get<sig::dq<2>>(y) = dq.template tail<2>();
+    get<sig::foot>(y) << q(ix), q(iy), dq(ix), dq(iy);
+    get<sig::foot_force>(y) = foot_force;
+  }
+
   [[nodiscard]] Vec2 com(const Vec4& q) const { return springy_.com(expand(q)); }
   [[nodiscard]] Vec2 com_velocity(const Vec4& q, const Vec4& dq) const {
     return springy_.com_velocity(expand(q), expand_velocity(dq));

@@ -43,6 +43,9 @@
 
 #include <Eigen/Core>
 
+#include <monopod/bus.hpp>
+#include <monopod/robots/dip_signals.hpp>
+
 namespace monopod::robots {
 
 namespace detail {
@@ -246,6 +249,14 @@ struct SpringyDipParams {
 //              deleted, C0 = floating C without the y entry (evaluated with dx = dy = 0).
 // Identities (tested): H row q1 . dq = L, the angular momentum about the foot (eq. 6);
 // H row x . dq = m cx' (eq. 8); C_q1 at rest = m g cx (so eq. 4, L' = -m g cx, follows).
+//
+// Robot model (robots/model.hpp), floating base: nq = nv = 5, nu = 1 (u = tau3 on the q3 row,
+// B = e_q3), one contact point, the foot (x, y), with J = [I2 0]; passive_forces = the
+// spring-damper tau_s on the q2 row; potential_energy = gravity + K q2^2 / 2.
+//   actuation_signal  sig::tau3 [N m]
+//   sensor_signals    sig::q<3>, sig::dq<3>   joints (q1, q2, q3), q1 absolute (an IMU)
+//                     sig::foot               (x, y, dx, dy) of the foot [m, m/s]
+//                     sig::foot_force         ground force on the foot (fx, fy) [N]
 // Immutable after construction; all member functions are const and allocation-free.
 template <class S>
 class SpringyDip {
@@ -254,6 +265,10 @@ class SpringyDip {
   using Params = SpringyDipParams<S>;
   static constexpr int floating_dofs = 5;
   static constexpr int fixed_dofs = 3;
+  // Model concept sizes (floating base).
+  static constexpr int nq = 5, nv = 5, nu = 1, contact_points = 1;
+  using actuation_signal = sig::tau3;
+  using sensor_signals = signals<sig::q<3>, sig::dq<3>, sig::foot, sig::foot_force>;
   // Indices into the floating-base vectors.
   static constexpr int ix = 0, iy = 1, i1 = 2, i2 = 3, i3 = 4;
 
@@ -307,6 +322,41 @@ class SpringyDip {
     rhs(i2) += spring_force(q(i2), dq(i2));
     rhs(i3) += tau3;
     return detail::floating_solve<S, 3>(mass_matrix_of(t), rhs);
+  }
+
+  // The model concept's form of the same fast path: u = (tau3), F = the foot force.
+  [[nodiscard]] Vec5 forward_dynamics(const Vec5& q, const Vec5& dq, const Eigen::Matrix<S, 1, 1>& u,
+                                      const Vec2& foot_force) const {
+    return forward_dynamics(q, dq, u(0), foot_force);
+  }
+
+  // Passive joint forces: the leg spring-damper tau_s on the q2 row (eq. 3).
+  [[nodiscard]] Vec5 passive_forces(const Vec5& q, const Vec5& dq) const {
+    Vec5 tau = Vec5::Zero();
+    tau(i2) = spring_force(q(i2), dq(i2));
+    return tau;
+  }
+  // B (5 x 1): the hip torque acts on the q3 row only.
+  [[nodiscard]] Eigen::Matrix<S, 5, 1> actuation() const {
+    Eigen::Matrix<S, 5, 1> B = Eigen::Matrix<S, 5, 1>::Zero();
+    B(i3) = S(1);
+    return B;
+  }
+  // Contact point 0 is the foot, whose position is the base coordinates (x, y).
+  [[nodiscard]] Vec2 contact_position(const Vec5& q, int /*i*/) const { return foot_position(q); }
+  [[nodiscard]] Eigen::Matrix<S, 2, 5> contact_jacobian(const Vec5& /*q*/, int /*i*/) const {
+    Eigen::Matrix<S, 2, 5> J = Eigen::Matrix<S, 2, 5>::Zero();
+    J(0, ix) = S(1);
+    J(1, iy) = S(1);
+    return J;
+  }
+  // Writes sensor_signals from the floating state and the foot force (column 0 of F).
+  template <class Out>
+  void sense(const Vec5& q, const Vec5& dq, const Vec2& foot_force, Out& y) const {
+    get<sig::q<3>>(y) = q.template tail<3>();
+    get<sig::dq<3>>(y) = dq.template tail<3>();
+    get<sig::foot>(y) << q(ix), q(iy), dq(ix), dq(iy);
+    get<sig::foot_force>(y) = foot_force;
   }
 
   [[nodiscard]] Vec2 foot_position(const Vec5& q) const { return q.template head<2>(); }

@@ -29,7 +29,7 @@ auto make_loop(const Robot& robot, const laws::Schedule<double, 16>& schedule) {
                        {tick, sim::Mode::continuous, 1}};
   const auto bp = robots::balance_point(robot, 0.0, robots::Angle::relative);
   typename Plant::qvector q, dq;
-  if constexpr (Plant::is_springy) {
+  if constexpr (Plant::nq == 5) {  // springy leg: q = (x, y, q1, q2, q3)
     q << 0, -static_depth(robot.total_mass() * robot.params().g), bp.q(0), bp.q(1), bp.q(2);
   } else {
     q << 0, -static_depth(robot.total_mass() * robot.params().g), bp.q(0), bp.q(2);
