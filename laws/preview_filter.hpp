@@ -133,7 +133,7 @@ class TcTable {
     if (qa <= qa_min_) return {0, S(0)};
     if (qa >= qa_max_) return {idx(M - 2), S(1)};
     const S x = (qa - qa_min_) / step_;
-    int i = static_cast<int>(x);
+    int i = static_cast<int>(monopod::value_of(x));  // the cell index has no derivative
     if (i > M - 2) i = M - 2;
     if (i < 0) i = 0;
     return {idx(i), x - S(i)};
@@ -272,12 +272,11 @@ struct PreviewFilter {
   };
   [[nodiscard]] Interval interval(const S& x_near, const S& x_far, const S& d) const noexcept {
     using std::exp;
-    using std::expm1;
     if (!(d > S(0))) return {S(1), S(0)};
     const S T = table_(S(0.5) * (x_near + x_far));
     const S r = d / T;
     const S e = exp(-r);
-    const S one_minus_e = -expm1(-r);
+    const S one_minus_e = -monopod::expm1_of(S(-r));
     return {e, x_near - e * x_far - (x_near - x_far) * one_minus_e / r};
   }
   [[nodiscard]] S backward_step(const S& y_far, const S& x_near, const S& x_far, const S& d) const noexcept {

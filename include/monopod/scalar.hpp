@@ -38,4 +38,25 @@ template <class S>
   return std::isfinite(value_of(s));
 }
 
+// exp(x) - 1 without the cancellation near x = 0, for doubles and dual numbers alike:
+// Eigen::AutoDiffScalar has exp but no expm1, so for a dual the value is std::expm1 of the
+// value part and the derivative the chain rule's exp(x) x'.
+template <class S>
+[[nodiscard]] S expm1_of(const S& x) {
+  if constexpr (std::is_arithmetic_v<S>) {
+    return std::expm1(x);
+  } else if constexpr (requires(S y) {
+                         y.value() = x.value();
+                         y.derivatives() = x.derivatives();
+                       }) {
+    S y = x;
+    y.value() = std::expm1(x.value());
+    y.derivatives() = x.derivatives() * std::exp(x.value());
+    return y;
+  } else {
+    using std::expm1;
+    return expm1(x);
+  }
+}
+
 }  // namespace monopod

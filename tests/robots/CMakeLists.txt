@@ -13,3 +13,7 @@ monopod_test(NAME robots_mujoco_crosscheck SOURCES test_mujoco_crosscheck.cpp
 # of the benchmarks, support/monopod_support/mujoco_loop.hpp).
 monopod_test(NAME robots_mujoco_closed_loop SOURCES test_mujoco_closed_loop.cpp
              LABEL crosscheck LIBS mujoco::mujoco monopod_support)
+
+# The model concept and the generic contact plant; dual numbers through the models.
+monopod_test(NAME robots_model SOURCES test_model.cpp LABEL unit)
+monopod_test(NAME robots_dual SOURCES test_dual.cpp LABEL unit)
