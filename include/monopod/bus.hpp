@@ -17,8 +17,10 @@ template <class T>
 constexpr T zero_value() {
   if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>) {
     return T{};
-  } else {
+  } else if constexpr (requires { T::Zero(); }) {
     return T::Zero();  // Eigen leaves default-constructed storage uninitialised
+  } else {
+    return T(0);  // a scalar class type (a dual number)
   }
 }
 

@@ -19,3 +19,5 @@ monopod_failtest(undeclared_port "static assertion failed: monopod: undeclared p
                  "port_is_declared<failtest::Sneaky")
 monopod_failtest(duplicate_output "static assertion failed: monopod: duplicate output"
                  "single_producer<toy::PdLaw, toy::PdLaw")
+monopod_failtest(model_missing_mass_matrix "static assertion failed: monopod: robot model: missing mass_matrix\\(q\\)"
+                 "check_robot_model<failtest::PointMass>")
