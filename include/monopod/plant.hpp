@@ -2,7 +2,7 @@
 //
 // A plant declares
 //     using scalar = S;  static constexpr int state_size = NX;
-//     using inputs  = monopod::signals<...>;   // e.g. sig::tau3
+//     using inputs  = monopod::signals<...>;   // e.g. the robot's actuation signal
 //     using outputs = monopod::signals<...>;   // e.g. sig::q<5>, sig::dq<5>
 //     template <class In>
 //     void derivative(S t, const Vec<S, NX>& x, const In& u, Vec<S, NX>& dxdt) const;

@@ -89,14 +89,14 @@ TEST_CASE("UnitDelay outputs the previous tick's input") {
 }
 
 TEST_CASE("bus values are reached by tag and default to zero") {
-  bus<double, sig::q<3>, sig::qa> b;
+  bus<double, sig::q<3>, sig::tau<1>> b;
   CHECK(get<sig::q<3>>(b).norm() == 0.0);
   get<sig::q<3>>(b) << 1, 2, 3;
-  get<sig::qa>(b) = 4;
+  get<sig::tau<1>>(b) = 4;
   const auto& cb = b;
   CHECK(get<sig::q<3>>(cb)(2) == 3.0);
-  CHECK(get<sig::qa>(cb) == 4.0);
-  static_assert(decltype(b)::has<sig::qa> && !decltype(b)::has<sig::tau3>);
+  CHECK(get<sig::tau<1>>(cb) == 4.0);
+  static_assert(decltype(b)::has<sig::tau<1>> && !decltype(b)::has<sig::dq<3>>);
 }
 
 TEST_CASE("Constant publishes its value and reads nothing") {
