@@ -20,4 +20,4 @@ monopod_failtest(undeclared_port "static assertion failed: monopod: undeclared p
 monopod_failtest(duplicate_output "static assertion failed: monopod: duplicate output"
                  "single_producer<toy::PdLaw, toy::PdLaw")
 monopod_failtest(model_missing_mass_matrix "static assertion failed: monopod: robot model: missing mass_matrix\\(q\\)"
-                 "check_robot_model<failtest::PointMass>")
+                 "check_robot_model() [with M = failtest::PointMass];ContactPlant<failtest::PointMass>")
