@@ -79,18 +79,18 @@ class TcTable {
   // Samples tc_of_qa(qa) at the M nodes (construction time only: may be expensive).
   template <class F>
   TcTable(S qa_min, S qa_max, F&& tc_of_qa) : qa_min_(qa_min), qa_max_(qa_max) {
-    if (!(static_cast<double>(qa_max) > static_cast<double>(qa_min)) || !detail::finite(qa_min) ||
+    if (!(monopod::value_of(qa_max) > monopod::value_of(qa_min)) || !detail::finite(qa_min) ||
         !detail::finite(qa_max))
-      throw std::invalid_argument("qa_max = " + detail::number(static_cast<double>(qa_max)) +
+      throw std::invalid_argument("qa_max = " + detail::number(monopod::value_of(qa_max)) +
                                   ", should be finite and > qa_min = " +
-                                  detail::number(static_cast<double>(qa_min)));
+                                  detail::number(monopod::value_of(qa_min)));
     step_ = (qa_max_ - qa_min_) / S(M - 1);
     for (int i = 0; i < M; ++i) {
       const S qa = qa_min_ + S(i) * step_;
       values_[idx(i)] = S(tc_of_qa(qa));
-      const double v = static_cast<double>(values_[idx(i)]);
+      const double v = monopod::value_of(values_[idx(i)]);
       if (!(v > 0.0) || !std::isfinite(v))
-        throw std::invalid_argument("Tc(qa = " + detail::number(static_cast<double>(qa)) +
+        throw std::invalid_argument("Tc(qa = " + detail::number(monopod::value_of(qa)) +
                                     ") = " + detail::number(v) + ", should be > 0 and finite (s)");
     }
     for (int i = 0; i < M; ++i) {
@@ -133,7 +133,7 @@ class TcTable {
     if (qa <= qa_min_) return {0, S(0)};
     if (qa >= qa_max_) return {idx(M - 2), S(1)};
     const S x = (qa - qa_min_) / step_;
-    int i = static_cast<int>(x);
+    int i = static_cast<int>(monopod::value_of(x));  // the cell index has no derivative
     if (i > M - 2) i = M - 2;
     if (i < 0) i = 0;
     return {idx(i), x - S(i)};
@@ -168,7 +168,7 @@ struct PreviewFilter {
 
   // h: sample period of the window [s] = the controller tick; table: Tc(qa).
   PreviewFilter(S sample_period, TcTable<S, M> table) : h_(sample_period), table_(std::move(table)) {
-    const double h = static_cast<double>(sample_period);
+    const double h = monopod::value_of(sample_period);
     if (!(h > 0.0) || !std::isfinite(h))
       throw std::invalid_argument("sample_period = " + detail::number(h) +
                                   ", should be > 0 and finite (s)");
@@ -178,9 +178,9 @@ struct PreviewFilter {
 
   [[nodiscard]] S sample_period() const noexcept { return h_; }
   // The lead that sig::qc_ahead must have: qc_ahead(t) = qc(t + preview_horizon()).
-  [[nodiscard]] double preview_horizon() const noexcept { return static_cast<double>(h_) * N; }
+  [[nodiscard]] double preview_horizon() const noexcept { return monopod::value_of(h_) * N; }
   // Span of one window, (N - 1) h [s].
-  [[nodiscard]] double window_span() const noexcept { return static_cast<double>(h_) * (N - 1); }
+  [[nodiscard]] double window_span() const noexcept { return monopod::value_of(h_) * (N - 1); }
   [[nodiscard]] const TcTable<S, M>& tc_table() const noexcept { return table_; }
   // Ticks of warm-up that fill the window (Chain::prime runs them before t0).
   [[nodiscard]] int preroll_ticks() const noexcept { return N; }
@@ -192,7 +192,7 @@ struct PreviewFilter {
   state primed_state(F&& qc_at, double t0) const {
     state s{};
     for (int i = 0; i < N; ++i) {
-      const S w = S(qc_at(t0 + static_cast<double>(h_) * i));
+      const S w = S(qc_at(t0 + monopod::value_of(h_) * i));
       s.ring[static_cast<std::size_t>(i)] = detail::finite(w) ? w : (i > 0 ? s.ring[static_cast<std::size_t>(i - 1)] : S(0));
       if (!detail::finite(w)) s.bad_ticks = i + 1;
     }
@@ -243,7 +243,7 @@ struct PreviewFilter {
       w = s.count > 0 ? far_end(s) : S(0);
       s.bad_ticks = N;
     }
-    const double h = static_cast<double>(h_);
+    const double h = monopod::value_of(h_);
     if (!(std::abs(dt - h) <= 1e-9 * h)) s.mistimed_ticks = N;
     if (s.count < N) {
       s.ring[static_cast<std::size_t>((s.head + s.count) % N)] = w;
@@ -274,12 +274,11 @@ struct PreviewFilter {
   };
   [[nodiscard]] Interval interval(const S& x_near, const S& x_far, const S& d) const noexcept {
     using std::exp;
-    using std::expm1;
     if (!(d > S(0))) return {S(1), S(0)};
     const S T = table_(S(0.5) * (x_near + x_far));
     const S r = d / T;
     const S e = exp(-r);
-    const S one_minus_e = -expm1(-r);
+    const S one_minus_e = -monopod::expm1_of(S(-r));
     return {e, x_near - e * x_far - (x_near - x_far) * one_minus_e / r};
   }
   [[nodiscard]] S backward_step(const S& y_far, const S& x_near, const S& x_far, const S& d) const noexcept {
@@ -328,7 +327,7 @@ struct PreviewFilter {
 
   // y(t) inside the first interval [t_front, t_front + h]: the exact step from y1 back to t.
   [[nodiscard]] S value_at(const state& s, double t) const noexcept {
-    const double h = static_cast<double>(h_);
+    const double h = monopod::value_of(h_);
     double tau = t - s.t_front;  // position inside the first interval
     if (tau < 0.0) tau = 0.0;
     if (tau > h) tau = h;

@@ -37,3 +37,5 @@ monopod_failtest(scalar_mismatch "static assertion failed: monopod: scalar misma
                  "scalars_agree<monopod::UnitDelay<monopod::signal<monopod::tag::tau, 1>, float>, float, double>")
 monopod_failtest(duplicate_bus_signal "static assertion failed: monopod: duplicate signal"
                  "signals_are_unique<monopod::bus<double, monopod::signal<monopod::tag::q, 1>, monopod::signal<monopod::tag::q, 2> >")
+monopod_failtest(model_missing_mass_matrix "static assertion failed: monopod: robot model: missing mass_matrix\\(q\\)"
+                 "check_robot_model() [with M = failtest::PointMass];ContactPlant<failtest::PointMass>")
