@@ -17,9 +17,11 @@
 //                               (the papers' continuous controller; discrete parts such as
 //                               a preview ring buffer still advance once per tick).
 //      After every accepted step each guard (the plant's guards(), the loop's time events;
-//      see hybrid.hpp) is tested across the step; the earliest crossing is located on the
-//      step's interpolant, x is cut back to it, the guard's reset applied, the event
-//      reported, the integrator restarted, and the tick goes on from there. At most
+//      see hybrid.hpp) is tested across the step and every crossing located on the step's
+//      interpolant. In time order: a witness (no reset) is reported and the step stands;
+//      the first guard that cuts (a reset, a time event, `cuts = true`) is reported, x is
+//      cut back to it, the reset applied, the integrator restarted, and the tick goes on
+//      from there (later crossings of that step are found again after it). At most
 //      max_events_per_tick events per tick: one more is Fault::event_overflow (a Zeno
 //      chatter is an error, not a hang), and the run stops.
 //   3. Discrete controller state advances one tick (update), from the tick-start bus.
@@ -450,15 +452,32 @@ class ClosedLoop {
   }
   int guard_count() const { return plant_guard_count + state_.time_event_count; }
 
-  // The earliest guard crossing over the step record r, or found == false.
+  // Does guard k stop the integration at its crossing? Those with a reset do (the state
+  // jumps), as do time events (the controller may switch there) and guards declaring
+  // `static constexpr bool cuts = true`. A witness does not: it is located and reported,
+  // and the step stands as taken, so watching costs no accuracy and no extra steps.
+  bool guard_cuts(int k) const {
+    if (k >= plant_guard_count) return true;
+    bool cuts = false;
+    for_each_guard([&](int i, const auto& g) {
+      using G = std::remove_cvref_t<decltype(g)>;
+      if (i != k) return;
+      if constexpr (requires { G::cuts; }) cuts = G::cuts;
+      if constexpr (requires(plant_vector_type& x, int& m) { g.reset(0.0, x, m); }) cuts = true;
+    });
+    return cuts;
+  }
+
   struct Crossing {
-    bool found = false;
     int guard = 0;
     double t = 0.0;
     vector x = vector::Zero();
   };
-  Crossing earliest_crossing(const integrators::StepRecord<size, scalar>& r) const {
-    Crossing c;
+  static constexpr int max_guards = plant_guard_count + max_time_events;
+
+  // Every guard crossing over the step record r, located and sorted by time; n of them.
+  int crossings(const integrators::StepRecord<size, scalar>& r, std::array<Crossing, max_guards>& out) const {
+    int n = 0;
     for (int k = 0; k < guard_count(); ++k) {
       if (!guard_watched(k)) continue;
       const double g0 = guard_value(k, r.t0, r.x0), g1 = guard_value(k, r.t1, r.x1);
@@ -467,12 +486,50 @@ class ClosedLoop {
       const auto hit = integrators::locate_event(
           r, [&](double t, const vector& x) { return guard_value(k, t, x); }, dir,
           options_.event_time_tolerance, 64);
-      if (hit.found && (!c.found || hit.t < c.t)) {
-        c = Crossing{true, k, hit.t, hit.x};
-      }
+      if (!hit.found) continue;
+      int i = n++;
+      for (; i > 0 && out[static_cast<std::size_t>(i - 1)].t > hit.t; --i)
+        out[static_cast<std::size_t>(i)] = out[static_cast<std::size_t>(i - 1)];
+      out[static_cast<std::size_t>(i)] = Crossing{k, hit.t, hit.x};
     }
-    return c;
+    return n;
   }
+
+  // Reports the crossings of one accepted step in time order, up to and including the
+  // first that cuts; that one is applied (x cut back to it, reset, integrator restarted).
+  // Returns the number reported, or -1 on overflow; `cut_at` is the time cut back to.
+  template <class Observer>
+  int handle_step(const integrators::StepRecord<size, scalar>& r, int& events, bool& cut, double& cut_at,
+                  Observer& observe) {
+    std::array<Crossing, max_guards> found;
+    const int n = crossings(r, found);
+    cut = false;
+    for (int i = 0; i < n; ++i) {
+      const Crossing& c = found[static_cast<std::size_t>(i)];
+      if (++events > options_.max_events_per_tick) return -1;
+      if (guard_cuts(c.guard)) {
+        apply_event(c, observe);
+        cut = true;
+        cut_at = c.t;
+        return i + 1;
+      }
+      report_witness(c, observe);
+    }
+    return n;
+  }
+
+  template <class Observer>
+  void report_witness(const Crossing& c, Observer& observe) {
+    event_type e;
+    e.t = c.t;
+    e.guard = c.guard < plant_guard_count ? c.guard : -1 - (c.guard - plant_guard_count);
+    e.name = guard_name(c.guard);
+    e.mode_before = e.mode_after = state_.mode;
+    e.x_before = e.x_after = c.x.template head<plant_size>();
+    ++state_.events;
+    notify_event(observe, static_cast<const ClosedLoop&>(*this), e);
+  }
+
   // Any crossing between two points (cheap pre-test before building a record).
   bool any_crossing(double ta, const vector& xa, double tb, const vector& xb) const {
     for (int k = 0; k < guard_count(); ++k)
@@ -533,11 +590,10 @@ class ClosedLoop {
           state_.status = status;
           if (status != integrators::StepStatus::ok) return Fault::integrator_failure;
           if (!has_guards) continue;
-          const Crossing c = earliest_crossing(integ.last_step());
-          if (!c.found) continue;
-          if (++events > options_.max_events_per_tick) return Fault::event_overflow;
-          t = c.t;
-          apply_event(c, observe);
+          bool cut = false;
+          double cut_at = t;
+          if (handle_step(integ.last_step(), events, cut, cut_at, observe) < 0) return Fault::event_overflow;
+          if (cut) t = cut_at;
         }
         return Fault::none;
       } else {
@@ -565,11 +621,10 @@ class ClosedLoop {
             rhs(ta, xa, r.f0);
             rhs(t, state_.x, r.f1);
             r.valid = true;
-            const Crossing c = earliest_crossing(r);
-            if (!c.found) continue;
-            if (++events > options_.max_events_per_tick) return Fault::event_overflow;
-            t = c.t;
-            apply_event(c, observe);
+            bool cut = false;
+            double cut_at = t;
+            if (handle_step(r, events, cut, cut_at, observe) < 0) return Fault::event_overflow;
+            if (cut) t = cut_at;
           }
         }
         return Fault::none;

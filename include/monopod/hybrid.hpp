@@ -11,10 +11,13 @@
 //     S value(double t, const X& x [, int mode]) const;   // g
 //     bool active(int mode) const;                        // optional: watched in these modes
 //     void reset(double t, X& x, int& mode) const;        // optional: the jump map
+//     static constexpr bool cuts = true;                  // optional: stop here though
+//                                                         // nothing jumps
 // The runner locates every crossing inside each integrator step on the step's Hermite
-// interpolant (integrators/event.hpp), stops there, applies the reset, restarts the
-// integrator (first-same-as-last derivative dropped, implicit Jacobian refreshed) and goes
-// on. A guard without reset is a witness: it is located and reported, nothing jumps.
+// interpolant (integrators/event.hpp). A guard with a reset (or `cuts`) stops the step
+// there: x is cut back, the reset applied, the integrator restarted (first-same-as-last
+// derivative dropped, implicit Jacobian refreshed) and the integration goes on. A guard
+// without reset is a witness: it is located and reported, and the step stands as taken.
 // Parameters that jump (a spring that loses half its stiffness) are components of x with
 // zero derivative, changed by a reset. The mode is an int held beside x in the loop state.
 //

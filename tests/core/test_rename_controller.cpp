@@ -131,3 +131,21 @@ TEST_CASE("Controller: initialize primes, tick evaluates then advances, time doe
   CHECK(copy.output<sum_sig>() == ctrl.output<sum_sig>());
   CHECK(ctrl.state_of<TickCounter>().n == 1000002);
 }
+
+TEST_CASE("Switch: the second branch drives the outputs from its time on, both states advance") {
+  auto sw = switch_at(0.5, toy::PdLaw{12.0, 3.0, 1.0} | UnitDelay<sig::tau<1>>{}, toy::PdLaw{12.0, 3.0, 0.0} | UnitDelay<sig::tau<1>>{});
+  using Sw = decltype(sw);
+  static_assert(std::is_same_v<Sw::inputs, signals<sig::q<1>, sig::dq<1>>> && Sw::direct_feedthrough);
+  sim::ClosedLoop loop{toy::DampedOscillator{}, sw, integrators::Rk4<2>{}, {1e-2, sim::Mode::zero_order_hold, 1}};
+  loop.add_time_event("switch", 0.5);
+  loop.reset(0.0, Vec<double, 2>::Zero());
+  loop.run_until(0.5);
+  const double q = loop.state().x(0), dq = loop.state().x(1);
+  loop.step();  // first tick of the second branch: reference 0
+  using D = UnitDelay<sig::tau<1>>::delayed_signal;
+  CHECK(get<sig::tau<1>>(loop.bus()) == doctest::Approx(-12.0 * q - 3.0 * dq));
+  // The first branch's delay advanced too while the second drove (both states update).
+  const auto& st = std::get<0>(loop.state().controller.blocks);
+  CHECK(std::get<1>(st.first.blocks).previous == std::get<1>(st.second.blocks).previous);
+  CHECK(get<D>(loop.bus()) != 0.0);
+}
