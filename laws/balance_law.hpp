@@ -13,8 +13,8 @@
 //     Tc = sqrt(-Y2/Y1),  lambda4 = -1/Tc   (updated every evaluation)
 // and the law (eq. 16, output L''' not L''):
 //     L''' = kdd L'' + kd L' + kL L + kq (qa - u),   gains of eq. (17)-(18), see pole_placement.hpp.
-// cx is taken from the robot's own kinematics (com_fixed), not from the gravity part of C,
-// because C also holds the velocity products and would need a second evaluation at dq = 0.
+// cx comes with H and C from the robot's fixed_dynamics (the same trigonometry), not from
+// the gravity part of C, which also holds the velocity products.
 //
 // Singular configurations. If D is near zero (|D| <= tol (|H01 H13| + |H11 H03|)), or
 // -Y2/Y1 is not in [tc_min^2, tc_max^2] (this covers Y1 -> 0, Tc -> infinity, and a negative
@@ -88,13 +88,9 @@ template <Angle A, class S>
   const S scale = abs(H(0, 1) * H(1, 3)) + abs(H(1, 1) * H(0, 3));
   PlantYs<S> p{S(0), S(0), S(0), false};
   if (!(abs(D) > o.singular_tolerance * scale) || !detail::finite(D)) return p;
-  if constexpr (A == Angle::relative) {
-    p.Y1 = H(0, 1) / D;
-    p.Y2 = H(1, 1) / (g * D);
-  } else {
-    p.Y1 = (H(0, 1) - H(0, 3)) / D;
-    p.Y2 = (H(1, 1) - H(1, 3)) / (g * D);
-  }
+  const auto y = robots::balance_ys<S>(H(0, 1), H(0, 3), H(1, 1), H(1, 3), g, A);
+  p.Y1 = y.Y1;
+  p.Y2 = y.Y2;
   const S tc2 = -p.Y2 / p.Y1;
   p.safe = detail::finite(tc2) && detail::finite(p.Y1) && tc2 >= o.tc_min * o.tc_min &&
            tc2 <= o.tc_max * o.tc_max;

@@ -45,21 +45,37 @@ struct PlantCoefficients {
   S Gv;  // velocity gain (eq. 15) [m/rad]
 };
 
-// From the entries of the eq. (7) inertia matrix (joint 0 = x at the foot).
+// D (eq. 12), Y1 and Y2 (eq. 14, or the absolute-angle form) from the entries of the
+// eq. (7) inertia matrix (joint 0 = x at the foot). The one place these formulas live: the
+// static balance below and the running balance law (laws::plant_ys) both call it.
+template <class S>
+struct BalanceYs {
+  S D, Y1, Y2;
+};
+template <class S>
+[[nodiscard]] BalanceYs<S> balance_ys(const S& H01, const S& H03, const S& H11, const S& H13, const S& g,
+                                      Angle angle) noexcept {
+  BalanceYs<S> y;
+  y.D = H01 * H13 - H11 * H03;
+  if (angle == Angle::relative) {
+    y.Y1 = H01 / y.D;
+    y.Y2 = H11 / (g * y.D);
+  } else {
+    y.Y1 = (H01 - H03) / y.D;
+    y.Y2 = (H11 - H13) / (g * y.D);
+  }
+  return y;
+}
+
 template <class S>
 [[nodiscard]] PlantCoefficients<S> plant_coefficients(const S& H01, const S& H03,
                                                       const S& H11, const S& H13,
                                                       const S& m, const S& g, Angle angle) {
   using std::sqrt;
-  const S D = H01 * H13 - H11 * H03;
+  const BalanceYs<S> y = balance_ys(H01, H03, H11, H13, g, angle);
   PlantCoefficients<S> out;
-  if (angle == Angle::relative) {
-    out.Y1 = H01 / D;
-    out.Y2 = H11 / (g * D);
-  } else {
-    out.Y1 = (H01 - H03) / D;
-    out.Y2 = (H11 - H13) / (g * D);
-  }
+  out.Y1 = y.Y1;
+  out.Y2 = y.Y2;
   out.Tc = sqrt(-out.Y2 / out.Y1);
   out.Gv = S(-1) / (m * g * out.Y2);
   return out;

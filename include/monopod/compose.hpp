@@ -74,13 +74,6 @@ struct subtract_unique<signals<First, Rest...>, Out, signals<Acc...>>
                                              list_has_tag<typename First::tag, signals<Acc...>>::value,
                                          signals<Acc...>, signals<Acc..., First>>> {};
 
-template <class List>
-struct signals_as_tuple;
-template <class... Sigs>
-struct signals_as_tuple<signals<Sigs...>> {
-  using type = std::tuple<Sigs...>;
-};
-
 // Index of the block (in Bs...) whose outputs carry Tag, or -1.
 template <class Tag, class... Bs>
 constexpr int producer_of() {
