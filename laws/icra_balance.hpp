@@ -11,6 +11,7 @@
 #pragma once
 
 #include <monopod/compose.hpp>
+#include <monopod/switch.hpp>
 #include <monopod/laws/balance_law.hpp>
 #include <monopod/laws/command.hpp>
 #include <monopod/laws/preview_filter.hpp>
@@ -33,6 +34,25 @@ template <int N, Angle A = Angle::relative, class Robot, int Cap = 16>
   const Command<double, Cap> command{schedule, filter.preview_horizon()};
   return command | filter | ZeroInsertion<double>{o.zero2, o.zero3} |
          BalanceLaw<double, A, Robot>{robot, o.poles} | TorqueMap<double, Robot>{robot};
+}
+
+// The same chain with the poles and zeros switched at t_switch (the paper's landing poles
+// (-20, -7, -7) until the command sequence starts, then (-20, -20, -20)): the zero
+// insertion and the balance law of each phase sit in a monopod::Switch; the command, the
+// preview window and the torque map are shared. Add a time event at t_switch to the loop
+// so that no integrator step straddles the switch.
+template <int N, Angle A = Angle::relative, class Robot, int Cap = 16>
+[[nodiscard]] auto icra_balance_switched(const Robot& robot, const Schedule<double, Cap>& schedule, double tick,
+                                         const IcraBalanceOptions& before, double t_switch,
+                                         const IcraBalanceOptions& after) {
+  const auto table = balanced_tc_table(robot, A, before.qa_min, before.qa_max);
+  const PreviewFilter<N> filter{tick, table};
+  const Command<double, Cap> command{schedule, filter.preview_horizon()};
+  return command | filter |
+         switch_at(t_switch,
+                   ZeroInsertion<double>{before.zero2, before.zero3} | BalanceLaw<double, A, Robot>{robot, before.poles},
+                   ZeroInsertion<double>{after.zero2, after.zero3} | BalanceLaw<double, A, Robot>{robot, after.poles}) |
+         TorqueMap<double, Robot>{robot};
 }
 
 template <int N, class Robot, Angle A = Angle::relative, int Cap = 16>
