@@ -31,52 +31,24 @@
 #pragma once
 
 #include <cmath>
-#include <sstream>
-#include <stdexcept>
-#include <string>
-#include <string_view>
+
+#include <monopod/params.hpp>
 
 namespace monopod::contact {
 
 // Parameters, defaults from Gamba & Featherstone, ICRA 2021, eq. (2) ("a hard floor and a
-// high-friction hard rubber foot"). Units: Kn N/m^(3/2), Dn N s/m^(3/2), Kt N/m^(3/2),
-// Dt N s/m^(3/2) (all multiplied by sqrt(d)), mu dimensionless.
+// high-friction hard rubber foot"). Kn, Dn, Kt, Dt multiply sqrt(d), hence the m^1.5.
+// Dt > 0 because it divides in both tangential laws.
 struct CompliantParams {
-  double Kn = 8.5e6, Dn = 3.1e5, Kt = 12.7e6, Dt = 3.1e5, mu = 1.0;
+  MONOPOD_PARAMS(CompliantParams,
+    (double, Kn, 8.5e6, "N/m^1.5", positive, "contact normal stiffness"),
+    (double, Dn, 3.1e5, "N s/m^1.5", non_negative, "contact normal damping"),
+    (double, Kt, 12.7e6, "N/m^1.5", non_negative, "contact tangential stiffness"),
+    (double, Dt, 3.1e5, "N s/m^1.5", positive, "contact tangential damping"),
+    (double, mu, 1.0, "-", non_negative, "friction coefficient"))
 
-  // Throws std::invalid_argument naming the value, e.g. "Kn = -1, should be > 0".
-  void validate() const {
-    check("Kn", Kn, Kn > 0.0, "> 0");
-    check("Dn", Dn, Dn >= 0.0, ">= 0");
-    check("Kt", Kt, Kt >= 0.0, ">= 0");
-    // Dt divides in both tangential laws.
-    check("Dt", Dt, Dt > 0.0, "> 0");
-    check("mu", mu, mu >= 0.0, ">= 0");
-  }
-
-  // Sets one parameter by name (for config files and the CLI), then validates; on an error
-  // the parameters are unchanged.
-  void set(std::string_view name, double v) {
-    CompliantParams p = *this;
-    if (name == "Kn") p.Kn = v;
-    else if (name == "Dn") p.Dn = v;
-    else if (name == "Kt") p.Kt = v;
-    else if (name == "Dt") p.Dt = v;
-    else if (name == "mu") p.mu = v;
-    else
-      throw std::invalid_argument("unknown contact parameter '" + std::string(name) +
-                                  "', expected one of: Kn, Dn, Kt, Dt, mu");
-    p.validate();
-    *this = p;
-  }
-
- private:
-  static void check(const char* name, double v, bool ok, const char* should) {
-    if (ok && std::isfinite(v)) return;
-    std::ostringstream os;
-    os << name << " = " << v << ", should be " << should;
-    throw std::invalid_argument(os.str());
-  }
+  // Throws std::invalid_argument naming the value, e.g. "Kn = -1 (N/m^1.5), should be > 0".
+  void validate() const { params::validate(*this); }
 };
 
 template <class S>

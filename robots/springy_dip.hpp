@@ -43,6 +43,8 @@
 
 #include <Eigen/Core>
 
+#include <monopod/robots/springy_dip_params.hpp>
+
 namespace monopod::robots {
 
 namespace detail {
@@ -121,121 +123,6 @@ inline std::string format_number(double v) {
   return os.str();
 }
 }  // namespace detail
-
-// Physical parameters of the SDIP, in the papers' symbols (Table I of the ICRA paper).
-//   m1 m2 m3  link masses                                              [kg]
-//   l1 l2 l3  link lengths                                             [m]
-//   c1 c2 c3  CoM distance along link i from its proximal joint        [m]
-//   I1 I2 I3  rotational inertia of link i about its own CoM           [kg m^2]
-//   K, D      leg spring stiffness [N/m] and damping [N s/m]
-//   g         gravitational acceleration, positive                     [m/s^2]
-// l3 does not enter the dynamics (only c3 does); it is kept for drawing and completeness.
-template <class S>
-struct SpringyDipParams {
-  S m1, m2, m3;
-  S l1, l2, l3;
-  S c1, c2, c3;
-  S I1, I2, I3;
-  S K, D;
-  S g;
-
-  static constexpr std::array<std::string_view, 15> names{
-      "m1", "m2", "m3", "l1", "l2", "l3", "c1", "c2", "c3",
-      "I1", "I2", "I3", "K",  "D",  "g"};
-
-  // Pointers to the fields, in the order of `names` (no heap: a fixed array).
-  [[nodiscard]] std::array<S*, 15> fields() {
-    return {&m1, &m2, &m3, &l1, &l2, &l3, &c1, &c2, &c3, &I1, &I2, &I3, &K, &D, &g};
-  }
-  [[nodiscard]] std::array<const S*, 15> fields() const {
-    return {&m1, &m2, &m3, &l1, &l2, &l3, &c1, &c2, &c3, &I1, &I2, &I3, &K, &D, &g};
-  }
-
-  // One-line list of the accepted symbols, for error messages.
-  static std::string accepted_names() {
-    std::string s;
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (i != 0) s += ", ";
-      s += names[i];
-    }
-    return s;
-  }
-
-  // Sets one parameter by its symbol (case-sensitive, as printed in the papers: "I1", "K").
-  // Does not validate: several related values (c2 and l2) may need to change together;
-  // SpringyDip's constructor validates the final set.
-  void set(std::string_view name, double value) {
-    auto f = fields();
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == name) {
-        *f[i] = S(value);
-        return;
-      }
-    }
-    throw std::invalid_argument("unknown SpringyDip parameter '" + std::string(name) +
-                                "', accepted: " + accepted_names());
-  }
-
-  [[nodiscard]] double get(std::string_view name) const {
-    const auto f = fields();
-    for (std::size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == name) return detail::to_double(*f[i]);
-    }
-    throw std::invalid_argument("unknown SpringyDip parameter '" + std::string(name) +
-                                "', accepted: " + accepted_names());
-  }
-
-  // Throws std::invalid_argument "m1 = -1, should be > 0" for the first bad value.
-  // Why these bounds: masses, lengths and inertias must be positive for H to be positive
-  // definite; a CoM outside its link segment [0, l_i] would contradict the link model
-  // (link 2 slides inside link 1's line, the hip sits at the top of link 2); D = 0 is a
-  // legal undamped spring; K > 0 because a zero spring has no static balance.
-  void validate() const {
-    const auto check_positive = [](std::string_view n, const S& v) {
-      const double x = detail::to_double(v);
-      if (!(x > 0.0) || !std::isfinite(x)) {
-        throw std::invalid_argument(std::string(n) + " = " + detail::format_number(x) +
-                                    ", should be > 0 and finite");
-      }
-    };
-    check_positive("m1", m1);
-    check_positive("m2", m2);
-    check_positive("m3", m3);
-    check_positive("l1", l1);
-    check_positive("l2", l2);
-    check_positive("l3", l3);
-    check_positive("I1", I1);
-    check_positive("I2", I2);
-    check_positive("I3", I3);
-    check_positive("K", K);
-    check_positive("g", g);
-    const double d = detail::to_double(D);
-    if (!(d >= 0.0) || !std::isfinite(d)) {
-      throw std::invalid_argument("D = " + detail::format_number(d) +
-                                  ", should be >= 0 and finite");
-    }
-    const auto check_com = [](std::string_view n, const S& c, std::string_view ln,
-                              const S& l) {
-      const double x = detail::to_double(c);
-      const double lx = detail::to_double(l);
-      if (!(x >= 0.0) || !(x <= lx)) {
-        throw std::invalid_argument(std::string(n) + " = " + detail::format_number(x) +
-                                    ", should be in [0, " + std::string(ln) + " = " +
-                                    detail::format_number(lx) + "]");
-      }
-    };
-    check_com("c1", c1, "l1", l1);
-    check_com("c2", c2, "l2", l2);
-    check_com("c3", c3, "l3", l3);
-  }
-
-  // Same parameters in another scalar type (e.g. a dual number for derivatives).
-  template <class T>
-  [[nodiscard]] SpringyDipParams<T> cast() const {
-    return {T(m1), T(m2), T(m3), T(l1), T(l2), T(l3), T(c1), T(c2), T(c3),
-            T(I1), T(I2), T(I3), T(K),  T(D),  T(g)};
-  }
-};
 
 // SpringyDip<S>: equations of motion of the SDIP in floating-base and fixed-base form.
 //

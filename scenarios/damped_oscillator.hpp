@@ -2,7 +2,13 @@
 // of a plant and a block (used by the `damped-oscillator` scenario and the core tests).
 #pragma once
 
+#include <cmath>
+#include <filesystem>
+#include <string_view>
+
 #include <monopod/monopod.hpp>
+#include <monopod/params.hpp>
+#include <monopod/scenarios/scenario.hpp>
 
 namespace toy {
 using namespace monopod;
@@ -43,3 +49,36 @@ struct PdLaw {
   }
 };
 }  // namespace toy
+
+namespace monopod::scenarios {
+
+struct DampedOscillatorParams {
+  MONOPOD_PARAMS(DampedOscillatorParams,
+    (double, kp, 12.0, "N/m", non_negative, "proportional gain"),
+    (double, kd, 3.0, "N s/m", non_negative, "derivative gain"),
+    (double, reference, 1.0, "m", any, "set point"),
+    (double, duration, 5.0, "s", positive, "simulated time"),
+    (double, tick, 1e-3, "s", positive, "controller period (continuous law, RK4 one step per tick)"))
+};
+
+struct DampedOscillatorSummary {
+  MONOPOD_PARAMS(DampedOscillatorSummary,
+    (double, final_position_m, NAN, "m", any, "x at the end"),
+    (double, steady_state_closed_form_m, NAN, "m", any, "kp r / (k + kp)"),
+    (double, max_error_vs_closed_form_m, NAN, "m", any, "max |x - closed form| over the logged ticks"),
+    (long, ticks, 0, "-", any, "controller ticks"),
+    (long, rhs_evaluations, 0, "-", any, "right-hand side evaluations"),
+    (unsigned, faults, 0u, "-", any, "monopod::Fault bits raised"))
+};
+
+// The registry entry (see scenario.hpp); run() is apps/monopod/scenarios/damped_oscillator.cpp.
+struct DampedOscillator {
+  static constexpr std::string_view name = "damped-oscillator";
+  static constexpr std::string_view description =
+      "Toy pipeline: PD law on a damped oscillator, against its closed form";
+  using params = DampedOscillatorParams;
+  using summary = DampedOscillatorSummary;
+  static Outcome<summary> run(const params& p, const std::filesystem::path& out);
+};
+
+}  // namespace monopod::scenarios

@@ -22,6 +22,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <optional>
 #include <string>
 
 #include <Eigen/Cholesky>
@@ -31,6 +33,8 @@
 #include <monopod/integrators/trapezoidal.hpp>
 #include <monopod/laws/laws.hpp>
 #include <monopod/monopod.hpp>
+#include <monopod/params.hpp>
+#include <monopod/scenarios/scenario.hpp>
 #include <monopod/robots/floating_plant.hpp>
 #include <monopod/robots/presets.hpp>
 #include <monopod/robots/static_balance.hpp>
@@ -39,27 +43,38 @@ namespace monopod::scenarios {
 
 // dormand_prince54: explicit, steps limited by the contact's stiffness (about 0.1 ms);
 // trapezoidal: implicit (ode23t-like, the paper's integrator), steps set by accuracy.
-enum class SpringyLegIntegrator { dormand_prince54, trapezoidal };
+MONOPOD_CHOICES(SpringyLegIntegrator, dormand_prince54, trapezoidal)
 
-struct SpringyLegOptions {
-  // The paper integrated with MATLAB's ode23t (trapezoidal rule) at RelTol 1e-6 and the
-  // default AbsTol 1e-6; we use the trapezoidal rule at rtol 1e-6 and a tighter atol 1e-7.
-  SpringyLegIntegrator integrator = SpringyLegIntegrator::trapezoidal;
-  double touchdown_speed = 1.9;   // m/s, straight down (see docs/modeling.md: fitted to the bounce)
-  double t_touchdown = 2.374;     // s, first landing (paper)
-  double t_track = 3.374;         // s, start of the command sequence (paper)
-  double gap = 0.5;               // s, hold after each command segment
-  double tick = 1e-3;             // s, preview-window sample period
-  double rtol = 1e-6, atol = 1e-7;
-  double landing_pole1 = -20, landing_pole23 = -7;  // rad/s
-  double tracking_pole = -20, zero = -20;           // rad/s
-  // Landing zeros at the landing poles 2 and 3 (true: at `zero`). With them at the poles
-  // they cancel, both phases realise the same lag qc -> qa, and the pole switch at
-  // t_track is bumpless in the linear theory; zeros that do not cancel make the switch a
-  // step in L''' that slips the foot.
-  bool landing_zeros_track = false;
-  robots::SpringyDipParams<double> robot = robots::presets::icra2021();
-  contact::CompliantParams ground{};
+// The paper integrated with MATLAB's ode23t (trapezoidal rule) at RelTol 1e-6 and the
+// default AbsTol 1e-6; we use the trapezoidal rule at rtol 1e-6 and a tighter atol 1e-7.
+// Landing zeros: at the landing poles 2 and 3 (landing_zeros_track = false) they cancel,
+// both phases realise the same lag qc -> qa, and the pole switch at t_track is bumpless in
+// the linear theory; zeros that do not cancel make the switch a step in L''' that slips
+// the foot. touchdown_speed: docs/modeling.md, fitted to the bounce.
+struct SpringyLegParams {
+  MONOPOD_PARAMS(SpringyLegParams,
+    (SpringyLegIntegrator, integrator, SpringyLegIntegrator::trapezoidal, "", any,
+     "integrator: implicit trapezoidal (ode23t-like) or Dormand-Prince 5(4)"),
+    (double, touchdown_speed, 1.9, "m/s", non_negative, "vertical speed of the reconstructed touchdown"),
+    (double, t_touchdown, 2.374, "s", non_negative, "first landing (paper)"),
+    (double, t_track, 3.374, "s", non_negative, "start of the command sequence (paper)"),
+    (double, gap, 0.5, "s", positive, "hold after each command segment"),
+    (double, tick, 1e-3, "s", positive, "preview sample period (controller continuous within)"),
+    (double, rtol, 1e-6, "-", positive, "integrator relative tolerance"),
+    (double, atol, 1e-7, "-", positive, "integrator absolute tolerance"),
+    (double, landing_pole1, -20, "rad/s", negative, "landing: bandwidth pole"),
+    (double, landing_pole23, -7, "rad/s", negative, "landing: poles 2 and 3"),
+    (double, tracking_pole, -20, "rad/s", negative, "tracking: poles 1, 2, 3"),
+    (double, zero, -20, "rad/s", any, "tracking: the two inserted zeros"),
+    (bool, landing_zeros_track, false, "", any,
+     "landing zeros at `zero` (true) or at the landing poles 2 and 3 (false: they cancel)"),
+    (robots::SpringyDipParams<double>, robot, robots::presets::icra2021(), "", any, "robot (ICRA 2021 Table I)"),
+    (contact::CompliantParams, ground, {}, "", any, "ground contact (ICRA 2021 eq. 2)"))
+
+  void validate_relations(const params::Names& n) const {
+    params::require(*this, n, "t_track", t_track > t_touchdown,
+                    "> " + n("t_touchdown") + " = " + params::format_number(t_touchdown));
+  }
 };
 
 // Settled: from some time on until tracking starts, every joint rate stays below these.
@@ -130,7 +145,7 @@ inline Eigen::Matrix<double, 11, 1> reconstructed_touchdown(const robots::Spring
 
 namespace springy_leg_detail {
 template <template <int, class> class Integrator>
-SpringyLegResult simulate(const SpringyLegOptions& o) {
+SpringyLegResult simulate(const SpringyLegParams& o) {
   const Robot robot{o.robot};
   const contact::Compliant ground{o.ground};
   const robots::FloatingPlant plant{robot, ground};
@@ -226,7 +241,7 @@ SpringyLegResult simulate(const SpringyLegOptions& o) {
 }
 }  // namespace springy_leg_detail
 
-inline SpringyLegResult simulate_springy_leg(const SpringyLegOptions& o) {
+inline SpringyLegResult simulate_springy_leg(const SpringyLegParams& o) {
   switch (o.integrator) {
     case SpringyLegIntegrator::trapezoidal:
       return springy_leg_detail::simulate<integrators::ImplicitTrapezoidal>(o);
@@ -238,21 +253,53 @@ inline SpringyLegResult simulate_springy_leg(const SpringyLegOptions& o) {
 
 // ---- analysis -----------------------------------------------------------------------
 
+// One phase's integrator work.
+struct PhaseSummary {
+  MONOPOD_PARAMS(PhaseSummary,
+    (long, accepted, 0, "-", any, "accepted integrator steps"),
+    (long, rejected, 0, "-", any, "rejected integrator steps"),
+    (long, rhs_evals, 0, "-", any, "right-hand side evaluations"),
+    (double, simulated_s, 0.0, "s", any, "simulated time"),
+    (unsigned, faults, 0u, "-", any, "monopod::Fault bits raised"))
+};
+
+// The figures of one run. Figures that may not happen (no bounce, never at rest before
+// tracking, not timed yet) are empty (JSON null), never a placeholder value.
 struct SpringyLegSummary {
-  double landing_peak_compression_m = NAN;
-  double bounce_liftoff_s = NAN, bounce_touchdown_s = NAN, bounce_max_foot_height_m = NAN;
-  double settle_time_s = NAN;  // after the second landing (or the first, without a bounce)
-  bool settled_before_tracking = false;  // the criterion held for the last 50 ms before t_track
-  double q3_min_landing_rad = NAN, q3_max_landing_rad = NAN;
-  double tracking_rms_springy_vs_theory_rad = NAN, tracking_rms_rigid_vs_theory_rad = NAN;
-  double tracking_rms_springy_vs_rigid_rad = NAN, tracking_max_springy_vs_rigid_rad = NAN;
-  double tracking_max_springy_vs_theory_rad = NAN;
-  double tracking_spring_range_m = NAN;
-  double Tc_min_s = NAN, Tc_max_s = NAN, qa_at_Tc_min_rad = NAN, qa_at_Tc_max_rad = NAN;
-  double qa_min_rad = NAN, qa_max_rad = NAN;
-  double tau3_max_abs_Nm = NAN;
-  bool foot_slipped = false;
-  double foot_drift_m = NAN;
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(SpringyLegSummary,
+    (double, landing_peak_compression_m, NAN, "m", any, "largest spring compression of the first landing"),
+    (opt, bounce_liftoff_s, {}, "s", any, "foot lift-off of the bounce (null: no bounce)"),
+    (opt, bounce_touchdown_s, {}, "s", any, "second touchdown (null: no second landing)"),
+    (opt, bounce_max_foot_height_m, {}, "m", any, "highest foot point in the bounce"),
+    (opt, settle_time_s, {}, "s",  any,
+     "at rest after the second landing (or the first, without a bounce), until tracking: "
+     "|q1'|, |q3'| < 0.05 rad/s and |q2'| < 5 mm/s for the last 50 ms (null: not before tracking)"),
+    (double, q3_min_landing_rad, NAN, "rad", any, "lowest q3 before tracking"),
+    (double, q3_max_landing_rad, NAN, "rad", any, "highest q3 before tracking"),
+    (double, tracking_rms_springy_vs_theory_rad, NAN, "rad", any, "RMS qa springy - theory"),
+    (double, tracking_rms_rigid_vs_theory_rad, NAN, "rad", any, "RMS qa rigid - theory"),
+    (double, tracking_rms_springy_vs_rigid_rad, NAN, "rad", any, "RMS qa springy - rigid"),
+    (double, tracking_max_springy_vs_rigid_rad, NAN, "rad", any, "max |qa springy - rigid|"),
+    (double, tracking_max_springy_vs_theory_rad, NAN, "rad", any, "max |qa springy - theory|"),
+    (double, tracking_spring_range_m, NAN, "m", any, "range of q2 during tracking"),
+    (double, Tc_min_s, NAN, "s", any, "smallest Tc during tracking"),
+    (double, Tc_max_s, NAN, "s", any, "largest Tc during tracking"),
+    (double, qa_at_Tc_min_rad, NAN, "rad", any, "qa where Tc is smallest"),
+    (double, qa_at_Tc_max_rad, NAN, "rad", any, "qa where Tc is largest"),
+    (double, qa_min_rad, NAN, "rad", any, "lowest qa during tracking"),
+    (double, qa_max_rad, NAN, "rad", any, "highest qa during tracking"),
+    (double, tau3_max_abs_Nm, NAN, "N m", any, "largest |tau3| during tracking"),
+    (bool, foot_slipped, false, "", any, "the foot travelled more than 1 mm"),
+    (double, foot_drift_m, NAN, "m", any, "horizontal foot travel over the run"),
+    (double, rigid_q2_locked_m, NAN, "m", any, "the rigid robot's joint 2 (static balance at qa = 0)"),
+    (double, t_end_s, NAN, "s", any, "end of the command sequence"),
+    (PhaseSummary, steps_landing, {}, "", any, "landing"),
+    (PhaseSummary, steps_tracking_springy, {}, "", any, "tracking, springy leg"),
+    (PhaseSummary, steps_tracking_rigid, {}, "", any, "tracking, rigid leg"),
+    (unsigned, faults, 0u, "-", any, "monopod::Fault bits raised in any phase"),
+    (opt, wall_time_s, {}, "s", any, "wall time of the simulation"),
+    (opt, real_time_factor, {}, "-", any, "simulated time / wall time"))
 };
 
 namespace springy_leg_detail {
@@ -274,7 +321,7 @@ double foot_crossing(const L& log, std::size_t r, integrators::Direction dir) {
 }
 }  // namespace springy_leg_detail
 
-inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLegOptions& o,
+inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLegParams& o,
                                    const SettleCriterion& settle = {}) {
   using namespace springy_leg_detail;
   SpringyLegSummary s;
@@ -300,7 +347,7 @@ inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLeg
   }
   if (r_land < n) {
     s.bounce_touchdown_s = foot_crossing(L, r_land, integrators::Direction::falling);
-    t_rest_from = s.bounce_touchdown_s;
+    t_rest_from = *s.bounce_touchdown_s;
   }
   // Peak compression of the first landing: down to the lift-off (or to tracking).
   double q2min = 0.0, q3min = 0.0, q3max = 0.0;
@@ -321,8 +368,7 @@ inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLeg
                         std::abs(L.value<sig::dq<3>>(r, 1)) > settle.spring_rate;
     if (moving) last_moving = t(r);
   }
-  s.settle_time_s = last_moving - t_rest_from;
-  s.settled_before_tracking = last_moving < o.t_track - 0.05;
+  if (last_moving < o.t_track - 0.05) s.settle_time_s = last_moving - t_rest_from;
   // Tracking: rows of the springy log from t_track on line up with the rigid log.
   std::size_t r0 = 0;
   while (r0 < n && t(r0) < o.t_track - 0.5 * o.tick) ++r0;
@@ -367,7 +413,32 @@ inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLeg
   }
   s.foot_drift_m = xmax - xmin;
   s.foot_slipped = s.foot_drift_m > 1e-3;
+  s.rigid_q2_locked_m = res.q2_locked;
+  s.t_end_s = res.t_end;
+  const auto phase = [](const PhaseStats& p) {
+    return PhaseSummary{p.steps.accepted, p.steps.rejected, p.steps.rhs_evals, p.simulated_s,
+                        static_cast<unsigned>(p.faults)};
+  };
+  s.steps_landing = phase(res.landing);
+  s.steps_tracking_springy = phase(res.tracking_springy);
+  s.steps_tracking_rigid = phase(res.tracking_rigid);
+  s.faults = static_cast<unsigned>(res.landing.faults | res.tracking_springy.faults | res.tracking_rigid.faults);
   return s;
 }
+
+}  // namespace monopod::scenarios
+
+namespace monopod::scenarios {
+
+// The registry entry (see scenario.hpp); run() is apps/monopod/scenarios/springy_leg.cpp:
+// it writes log.csv, rigid.csv and tracking.csv and prints the paper's figures beside ours.
+struct SpringyLeg {
+  static constexpr std::string_view name = "springy-leg";
+  static constexpr std::string_view description =
+      "ICRA 2021: landing, bounce and fast tracking on a springy leg, against a rigid leg";
+  using params = SpringyLegParams;
+  using summary = SpringyLegSummary;
+  static Outcome<summary> run(const params& p, const std::filesystem::path& out);
+};
 
 }  // namespace monopod::scenarios

@@ -16,7 +16,7 @@
 
 #include "commands.hpp"
 #include "robot_options.hpp"
-#include "scenario.hpp"
+#include "assignments.hpp"
 
 namespace monopod::cli {
 

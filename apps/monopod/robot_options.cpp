@@ -1,11 +1,10 @@
 #include "robot_options.hpp"
 
 #include <stdexcept>
-#include <string_view>
 
 #include <monopod/robots/presets.hpp>
 
-#include "scenario.hpp"
+#include "assignments.hpp"
 
 namespace monopod::cli {
 
@@ -17,15 +16,9 @@ void add_robot_options(CLI::App* cmd, RobotOptions& options) {
 
 robots::SpringyDipParams<double> robot_params(const RobotOptions& options) {
   auto p = robots::presets::by_name(options.preset);
-  for (const auto& s : options.sets) {
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || eq == 0) {
-      throw std::invalid_argument("--set '" + s + "': expected NAME=VALUE, NAME one of " +
-                                  robots::SpringyDipParams<double>::accepted_names());
-    }
-    const std::string_view name = std::string_view(s).substr(0, eq);
-    p.set(name, parse_number(std::string_view(s).substr(eq + 1), "--set " + std::string(name)));
-  }
+  params::Spelling spelling;
+  apply_assignments(p, options.sets, spelling);
+  params::validate(p, &spelling);
   return p;
 }
 

@@ -1,63 +1,107 @@
-// `monopod list` and `monopod run SCENARIO --out DIR [--config FILE] [--set NAME=VALUE]...`
+// `monopod list` and `monopod run SCENARIO --out DIR [--config FILE.toml|FILE.json]
+// [--set NAME=VALUE]... [--print-config]`, for every scenario of the registry.
+//
+// Parameters: the scenario's defaults, then the config file, then each --set, then
+// validation (messages name a parameter as the user wrote it). --print-config prints the
+// resulting set as TOML (which --config reads back) and runs nothing. A run writes
+// DIR/summary.json: {"scenario", "status": "ok"|"failed", "parameters": {...}, figures...}.
+// Exit status: 2 bad input (main), 1 the run failed.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include <monopod/params_io.hpp>
+#include <monopod/scenarios/registry.hpp>
+
+#include "assignments.hpp"
 #include "commands.hpp"
-#include "scenario.hpp"
 
 namespace monopod::cli {
 
 namespace {
-std::vector<std::string> scenario_names() {
-  std::vector<std::string> names;
-  for (const auto& s : scenarios()) names.push_back(s.name);
+std::string scenario_names() {
+  std::string names;
+  scenarios::all::for_each([&](auto s) { names += (names.empty() ? "" : ", ") + std::string(decltype(s)::type::name); });
   return names;
 }
-const Scenario& find_scenario(const std::string& name) {
-  for (const auto& s : scenarios())
-    if (s.name == name) return s;
-  std::string accepted;
-  for (const auto& n : scenario_names()) accepted += (accepted.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown scenario '" + name + "', accepted: " + accepted);
+
+struct RunArgs {
+  std::string scenario;
+  std::string out;
+  std::string config;
+  std::vector<std::string> sets;
+  bool print_config = false;
+};
+
+template <class S>
+void run_scenario(const RunArgs& a) {
+  typename S::params p{};
+  params::Spelling spelling;
+  if (!a.config.empty()) params::load_config(p, a.config, &spelling);
+  apply_assignments(p, a.sets, spelling);
+  params::validate(p, &spelling);
+  if (a.print_config) {
+    const std::string heading = std::string(S::name) + ": " + std::string(S::description) +
+                                "\nmonopod run " + std::string(S::name) + " --out DIR --config THIS_FILE.toml";
+    std::printf("%s", params::to_toml(p, heading).c_str());
+    return;
+  }
+  if (a.out.empty()) throw std::invalid_argument("run " + std::string(S::name) + ": --out DIR is required");
+  const std::filesystem::path out{a.out};
+  std::filesystem::create_directories(out);
+  const auto outcome = S::run(p, out);
+  const bool ok = outcome.status == scenarios::Status::ok;
+  nlohmann::ordered_json j = {{"scenario", S::name}, {"status", ok ? "ok" : "failed"}, {"parameters", params::to_json(p)}};
+  j.update(params::to_json(outcome.summary));
+  std::ofstream(out / "summary.json") << j.dump(2) << '\n';
+  if (!ok) {
+    std::fprintf(stderr, "monopod: %s failed (status in %s)\n", std::string(S::name).c_str(),
+                 (out / "summary.json").string().c_str());
+    throw CLI::RuntimeError(1);
+  }
 }
 }  // namespace
 
 void add_list(CLI::App& app) {
-  auto* cmd = app.add_subcommand("list", "List the scenarios `run` accepts, with their parameters");
+  auto* cmd = app.add_subcommand("list", "List the scenarios `run` accepts, with every parameter (value, unit, meaning)");
   cmd->callback([] {
-    for (const auto& s : scenarios()) {
-      std::printf("%-20s %s\n", s.name.c_str(), s.description.c_str());
-      for (const auto& p : s.defaults())
-        std::printf("    %-28s %-12g %-8s %s\n", p.name.c_str(), p.value, p.unit.c_str(), p.description.c_str());
-    }
+    scenarios::all::for_each([](auto s) {
+      using S = typename decltype(s)::type;
+      std::printf("%-20s %s\n", std::string(S::name).c_str(), std::string(S::description).c_str());
+      for (const auto& l : params::leaves(typename S::params{})) {
+        const std::string unit = l.unit.empty() ? "-" : std::string(l.unit);
+        std::printf("    %-28s %-14s %-10s %s (%s)\n", l.path.c_str(), l.value.c_str(), unit.c_str(),
+                    std::string(l.description).c_str(), l.bound.c_str());
+      }
+    });
   });
 }
 
 void add_run(CLI::App& app) {
-  struct Args {
-    std::string scenario;
-    std::string out;
-    std::string config;
-    std::vector<std::string> sets;
-  };
-  auto args = std::make_shared<Args>();
+  auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run a scenario; writes DIR/log.csv, DIR/summary.json and more");
   cmd->add_option("scenario", args->scenario, "Scenario name (see `monopod list`)")->required();
-  cmd->add_option("--out", args->out, "Output directory (created)")->required();
-  cmd->add_option("--config", args->config, "JSON file of parameter: number overrides");
-  cmd->add_option("--set", args->sets, "Override a parameter, NAME=VALUE (repeatable)")->take_all();
+  cmd->add_option("--out", args->out, "Output directory (created)");
+  cmd->add_option("--config", args->config, "Parameters from FILE.toml (as --print-config writes) or FILE.json");
+  cmd->add_option("--set", args->sets, "Override a parameter, NAME=VALUE (repeatable; NAME as in `monopod list`, "
+                                       "or its last part when unique: K for robot.K)")
+      ->take_all();
+  cmd->add_flag("--print-config", args->print_config, "Print the parameters as TOML, with units, and run nothing");
   cmd->callback([args] {
-    const Scenario& scenario = find_scenario(args->scenario);
-    ParameterSet params{scenario.defaults()};
-    if (!args->config.empty()) params.load_json_file(args->config);
-    for (const auto& s : args->sets) params.set_from_assignment(s);
-    const std::filesystem::path out{args->out};
-    std::filesystem::create_directories(out);
-    const int rc = scenario.run(params, out);
-    if (rc != 0) throw CLI::RuntimeError(rc);
+    bool found = false;
+    scenarios::all::for_each([&](auto s) {
+      using S = typename decltype(s)::type;
+      if (found || args->scenario != S::name) return;
+      found = true;
+      run_scenario<S>(*args);
+    });
+    if (!found) throw std::invalid_argument("unknown scenario '" + args->scenario + "', accepted: " + scenario_names());
   });
 }
 
