@@ -84,7 +84,7 @@ BENCHMARK(BM_ClosedLoopLanding2sZeroOrderHold)->Unit(benchmark::kMillisecond);
 
 #ifdef MONOPOD_BENCH_HAVE_SPRINGY_LEG
 static void BM_ScenarioSpringyLeg(benchmark::State& state) {
-  const scenarios::SpringyLegOptions options{};
+  const scenarios::SpringyLegParams options{};
   double simulated = 0.0;
   integrators::StepStats total{};
   bool failed = false;

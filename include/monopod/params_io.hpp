@@ -29,10 +29,11 @@
 
 namespace monopod::params {
 
-// A typed value read from a config file.
-using Scalar = std::variant<bool, std::int64_t, double, std::string>;
+// A typed value read from a config file (monostate: JSON null).
+using Scalar = std::variant<std::monostate, bool, std::int64_t, double, std::string>;
 
 inline std::string scalar_text(const Scalar& v) {
+  if (std::holds_alternative<std::monostate>(v)) return "null";
   if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (const auto* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
   if (const auto* d = std::get_if<double>(&v)) return format_number(*d);
@@ -42,7 +43,7 @@ inline std::string scalar_text(const Scalar& v) {
 // Sets the leaf `name` (see resolve) from a typed value; a value of the wrong type ->
 // std::invalid_argument "K = "abc", should be a finite number". Returns the full path.
 template <Reflected T>
-std::string set(T& p, std::string_view name, const Scalar& value) {
+std::string set_value(T& p, std::string_view name, const Scalar& value) {
   const std::string path = resolve(p, name);
   with_leaf(p, path, [&](auto& v, const Info& info) {
     using V = std::remove_cvref_t<decltype(v)>;
@@ -62,6 +63,12 @@ std::string set(T& p, std::string_view name, const Scalar& value) {
       if (const auto* i = std::get_if<std::int64_t>(&value)) v = static_cast<V>(*i);
       else reject();
     } else {
+      if constexpr (k == Kind::optional_number) {
+        if (std::holds_alternative<std::monostate>(value)) {
+          v.reset();
+          return;
+        }
+      }
       double x = 0.0;
       if (const auto* i = std::get_if<std::int64_t>(&value)) x = static_cast<double>(*i);
       else if (const auto* d = std::get_if<double>(&value)) x = *d;
@@ -105,13 +112,14 @@ void from_json(T& p, const nlohmann::json& j, const std::string& prefix, const s
       continue;
     }
     Scalar s;
-    if (value.is_boolean()) s = value.template get<bool>();
+    if (value.is_null()) s = std::monostate{};
+    else if (value.is_boolean()) s = value.template get<bool>();
     else if (value.is_number_integer()) s = value.template get<std::int64_t>();
     else if (value.is_number()) s = value.template get<double>();
     else if (value.is_string()) s = value.template get<std::string>();
     else s = value.dump();
     try {
-      const std::string path = set(p, name, s);
+      const std::string path = set_value(p, name, s);
       if (spelling) spelling->add(path, name);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(where + ": " + e.what());
@@ -194,7 +202,7 @@ void from_toml(T& p, const toml::value& table, const std::string& prefix, const 
     else if (value.is_string()) s = value.as_string().str;
     else s = toml::format(value);
     try {
-      const std::string path = set(p, name, s);
+      const std::string path = set_value(p, name, s);
       if (spelling) spelling->add(path, name);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(toml_where(file, value) + ": " + e.what());

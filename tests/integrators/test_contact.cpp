@@ -98,17 +98,14 @@ TEST_CASE("contact law: values, the d = 0 boundary, stick/slip and lift-off cont
   }
 }
 
-TEST_CASE("contact parameters: validation and set() by name") {
+TEST_CASE("contact parameters: validation") {
   mc::CompliantParams p;
   CHECK_NOTHROW(p.validate());
-  p.set("mu", 0.6);
-  CHECK(p.mu == 0.6);
-  CHECK_THROWS_WITH_AS(p.set("Kn", -1.0), "Kn = -1, should be > 0", std::invalid_argument);
-  CHECK(p.Kn == 8.5e6);  // unchanged after the failed set
-  CHECK_THROWS_WITH_AS(p.set("Dt", 0.0), "Dt = 0, should be > 0", std::invalid_argument);
-  CHECK_THROWS_WITH_AS(p.set("kn", 1.0),
-                       "unknown contact parameter 'kn', expected one of: Kn, Dn, Kt, Dt, mu",
-                       std::invalid_argument);
+  p.Kn = -1.0;
+  CHECK_THROWS_WITH_AS(p.validate(), "Kn = -1 (N/m^1.5), should be > 0", std::invalid_argument);
+  p = {};
+  p.Dt = 0.0;  // Dt divides in both tangential laws
+  CHECK_THROWS_WITH_AS(p.validate(), "Dt = 0 (N s/m^1.5), should be > 0", std::invalid_argument);
   mc::CompliantParams bad;
   bad.mu = -0.1;
   CHECK_THROWS_WITH_AS(mc::Compliant{bad}, "mu = -0.1, should be >= 0", std::invalid_argument);

@@ -69,48 +69,47 @@ TEST_CASE("rigid dynamics = springy dynamics with joint 2 deleted at the locked 
 TEST_CASE("bad parameter values throw, naming the value") {
   auto p = monopod::robots::presets::icra2021();
   p.m1 = -1;
-  CHECK_THROWS_WITH_AS(SpringyDip<double>{p}, "m1 = -1, should be > 0 and finite",
+  CHECK_THROWS_WITH_AS(SpringyDip<double>{p}, "m1 = -1 (kg), should be > 0",
                        std::invalid_argument);
   p = monopod::robots::presets::icra2021();
   p.I3 = 0;
-  CHECK_THROWS_WITH_AS(SpringyDip<double>{p}, "I3 = 0, should be > 0 and finite",
+  CHECK_THROWS_WITH_AS(SpringyDip<double>{p}, "I3 = 0 (kg m^2), should be > 0",
                        std::invalid_argument);
   p = monopod::robots::presets::icra2021();
   p.K = std::numeric_limits<double>::quiet_NaN();
   CHECK_THROWS_AS(SpringyDip<double>{p}, std::invalid_argument);
   p = monopod::robots::presets::icra2021();
   p.D = -0.5;
-  CHECK_THROWS_WITH_AS(SpringyDip<double>{p}, "D = -0.5, should be >= 0 and finite",
+  CHECK_THROWS_WITH_AS(SpringyDip<double>{p}, "D = -0.5 (N s/m), should be >= 0",
                        std::invalid_argument);
   p = monopod::robots::presets::icra2021();
   p.c2 = 0.4;
-  CHECK_THROWS_WITH_AS(SpringyDip<double>{p}, "c2 = 0.4, should be in [0, l2 = 0.3]",
+  CHECK_THROWS_WITH_AS(SpringyDip<double>{p}, "c2 = 0.4 (m), should be in [0, l2 = 0.3]",
                        std::invalid_argument);
   p = monopod::robots::presets::icra2021();
   p.D = 0;  // an undamped spring is legal
   CHECK_NOTHROW(SpringyDip<double>{p});
   p = monopod::robots::presets::icra2021();
   p.g = -9.81;  // g is a positive magnitude; gravity points to -y
-  CHECK_THROWS_WITH_AS((RigidDip<double>{p, 0.0}), "g = -9.81, should be > 0 and finite",
+  CHECK_THROWS_WITH_AS((RigidDip<double>{p, 0.0}), "g = -9.81 (m/s^2), should be > 0",
                        std::invalid_argument);
 }
 
-TEST_CASE("set() by symbol; unknown names are rejected with the accepted list") {
+TEST_CASE("params::set by symbol; unknown names are rejected with the accepted list") {
+  namespace params = monopod::params;
   auto p = monopod::robots::presets::icra2021();
-  p.set("K", 1234.5);
+  params::set(p, "K", "1234.5");
   CHECK(p.K == 1234.5);
-  p.set("I2", 0.02);
+  params::set(p, "I2", "0.02");
   CHECK(p.I2 == 0.02);
-  CHECK(p.get("I2") == 0.02);
-  for (std::string_view n : p.names) CHECK_NOTHROW(p.set(n, 1.0));
+  CHECK(params::get(p, "I2") == "0.02");
   try {
-    p.set("k", 1.0);  // symbols are case-sensitive: "K"
+    params::set(p, "k", "1");  // symbols are case-sensitive: "K"
     FAIL("no exception");
   } catch (const std::invalid_argument& e) {
     const std::string msg = e.what();
     CHECK(msg.find("'k'") != std::string::npos);
-    CHECK(msg.find("m1, m2, m3, l1, l2, l3, c1, c2, c3, I1, I2, I3, K, D, g") !=
-          std::string::npos);
+    CHECK(msg.find("m1, m2, m3, l1, l2, l3, c1, c2, c3, I1, I2, I3, K, D, g") != std::string::npos);
   }
 }
 

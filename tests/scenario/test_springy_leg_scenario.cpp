@@ -19,11 +19,11 @@
 using namespace monopod;
 
 TEST_CASE("springy-leg: landing, bounce and tracking reproduce the paper within stated tolerances") {
-  const scenarios::SpringyLegOptions o;
+  const scenarios::SpringyLegParams o;
   const auto r = scenarios::simulate_springy_leg(o);
   const auto s = scenarios::summarize(r, o);
-  MESSAGE("lift-off " << s.bounce_liftoff_s << " s, touchdown " << s.bounce_touchdown_s << " s, foot height "
-                      << s.bounce_max_foot_height_m << " m, compression " << s.landing_peak_compression_m
+  MESSAGE("lift-off " << s.bounce_liftoff_s.value_or(NAN) << " s, touchdown " << s.bounce_touchdown_s.value_or(NAN)
+                      << " s, foot height " << s.bounce_max_foot_height_m.value_or(NAN) << " m, compression " << s.landing_peak_compression_m
                       << " m, spring range " << s.tracking_spring_range_m << " m, RMS springy/theory "
                       << s.tracking_rms_springy_vs_theory_rad << ", rigid/theory " << s.tracking_rms_rigid_vs_theory_rad
                       << ", springy/rigid " << s.tracking_rms_springy_vs_rigid_rad << ", Tc " << s.Tc_min_s << " .. "
@@ -33,9 +33,14 @@ TEST_CASE("springy-leg: landing, bounce and tracking reproduce the paper within 
   CHECK(r.tracking_rigid.faults == Fault::none);
   CHECK(r.tracking_springy.simulated_s == doctest::Approx(r.t_end - o.t_track).epsilon(1e-6));
 
-  CHECK(s.bounce_liftoff_s == doctest::Approx(2.5091).epsilon(0.02 / 2.5091));
-  CHECK(s.bounce_touchdown_s - s.bounce_liftoff_s == doctest::Approx(0.2091).epsilon(0.15));
-  CHECK(s.bounce_max_foot_height_m == doctest::Approx(0.051).epsilon(0.01 / 0.051));
+  REQUIRE(s.bounce_liftoff_s);
+  REQUIRE(s.bounce_touchdown_s);
+  REQUIRE(s.bounce_max_foot_height_m);
+  CHECK(*s.bounce_liftoff_s == doctest::Approx(2.5091).epsilon(0.02 / 2.5091));
+  CHECK(*s.bounce_touchdown_s - *s.bounce_liftoff_s == doctest::Approx(0.2091).epsilon(0.15));
+  CHECK(*s.bounce_max_foot_height_m == doctest::Approx(0.051).epsilon(0.01 / 0.051));
+  // docs/modeling.md: the spring still rings when tracking starts, so there is no settle time.
+  CHECK_FALSE(s.settle_time_s);
   CHECK(s.landing_peak_compression_m == doctest::Approx(0.06).epsilon(0.015 / 0.06));
 
   CHECK(s.Tc_min_s == doctest::Approx(0.2112).epsilon(0.01));
@@ -49,18 +54,20 @@ TEST_CASE("springy-leg: landing, bounce and tracking reproduce the paper within 
 }
 
 TEST_CASE("springy-leg: the implicit trapezoidal rule and Dormand-Prince 5(4) agree") {
-  scenarios::SpringyLegOptions trap;
+  scenarios::SpringyLegParams trap;
   trap.integrator = scenarios::SpringyLegIntegrator::trapezoidal;
-  scenarios::SpringyLegOptions dp = trap;
+  scenarios::SpringyLegParams dp = trap;
   dp.integrator = scenarios::SpringyLegIntegrator::dormand_prince54;
   dp.atol = 1e-9;
   const auto a = scenarios::summarize(scenarios::simulate_springy_leg(trap), trap);
   const auto b = scenarios::summarize(scenarios::simulate_springy_leg(dp), dp);
   // Two integrators of different families and orders, each at rtol 1e-6: the figures the
   // paper reports agree far below the tolerances held against the paper.
-  CHECK(a.bounce_liftoff_s == doctest::Approx(b.bounce_liftoff_s).epsilon(1e-4));
-  CHECK(a.bounce_touchdown_s == doctest::Approx(b.bounce_touchdown_s).epsilon(1e-4));
-  CHECK(a.bounce_max_foot_height_m == doctest::Approx(b.bounce_max_foot_height_m).epsilon(1e-3));
+  REQUIRE((a.bounce_liftoff_s && b.bounce_liftoff_s && a.bounce_touchdown_s && b.bounce_touchdown_s));
+  REQUIRE((a.bounce_max_foot_height_m && b.bounce_max_foot_height_m));
+  CHECK(*a.bounce_liftoff_s == doctest::Approx(*b.bounce_liftoff_s).epsilon(1e-4));
+  CHECK(*a.bounce_touchdown_s == doctest::Approx(*b.bounce_touchdown_s).epsilon(1e-4));
+  CHECK(*a.bounce_max_foot_height_m == doctest::Approx(*b.bounce_max_foot_height_m).epsilon(1e-3));
   CHECK(a.landing_peak_compression_m == doctest::Approx(b.landing_peak_compression_m).epsilon(1e-3));
   CHECK(a.tracking_rms_springy_vs_theory_rad == doctest::Approx(b.tracking_rms_springy_vs_theory_rad).epsilon(1e-3));
   CHECK(a.tracking_rms_rigid_vs_theory_rad == doctest::Approx(b.tracking_rms_rigid_vs_theory_rad).epsilon(1e-3));
