@@ -238,6 +238,7 @@ void from_toml(T& p, const std::string& text, const std::string& file, Spelling*
     std::string what = e.what();
     what = what.substr(0, what.find('\n'));
     if (what.rfind("[error] ", 0) == 0) what = what.substr(8);
+    if (what.rfind("toml::", 0) == 0 && what.find(": ") != std::string::npos) what = what.substr(what.find(": ") + 2);
     throw std::invalid_argument(file + ":" + std::to_string(e.location().line()) + ": " + what);
   }
   detail::from_toml(p, root, "", file, spelling);
