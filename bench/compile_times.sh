@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Wall time and peak memory of compiling each test and scenario translation unit, one at a
+# CPU time (user + sys: steadier than wall time on a shared machine), wall time and peak
+# memory of compiling each test and scenario translation unit, one at a
 # time, with the exact commands of BUILD_DIR/compile_commands.json (objects go to /dev/null,
 # so the build tree is untouched). Prints a Markdown table, slowest first.
 # Usage: bench/compile_times.sh [BUILD_DIR] [REGEX]   (default: build, tests/|apps/monopod/)
@@ -28,19 +29,18 @@ for e in json.load(open(db)):
         if a == "-MD":
             continue
         out.append(a)
-    cmd = ["/usr/bin/time", "-f", "%e %M"] + out
+    cmd = ["/usr/bin/time", "-f", "%e %U %S %M"] + out
     r = subprocess.run(cmd, cwd=e["directory"], capture_output=True, text=True)
     if r.returncode != 0:
         print(f"compile failed: {f}\n{r.stderr}", file=sys.stderr)
         continue
-    secs, kb = r.stderr.strip().splitlines()[-1].split()
-    root = os.path.commonpath([f, os.path.dirname(os.path.dirname(db))]) if False else None
-    rows.append((float(secs), int(kb) // 1024, f))
+    wall, user, sys_, kb = r.stderr.strip().splitlines()[-1].split()
+    rows.append((float(user) + float(sys_), float(wall), int(kb) // 1024, f))
 rows.sort(reverse=True)
 src = os.path.commonpath([r[2] for r in rows]) if rows else ""
-print("| translation unit | wall s | peak MB |")
-print("|---|---:|---:|")
-for s, mb, f in rows:
-    print(f"| {os.path.relpath(f, src)} | {s:.1f} | {mb} |")
-print(f"| **total** | {sum(r[0] for r in rows):.1f} | |")
+print("| translation unit | CPU s | wall s | peak MB |")
+print("|---|---:|---:|---:|")
+for cpu, wall, mb, f in rows:
+    print(f"| {os.path.relpath(f, src)} | {cpu:.1f} | {wall:.1f} | {mb} |")
+print(f"| **total** | {sum(r[0] for r in rows):.1f} | {sum(r[1] for r in rows):.1f} | |")
 PY

@@ -55,13 +55,20 @@ void run_scenario(const RunArgs& a) {
   if (a.out.empty()) throw std::invalid_argument("run " + std::string(S::name) + ": --out DIR is required");
   const std::filesystem::path out{a.out};
   std::filesystem::create_directories(out);
-  const auto outcome = S::run(p, out);
-  const bool ok = outcome.status == scenarios::Status::ok;
-  nlohmann::ordered_json j = {{"scenario", S::name}, {"status", ok ? "ok" : "failed"}, {"parameters", params::to_json(p)}};
-  j.update(params::to_json(outcome.summary));
+  nlohmann::ordered_json j = {{"scenario", S::name}, {"status", "failed"}, {"parameters", params::to_json(p)}};
+  bool ok = false;
+  try {
+    const auto outcome = S::run(p, out);
+    ok = outcome.status == scenarios::Status::ok;
+    j["status"] = ok ? "ok" : "failed";
+    j.update(params::to_json(outcome.summary));
+  } catch (const std::exception& e) {  // valid input, failed run: exit 1, not 2
+    j["error"] = e.what();
+  }
   std::ofstream(out / "summary.json") << j.dump(2) << '\n';
   if (!ok) {
-    std::fprintf(stderr, "monopod: %s failed (status in %s)\n", std::string(S::name).c_str(),
+    std::fprintf(stderr, "monopod: %s failed%s%s (see %s)\n", std::string(S::name).c_str(),
+                 j.contains("error") ? ": " : "", j.contains("error") ? j["error"].template get<std::string>().c_str() : "",
                  (out / "summary.json").string().c_str());
     throw CLI::RuntimeError(1);
   }

@@ -446,6 +446,15 @@ void require(const T& p, const Names& names, std::string_view field, bool ok, st
 }
 
 namespace detail {
+// The slow path of validate, compiled once per translation unit rather than once per field.
+[[gnu::cold]] [[noreturn]] inline void reject(const Names& names, std::string_view name, const std::string& value,
+                                              std::string_view unit, const std::string& should) {
+  throw std::invalid_argument(should_be(names(name), value, unit, should));
+}
+inline void check_number(const Names& names, std::string_view name, double x, const Info& info) {
+  if (!info.bound.contains(x)) reject(names, name, format_number(x), info.unit, info.bound.text());
+}
+
 template <class T>
 void validate(const T& p, const Names& names) {
   for_each_field(p, [&](std::string_view name, const auto& v, const Info& info) {
@@ -453,13 +462,13 @@ void validate(const T& p, const Names& names) {
     constexpr Kind k = kind_of<V>();
     if constexpr (k == Kind::nested) {
       validate(v, Names{names.spelling, join(names.prefix, name)});
-    } else if constexpr (k == Kind::number || k == Kind::integer) {
-      if (!info.bound.contains(to_double(v)))
-        throw std::invalid_argument(should_be(names(name), value_text(v), info.unit, info.bound.text()));
+    } else if constexpr (k == Kind::number) {
+      check_number(names, name, to_double(v), info);
+    } else if constexpr (k == Kind::integer) {
+      if (!info.bound.contains(static_cast<double>(v))) reject(names, name, std::to_string(v), info.unit, info.bound.text());
     } else if constexpr (k == Kind::choice) {
       if (static_cast<std::size_t>(v) >= monopod_choice_names(v).size())
-        throw std::invalid_argument(should_be(names(name), std::to_string(static_cast<long>(v)), "",
-                                              accepted_values<V>()));
+        reject(names, name, std::to_string(static_cast<long>(v)), "", accepted_values<V>());
     }
   });
   if constexpr (requires { p.validate_relations(names); }) p.validate_relations(names);

@@ -68,7 +68,7 @@ inline double gravity_potential_reference(const Params& p, const Vec5& q) {
 inline Params random_params(std::mt19937& rng, const Params& base) {
   std::uniform_real_distribution<double> f(0.5, 1.5);
   Params p = base;
-  for (double* v : p.fields()) *v *= f(rng);
+  monopod::params::for_each_field(p, [&](std::string_view, double& v, const monopod::params::Info&) { v *= f(rng); });
   std::uniform_real_distribution<double> frac(0.05, 0.95);
   p.c1 = frac(rng) * p.l1;
   p.c2 = frac(rng) * p.l2;
