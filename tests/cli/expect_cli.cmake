@@ -1,10 +1,13 @@
-# Runs the CLI with ARGS (a ;-list) and checks the exit status (EXIT: 0, or "nonzero") and
-# that stdout+stderr match EXPECT.
+# Runs the CLI with ARGS (a ;-list) and checks the exit status (EXIT: 0, a number, or
+# "nonzero") and that stdout+stderr match EXPECT; a failure says why in one stderr line.
 execute_process(COMMAND ${CLI} ${ARGS} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(all "${out}${err}")
-if(EXIT STREQUAL "nonzero")
+if(NOT EXIT STREQUAL "0")
   if(rc EQUAL 0)
     message(FATAL_ERROR "expected a non-zero exit, got 0:\n${all}")
+  endif()
+  if(NOT EXIT STREQUAL "nonzero" AND NOT rc EQUAL EXIT)
+    message(FATAL_ERROR "expected exit ${EXIT}, got ${rc}:\n${all}")
   endif()
   string(REGEX MATCHALL "\n" newlines "${err}")
   list(LENGTH newlines n_lines)
