@@ -36,8 +36,9 @@ for e in json.load(open(db)):
         continue
     wall, user, sys_, kb = r.stderr.strip().splitlines()[-1].split()
     rows.append((float(user) + float(sys_), float(wall), int(kb) // 1024, f))
+    print(f"{rows[-1][0]:.1f} s  {f}", file=sys.stderr)
 rows.sort(reverse=True)
-src = os.path.commonpath([r[2] for r in rows]) if rows else ""
+src = os.path.commonpath([r[3] for r in rows]) if rows else ""
 print("| translation unit | CPU s | wall s | peak MB |")
 print("|---|---:|---:|---:|")
 for cpu, wall, mb, f in rows:
