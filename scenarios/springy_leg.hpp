@@ -25,6 +25,8 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <Eigen/Cholesky>
 
@@ -88,20 +90,6 @@ inline constexpr int window = 2048;  // preview samples: 2.048 s at 1 ms, > 7 Tc
 using Robot = robots::SpringyDip<double>;
 using Rigid = robots::RigidDip<double>;
 
-template <class R>
-auto make_controller(const R& robot, const laws::Schedule<double, 16>& schedule, double tick,
-                     laws::BalancePoles<double> poles, double z2, double z3) {
-  using namespace monopod;  // operator|
-  const auto table = laws::balanced_tc_table(robot, robots::Angle::relative, -1.3, 1.3);
-  const laws::PreviewFilter<window> filter{tick, table};
-  const laws::Command<double, 16> command{schedule, filter.preview_horizon()};
-  return command | filter | laws::ZeroInsertion<double>{z2, z3} |
-         laws::BalanceLaw<double, robots::Angle::relative, R>{robot, poles} | laws::TorqueMap<double, R>{robot};
-}
-
-// Index of the preview filter in the chain built above.
-inline constexpr std::size_t filter_index = 1;
-
 // The logged signals (one row per tick).
 template <int n>
 using Log = sim::Logger<sig::t, sig::qc, sig::q<n>, sig::dq<n>, sig::foot, sig::foot_force, sig::L, sig::qa, sig::tc,
@@ -117,6 +105,9 @@ struct PhaseStats {
 struct SpringyLegResult {
   springy_leg_detail::Log<3> springy;  // landing and tracking, springy leg
   springy_leg_detail::Log<2> rigid;    // tracking, rigid leg
+  // Every event of the springy run: touchdown, liftoff (the contact plant's witnesses) and
+  // the pole switch (a time event at t_track), located inside the integrator's steps.
+  sim::EventLog<Eigen::Matrix<double, 11, 1>> events{256};
   std::vector<double> theory;          // q_t at each tracking row of `rigid` (same ticks)
   PhaseStats landing, tracking_springy, tracking_rigid;
   double q2_locked = 0.0;  // m, the rigid robot's joint 2 (static balance at qa = 0)
@@ -161,35 +152,39 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   iopt.atol = o.atol;
   const sim::LoopOptions lopt{o.tick, sim::Mode::continuous, 1};
 
-  // ---- landing: qc = 0, poles (-20, -7, -7)
-  const laws::BalancePoles<double> landing_poles{o.landing_pole1, o.landing_pole23, o.landing_pole23};
-  const double lz = o.landing_zeros_track ? o.zero : o.landing_pole23;
-  auto landing_ctrl = make_controller(robot, tracking_schedule, o.tick, landing_poles, lz, lz);
-  sim::ClosedLoop landing{plant, landing_ctrl, Integrator<11, double>{iopt}, lopt};
-  landing.reset(o.t_touchdown, reconstructed_touchdown(robot, o.touchdown_speed));
-  const auto& command0 = landing.controller().template block<0>();
-  std::get<filter_index>(landing.state().controller.blocks) =
-      landing.controller().template block<filter_index>().primed_state(
-          [&](double t) { return command0.value(t); }, o.t_touchdown);
-  result.landing.faults = landing.run_until(o.t_track, [&](const auto& l) { result.springy.record(l.bus()); });
-  result.landing.steps = landing.integrator().stats();
-  result.landing.simulated_s = landing.state().t - o.t_touchdown;
-
-  // ---- tracking, springy leg
-  const double t0 = landing.state().t;
-  const laws::BalancePoles<double> track_poles{o.tracking_pole, o.tracking_pole, o.tracking_pole};
-  auto track_ctrl = make_controller(robot, tracking_schedule, o.tick, track_poles, o.zero, o.zero);
-  sim::ClosedLoop tracking{plant, track_ctrl, Integrator<11, double>{iopt}, lopt};
-  tracking.reset(t0, landing.state().x);
-  const auto& command1 = tracking.controller().template block<0>();
-  const auto qc_at = [&](double t) { return command1.value(t); };
-  std::get<filter_index>(tracking.state().controller.blocks) =
-      tracking.controller().template block<filter_index>().primed_state(qc_at, t0);
-  result.tracking_springy.faults =
-      tracking.run_until(t_end, [&](const auto& l) { result.springy.record(l.bus()); });
-  result.springy.record(tracking.bus());
-  result.tracking_springy.steps = tracking.integrator().stats();
-  result.tracking_springy.simulated_s = tracking.state().t - t0;
+  // ---- springy leg, one hybrid run: landing with poles (-20, -7, -7), then from the pole
+  // switch at t_track (a time event: no integrator step straddles it) the tracking poles
+  // (-20, -20, -20) and zeros; touchdowns and lift-offs are located events of the plant.
+  laws::IcraBalanceOptions landing_law, tracking_law;
+  landing_law.poles = {o.landing_pole1, o.landing_pole23, o.landing_pole23};
+  landing_law.zero2 = landing_law.zero3 = o.landing_zeros_track ? o.zero : o.landing_pole23;
+  tracking_law.poles = {o.tracking_pole, o.tracking_pole, o.tracking_pole};
+  tracking_law.zero2 = tracking_law.zero3 = o.zero;
+  const auto controller =
+      laws::icra_balance_switched<window>(robot, tracking_schedule, o.tick, landing_law, o.t_track, tracking_law);
+  sim::ClosedLoop loop{plant, controller, Integrator<11, double>{iopt}, lopt};
+  loop.add_time_event("pole_switch", o.t_track);
+  loop.reset(o.t_touchdown, reconstructed_touchdown(robot, o.touchdown_speed));
+  struct Observer {
+    SpringyLegResult* r;
+    void on_tick(const decltype(loop)& l) { r->springy.record(l.bus()); }
+    void on_event(const decltype(loop)&, const typename decltype(loop)::event_type& e) { r->events.record(e); }
+  } observer{&result};
+  result.landing.faults = loop.run_until(o.t_track, observer);
+  result.landing.steps = loop.integrator().stats();
+  result.landing.simulated_s = loop.state().t - o.t_touchdown;
+  const double t0 = loop.state().t;
+  const Eigen::Matrix<double, 11, 1> xs = loop.state().x;  // the springy state at t_track
+  result.tracking_springy.faults = loop.run_until(t_end, observer);
+  result.springy.record(loop.bus());
+  const auto& all = loop.integrator().stats();
+  result.tracking_springy.steps = integrators::StepStats{all.accepted - result.landing.steps.accepted,
+                                                         all.rejected - result.landing.steps.rejected,
+                                                         all.rhs_evals - result.landing.steps.rhs_evals,
+                                                         all.jacobian_evals - result.landing.steps.jacobian_evals,
+                                                         all.newton_iterations - result.landing.steps.newton_iterations};
+  result.tracking_springy.simulated_s = loop.state().t - t0;
+  const laws::Command<double, 16> command{tracking_schedule, 0.0};
 
   // ---- tracking, rigid leg: joint 2 locked at the static balance of the springy robot
   // (qa = 0), started from the springy state at t0: the same foot position, q1 and q3,
@@ -200,7 +195,6 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   result.q2_locked = robots::balance_point(robot, 0.0, robots::Angle::relative).q(1);
   const Rigid rigid{robot, result.q2_locked};
   const robots::FloatingPlant rigid_plant{rigid, ground};
-  const auto& xs = landing.state().x;
   const Eigen::Matrix<double, 5, 5> H = robot.mass_matrix(xs.template head<5>());
   const Eigen::Matrix<double, 5, 1> momentum = H * xs.template segment<5>(5);
   constexpr int keep[4] = {0, 1, 2, 4};
@@ -213,11 +207,9 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   const Eigen::Vector4d dqr = Hrr.ldlt().solve(pr);
   Eigen::Matrix<double, 9, 1> xr;
   xr << xs(0), xs(1), xs(2), xs(4), dqr, xs(10);
-  auto rigid_ctrl = make_controller(rigid, tracking_schedule, o.tick, track_poles, o.zero, o.zero);
+  const auto rigid_ctrl = laws::icra_balance<window>(rigid, tracking_schedule, o.tick, tracking_law);
   sim::ClosedLoop rigid_loop{rigid_plant, rigid_ctrl, Integrator<9, double>{iopt}, lopt};
-  rigid_loop.reset(t0, xr);
-  std::get<filter_index>(rigid_loop.state().controller.blocks) =
-      rigid_loop.controller().template block<filter_index>().primed_state(qc_at, t0);
+  rigid_loop.reset(t0, xr);  // primes the command and the preview window for t0
   result.tracking_rigid.faults = rigid_loop.run_until(t_end, [&](const auto& l) { result.rigid.record(l.bus()); });
   result.rigid.record(rigid_loop.bus());
   result.tracking_rigid.steps = rigid_loop.integrator().stats();
@@ -228,7 +220,7 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   result.theory.reserve(result.rigid.rows());
   double qt = result.rigid.value<sig::qa>(0);  // = the springy qa at t0 (same state)
   const double l1 = o.tracking_pole;
-  const auto f = [&](double t, double y) { return l1 * (y - command1.value(t)); };
+  const auto f = [&](double t, double y) { return l1 * (y - command.value(t)); };
   for (std::size_t r = 0; r < result.rigid.rows(); ++r) {
     const double t = result.rigid.value<sig::t>(r);
     result.theory.push_back(qt);
@@ -263,12 +255,24 @@ struct PhaseSummary {
     (unsigned, faults, 0u, "-", any, "monopod::Fault bits raised"))
 };
 
+// One flight of the springy robot: between a located lift-off and the next touchdown.
+struct FlightInterval {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(FlightInterval,
+    (double, liftoff_s, NAN, "s", any, "located lift-off (foot height crosses 0 upward)"),
+    (opt, touchdown_s, {}, "s", any, "located touchdown that ends it (null: still in the air at the end)"),
+    (double, max_foot_height_m, NAN, "m", any, "highest logged foot point in the flight"))
+};
+
 // The figures of one run. Figures that may not happen (no bounce, never at rest before
 // tracking, not timed yet) are empty (JSON null), never a placeholder value.
 struct SpringyLegSummary {
   using opt = std::optional<double>;
   MONOPOD_PARAMS(SpringyLegSummary,
     (double, landing_peak_compression_m, NAN, "m", any, "largest spring compression of the first landing"),
+    (std::vector<FlightInterval>, flights, {}, "", any, "every flight interval, from the located events"),
+    (opt, pole_switch_s, {}, "s", any, "located pole switch (time event at t_track)"),
+    (long, events, 0, "-", any, "events located in the springy run (touchdowns, lift-offs, pole switch)"),
     (opt, bounce_liftoff_s, {}, "s", any, "foot lift-off of the bounce (null: no bounce)"),
     (opt, bounce_touchdown_s, {}, "s", any, "second touchdown (null: no second landing)"),
     (opt, bounce_max_foot_height_m, {}, "m", any, "highest foot point in the bounce"),
@@ -302,25 +306,6 @@ struct SpringyLegSummary {
     (opt, real_time_factor, {}, "-", any, "simulated time / wall time"))
 };
 
-namespace springy_leg_detail {
-// Time at which the foot height crosses 0 between logged rows r and r+1 (cubic Hermite in
-// the logged height and vertical velocity, located by the project's event finder).
-template <class L>
-double foot_crossing(const L& log, std::size_t r, integrators::Direction dir) {
-  integrators::StepRecord<1, double> rec;
-  rec.t0 = log.template value<sig::t>(r);
-  rec.t1 = log.template value<sig::t>(r + 1);
-  rec.x0(0) = log.template value<sig::foot>(r, 1);
-  rec.x1(0) = log.template value<sig::foot>(r + 1, 1);
-  rec.f0(0) = log.template value<sig::foot>(r, 3);
-  rec.f1(0) = log.template value<sig::foot>(r + 1, 3);
-  rec.valid = true;
-  const auto hit = integrators::locate_event(rec, [](double, const Eigen::Matrix<double, 1, 1>& x) { return x(0); },
-                                             dir, 1e-12, 64);
-  return hit.found ? hit.t : rec.t1;
-}
-}  // namespace springy_leg_detail
-
 inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLegParams& o,
                                    const SettleCriterion& settle = {}) {
   using namespace springy_leg_detail;
@@ -329,30 +314,43 @@ inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLeg
   const std::size_t n = L.rows();
   auto t = [&](std::size_t r) { return L.value<sig::t>(r); };
   auto y = [&](std::size_t r) { return L.value<sig::foot>(r, 1); };
-  // Bounce: the foot height crosses 0 upward (lift-off), then downward (second landing).
-  std::size_t r_lift = n, r_land = n;
-  for (std::size_t r = 1; r + 1 < n && t(r) < o.t_track; ++r) {
-    if (r_lift == n && y(r) <= 0.0 && y(r + 1) > 0.0) r_lift = r;
-    if (r_lift < n && r > r_lift && y(r) > 0.0 && y(r + 1) <= 0.0) {
-      r_land = r;
-      break;
+  // Flights, from the located lift-off and touchdown events (in order); the bounce is the
+  // first flight, when it starts before tracking.
+  for (const auto& e : res.events.entries()) {
+    const std::string_view name = e.name;
+    if (name == "liftoff") {
+      FlightInterval f;
+      f.liftoff_s = e.t;
+      s.flights.push_back(f);
+    } else if (name == "touchdown" && !s.flights.empty() && !s.flights.back().touchdown_s) {
+      s.flights.back().touchdown_s = e.t;
+    } else if (name == "pole_switch") {
+      s.pole_switch_s = e.t;
     }
   }
-  double t_rest_from = o.t_touchdown;
-  if (r_lift < n) {
-    s.bounce_liftoff_s = foot_crossing(L, r_lift, integrators::Direction::rising);
+  s.events = static_cast<long>(res.events.size());
+  for (auto& f : s.flights) {
     double h = 0.0;
-    for (std::size_t r = r_lift; r <= std::min(r_land, n - 1); ++r) h = std::max(h, y(r));
-    s.bounce_max_foot_height_m = h;
+    for (std::size_t r = 0; r < n; ++r)
+      if (t(r) >= f.liftoff_s && (!f.touchdown_s || t(r) <= *f.touchdown_s)) h = std::max(h, y(r));
+    f.max_foot_height_m = h;
   }
-  if (r_land < n) {
-    s.bounce_touchdown_s = foot_crossing(L, r_land, integrators::Direction::falling);
-    t_rest_from = *s.bounce_touchdown_s;
+  double t_rest_from = o.t_touchdown;
+  double t_first_liftoff = o.t_track;
+  if (!s.flights.empty() && s.flights.front().liftoff_s < o.t_track) {
+    const auto& b = s.flights.front();
+    t_first_liftoff = b.liftoff_s;
+    s.bounce_liftoff_s = b.liftoff_s;
+    s.bounce_max_foot_height_m = b.max_foot_height_m;
+    if (b.touchdown_s) {
+      s.bounce_touchdown_s = b.touchdown_s;
+      t_rest_from = *b.touchdown_s;
+    }
   }
   // Peak compression of the first landing: down to the lift-off (or to tracking).
   double q2min = 0.0, q3min = 0.0, q3max = 0.0;
   for (std::size_t r = 0; r < n && t(r) < o.t_track; ++r) {
-    if (r <= r_lift || r_lift == n) q2min = std::min(q2min, L.value<sig::q<3>>(r, 1));
+    if (t(r) <= t_first_liftoff) q2min = std::min(q2min, L.value<sig::q<3>>(r, 1));
     q3min = std::min(q3min, L.value<sig::q<3>>(r, 2));
     q3max = std::max(q3max, L.value<sig::q<3>>(r, 2));
   }

@@ -203,6 +203,7 @@ class ClosedLoop {
     integrators::StepStatus status = integrators::StepStatus::ok;  // last integrator outcome
     Fault faults = Fault::none;
     long ticks = 0;
+    double t_start = 0.0;       // s, the reset time: tick k starts at t_start + k tick (no drift)
     long events = 0;            // events located since reset
     std::array<TimeEvent, max_time_events> time_events{};
     int time_event_count = 0;
@@ -240,6 +241,7 @@ class ClosedLoop {
     state_ = State{t0, vector::Zero(), mode, controller_.initial_state(), {}, std::move(integ)};
     state_.time_events = events;
     state_.time_event_count = n_events;
+    state_.t_start = t0;
     state_.x.template head<plant_size>() = x0;
     if constexpr (continuous_size > 0) state_.x.template tail<continuous_size>() = controller_.initial_continuous();
     restart_integrator();
@@ -320,7 +322,7 @@ class ClosedLoop {
     Fault raised = refresh_outputs();
     notify_tick(observe, static_cast<const ClosedLoop&>(*this));
     const double t0 = state_.t;
-    const double t1 = t0 + options_.tick;
+    const double t1 = state_.t_start + static_cast<double>(state_.ticks + 1) * options_.tick;
     const vector x_start = state_.x;
     const int mode_start = state_.mode;
     const Fault f = integrate(t0, t1, x_start, observe);

@@ -150,6 +150,10 @@ template <class T>
 struct is_optional : std::false_type {};
 template <class T>
 struct is_optional<std::optional<T>> : std::true_type {};
+template <class T>
+struct is_list : std::false_type {};
+template <class T, class A>
+struct is_list<std::vector<T, A>> : std::true_type {};
 
 // Plain double view of a scalar (double, float, or a dual number's value).
 template <class S>
@@ -206,8 +210,9 @@ void for_each_field(T& p, F&& f) {
   });
 }
 
-// The field kinds, for typed text and typed config values.
-enum class Kind { number, integer, boolean, choice, optional_number, nested };
+// The field kinds, for typed text and typed config values. `list` (a std::vector of
+// reflected sets: every flight interval, every event) is for summaries: written, never set.
+enum class Kind { number, integer, boolean, choice, optional_number, nested, list };
 template <class V>
 constexpr Kind kind_of() {
   if constexpr (Reflected<V>) return Kind::nested;
@@ -215,6 +220,7 @@ constexpr Kind kind_of() {
   else if constexpr (Choice<V>) return Kind::choice;
   else if constexpr (std::is_integral_v<V>) return Kind::integer;
   else if constexpr (is_optional<V>::value) return Kind::optional_number;
+  else if constexpr (is_list<V>::value) return Kind::list;
   else return Kind::number;
 }
 
@@ -249,6 +255,7 @@ std::string value_text(const V& v) {
   else if constexpr (k == Kind::integer) return std::to_string(v);
   else if constexpr (k == Kind::optional_number) return v ? format_number(to_double(*v)) : "null";
   else if constexpr (k == Kind::number) return format_number(to_double(v));
+  else if constexpr (k == Kind::list) return "[" + std::to_string(v.size()) + " entries]";
   else static_assert(k != Kind::nested, "value_text of a nested set");
 }
 
@@ -259,6 +266,7 @@ std::string accepted_values() {
   if constexpr (k == Kind::boolean) return "true or false";
   else if constexpr (k == Kind::choice) return "one of " + choice_list<V>();
   else if constexpr (k == Kind::integer) return "an integer";
+  else if constexpr (k == Kind::list) return "nothing (a list of results, not settable)";
   else return "a finite number";
 }
 
@@ -277,6 +285,8 @@ std::optional<V> parse_value(std::string_view text) {
     const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
     if (text.empty() || r.ec != std::errc{} || r.ptr != text.data() + text.size()) return std::nullopt;
     return v;
+  } else if constexpr (k == Kind::list) {
+    return std::nullopt;
   } else {
     double v = 0.0;
     const auto r = std::from_chars(text.data(), text.data() + text.size(), v);

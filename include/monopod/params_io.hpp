@@ -62,6 +62,8 @@ std::string set_value(T& p, std::string_view name, const Scalar& value) {
     } else if constexpr (k == Kind::integer) {
       if (const auto* i = std::get_if<std::int64_t>(&value)) v = static_cast<V>(*i);
       else reject();
+    } else if constexpr (k == Kind::list) {
+      reject();
     } else {
       if constexpr (k == Kind::optional_number) {
         if (std::holds_alternative<std::monostate>(value)) {
@@ -90,7 +92,10 @@ nlohmann::ordered_json to_json(const T& p) {
     constexpr Kind k = kind_of<V>();
     auto& slot = j[std::string(name)];
     if constexpr (k == Kind::nested) slot = to_json(v);
-    else if constexpr (k == Kind::choice) slot = std::string(choice_name(v));
+    else if constexpr (k == Kind::list) {
+      slot = nlohmann::ordered_json::array();
+      for (const auto& e : v) slot.push_back(to_json(e));
+    } else if constexpr (k == Kind::choice) slot = std::string(choice_name(v));
     else if constexpr (k == Kind::boolean || k == Kind::integer) slot = v;
     else if constexpr (k == Kind::optional_number) slot = v ? nlohmann::ordered_json(to_double(*v)) : nlohmann::ordered_json(nullptr);
     else slot = to_double(v);
@@ -157,7 +162,7 @@ void to_toml(const T& p, const std::string& prefix, std::ostringstream& os) {
   for_each_field(p, [&](std::string_view name, const auto& v, const Info& info) {
     using V = std::remove_cvref_t<decltype(v)>;
     constexpr Kind k = kind_of<V>();
-    if constexpr (k == Kind::nested) {
+    if constexpr (k == Kind::nested || k == Kind::list) {
       return;
     } else if constexpr (k == Kind::choice) {
       os << name << " = \"" << choice_name(v) << '"' << toml_comment(info, choice_list<V>(" | "));

@@ -73,3 +73,28 @@ TEST_CASE("springy-leg: the implicit trapezoidal rule and Dormand-Prince 5(4) ag
   CHECK(a.tracking_rms_rigid_vs_theory_rad == doctest::Approx(b.tracking_rms_rigid_vs_theory_rad).epsilon(1e-3));
   CHECK(a.tracking_spring_range_m == doctest::Approx(b.tracking_spring_range_m).epsilon(1e-3));
 }
+
+TEST_CASE("springy-leg: touchdowns, lift-offs and the pole switch are located events of one hybrid run") {
+  const scenarios::SpringyLegParams o;
+  const auto r = scenarios::simulate_springy_leg(o);
+  const auto s = scenarios::summarize(r, o);
+  REQUIRE(s.pole_switch_s);
+  CHECK(std::abs(*s.pole_switch_s - o.t_track) < 1e-12);
+  REQUIRE(s.flights.size() >= 1);
+  // Flights alternate lift-off / touchdown in time order and the bounce is the first.
+  double last = o.t_touchdown;
+  for (const auto& f : s.flights) {
+    CHECK(f.liftoff_s > last);
+    REQUIRE(f.touchdown_s);
+    CHECK(*f.touchdown_s > f.liftoff_s);
+    last = *f.touchdown_s;
+  }
+  CHECK(*s.bounce_liftoff_s == s.flights.front().liftoff_s);
+  // At each located event the foot height (x(1)) is on the ground to the locator's
+  // tolerance: the interpolant's height at t* is 0 within what 1e-12 s of motion moves it.
+  for (const auto& e : r.events.entries()) {
+    const std::string_view name = e.name;
+    if (name == "touchdown" || name == "liftoff") CHECK(std::abs(e.x_before(1)) < 1e-9);
+  }
+  CHECK(r.events.dropped() == 0);
+}

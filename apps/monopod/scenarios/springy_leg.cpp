@@ -1,5 +1,5 @@
 // `monopod run springy-leg`: the ICRA 2021 experiment (scenarios/springy_leg.hpp), its logs
-// (log.csv, rigid.csv, tracking.csv) and the table of the paper's figures beside ours; the
+// (log.csv, rigid.csv, tracking.csv, events.csv) and the table of the paper's figures beside ours; the
 // CLI writes summary.json from the returned SpringyLegSummary.
 #include <chrono>
 #include <cmath>
@@ -40,6 +40,7 @@ scenarios::Outcome<scenarios::SpringyLegSummary> scenarios::SpringyLeg::run(cons
 
   r.springy.write_csv((out / "log.csv").string());
   r.rigid.write_csv((out / "rigid.csv").string());
+  r.events.write_csv((out / "events.csv").string());
   write_tracking_csv(r, o, out / "tracking.csv");
 
   const double simulated = r.landing.simulated_s + r.tracking_springy.simulated_s + r.tracking_rigid.simulated_s;
