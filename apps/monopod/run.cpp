@@ -20,6 +20,7 @@
 #include <monopod/scenarios/registry.hpp>
 
 #include "assignments.hpp"
+#include "config_file.hpp"
 #include "commands.hpp"
 
 namespace monopod::cli {
@@ -43,7 +44,7 @@ template <class S>
 void run_scenario(const RunArgs& a) {
   typename S::params p{};
   params::Spelling spelling;
-  if (!a.config.empty()) params::load_config(p, a.config, &spelling);
+  if (!a.config.empty()) params::apply_entries(p, read_config_file(a.config), &spelling);
   apply_assignments(p, a.sets, spelling);
   params::validate(p, &spelling);
   if (a.print_config) {

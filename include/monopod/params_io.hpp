@@ -1,17 +1,20 @@
 // Reflected parameter sets (<monopod/params.hpp>) to and from JSON (nlohmann_json) and
-// TOML (toml11 3.x), generated from the one field declaration.
+// to TOML, generated from the one field declaration. Reading TOML needs toml11, which
+// costs about 15 s of compile time per translation unit: it is in <monopod/params_toml.hpp>
+// (read_toml, from_toml, load_config), for one translation unit of a program to include.
 //
 //   to_json(p)             in declaration order: {"integrator": "trapezoidal", "robot": {"K": 2000, ...}, ...};
 //                          an absent optional is null
 //   to_toml(p, heading)    every value, with its unit and description as a comment;
 //                          nested sets as [tables]
-//   load_config(p, file)   reads FILE.toml or FILE.json (by extension) into p. Keys are
+//   from_json(p, j)        reads a JSON object into p; load_config (params_toml.hpp)
+//                          reads FILE.toml or FILE.json (by extension). Keys are
 //                          paths (nested tables/objects, or dotted keys) or bare leaf names
 //                          unique in the set; values are typed (numbers, integers,
 //                          true/false, choice names as strings). Every error is one line
 //                          naming the file (and, for TOML, the line).
-// Kept apart from params.hpp so that robot and block headers do not pull in the JSON and
-// TOML parsers.
+// Kept apart from params.hpp so that robot and block headers do not pull in the JSON
+// library.
 #pragma once
 
 #include <cstdint>
@@ -21,9 +24,9 @@
 #include <string>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include <nlohmann/json.hpp>
-#include <toml.hpp>
 
 #include <monopod/params.hpp>
 
@@ -98,40 +101,76 @@ nlohmann::ordered_json to_json(const T& p) {
   return j;
 }
 
+// One value read from a config file: its key path (dotted, or a bare leaf name), the
+// typed value and where it was ("a.toml:3"), for messages.
+struct ConfigEntry {
+  std::string path;
+  Scalar value;
+  std::string where;
+};
+
+// Sets every entry (params::set_value); an error is prefixed with the entry's place.
+template <Reflected T>
+void apply_entries(T& p, const std::vector<ConfigEntry>& entries, Spelling* spelling = nullptr) {
+  for (const auto& e : entries) {
+    try {
+      const std::string path = set_value(p, e.path, e.value);
+      if (spelling) spelling->add(path, e.path);
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(e.where + ": " + err.what());
+    }
+  }
+}
+
 namespace detail {
-template <class T>
-void from_json(T& p, const nlohmann::json& j, const std::string& prefix, const std::string& where,
-               Spelling* spelling) {
+inline void read_json(const nlohmann::json& j, const std::string& prefix, const std::string& where,
+                      std::vector<ConfigEntry>& out) {
   if (!j.is_object())
     throw std::invalid_argument(where + ": " + (prefix.empty() ? "the file" : "'" + prefix + "'") +
                                 " should be a JSON object of name: value");
   for (const auto& [key, value] : j.items()) {
     const std::string name = join(prefix, key);
     if (value.is_object()) {
-      from_json(p, value, name, where, spelling);
+      read_json(value, name, where, out);
       continue;
     }
     Scalar s;
     if (value.is_null()) s = std::monostate{};
-    else if (value.is_boolean()) s = value.template get<bool>();
-    else if (value.is_number_integer()) s = value.template get<std::int64_t>();
-    else if (value.is_number()) s = value.template get<double>();
-    else if (value.is_string()) s = value.template get<std::string>();
+    else if (value.is_boolean()) s = value.get<bool>();
+    else if (value.is_number_integer()) s = value.get<std::int64_t>();
+    else if (value.is_number()) s = value.get<double>();
+    else if (value.is_string()) s = value.get<std::string>();
     else s = value.dump();
-    try {
-      const std::string path = set_value(p, name, s);
-      if (spelling) spelling->add(path, name);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(where + ": " + e.what());
-    }
+    out.push_back({name, s, where});
   }
 }
 }  // namespace detail
 
+// The entries of a JSON object (nested objects are nested sets); `where` names the source.
+inline std::vector<ConfigEntry> read_json(const nlohmann::json& j, const std::string& where = "JSON") {
+  std::vector<ConfigEntry> out;
+  detail::read_json(j, "", where, out);
+  return out;
+}
+
+// Parses JSON text; a syntax error -> one line "a.json: parse error at line 3, column 5: ...".
+inline std::vector<ConfigEntry> read_json_text(const std::string& text, const std::string& where) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    throw std::invalid_argument(where + ": " + what);
+  }
+  return read_json(j, where);
+}
+
 // Reads a JSON object into p (see the top of the file); the result is not validated.
 template <Reflected T>
 void from_json(T& p, const nlohmann::json& j, const std::string& where = "JSON", Spelling* spelling = nullptr) {
-  detail::from_json(p, j, "", where, spelling);
+  apply_entries(p, read_json(j, where), spelling);
 }
 
 // ---- TOML ------------------------------------------------------------------------------
@@ -181,34 +220,6 @@ void to_toml(const T& p, const std::string& prefix, std::ostringstream& os) {
   });
 }
 
-inline std::string toml_where(const std::string& file, const toml::value& v) {
-  const auto line = v.location().line();
-  return line > 0 && v.location().file_name() != "unknown file" ? file + ":" + std::to_string(line) : file;
-}
-
-template <class T>
-void from_toml(T& p, const toml::value& table, const std::string& prefix, const std::string& file,
-               Spelling* spelling) {
-  for (const auto& [key, value] : table.as_table()) {
-    const std::string name = join(prefix, key);
-    if (value.is_table()) {
-      from_toml(p, value, name, file, spelling);
-      continue;
-    }
-    Scalar s;
-    if (value.is_boolean()) s = value.as_boolean();
-    else if (value.is_integer()) s = static_cast<std::int64_t>(value.as_integer());
-    else if (value.is_floating()) s = static_cast<double>(value.as_floating());
-    else if (value.is_string()) s = value.as_string().str;
-    else s = toml::format(value);
-    try {
-      const std::string path = set_value(p, name, s);
-      if (spelling) spelling->add(path, name);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(toml_where(file, value) + ": " + e.what());
-    }
-  }
-}
 }  // namespace detail
 
 // Every value of p as TOML, each with "# unit: description" (choices list their names);
@@ -224,52 +235,6 @@ std::string to_toml(const T& p, std::string_view heading = {}) {
   }
   detail::to_toml(p, "", os);
   return os.str();
-}
-
-// Reads TOML text into p; `file` names it in messages ("a.toml:3: ...").
-template <Reflected T>
-void from_toml(T& p, const std::string& text, const std::string& file, Spelling* spelling = nullptr) {
-  toml::value root;
-  try {
-    std::istringstream in(text);
-    root = toml::parse(in, file);
-  } catch (const toml::exception& e) {
-    // toml11's message spans several lines (a code excerpt): keep its first line.
-    std::string what = e.what();
-    what = what.substr(0, what.find('\n'));
-    if (what.rfind("[error] ", 0) == 0) what = what.substr(8);
-    if (what.rfind("toml::", 0) == 0 && what.find(": ") != std::string::npos) what = what.substr(what.find(": ") + 2);
-    throw std::invalid_argument(file + ":" + std::to_string(e.location().line()) + ": " + what);
-  }
-  detail::from_toml(p, root, "", file, spelling);
-}
-
-// Reads FILE.toml or FILE.json into p; the result is not validated. Every error is one
-// std::invalid_argument line naming the file.
-template <Reflected T>
-void load_config(T& p, const std::filesystem::path& file, Spelling* spelling = nullptr) {
-  const std::string name = file.string();
-  const auto ext = file.extension().string();
-  if (ext != ".toml" && ext != ".json")
-    throw std::invalid_argument("config file '" + name + "' should end in .toml or .json");
-  std::ifstream in(file);
-  if (!in) throw std::invalid_argument("cannot read config file '" + name + "'");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (ext == ".toml") {
-    from_toml(p, text.str(), name, spelling);
-    return;
-  }
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text.str());
-  } catch (const nlohmann::json::exception& e) {
-    std::string what = e.what();
-    const auto bracket = what.find("] ");
-    if (bracket != std::string::npos) what = what.substr(bracket + 2);
-    throw std::invalid_argument(name + ": " + what);
-  }
-  from_json(p, j, name, spelling);
 }
 
 }  // namespace monopod::params

@@ -7,7 +7,7 @@
 #include <string>
 
 #include <monopod/integrators/compliant_contact.hpp>
-#include <monopod/params_io.hpp>
+#include <monopod/params_toml.hpp>
 #include <monopod/robots/presets.hpp>
 
 namespace params = monopod::params;
