@@ -1,7 +1,8 @@
-// `monopod balance-point springy-dip --preset P [--set N=V]... --qa VALUE [--absolute]`
+// `monopod balance-point ROBOT --preset P [--set N=V]... --qa VALUE [--absolute]`
 // Prints the static balance point for the actuated angle qa (q3 by default, q1 + q3 with
 // --absolute) and the balance-plant coefficients there, as JSON:
-// {"q": [q1, q2, q3], "Tc": s, "Gv": m/rad, "Y1": ..., "Y2": ...} (ICRA 2021 eqs. 11-15).
+// {"q": [...] (the fixed-base joints), "Tc": s, "Gv": m/rad, "Y1": ..., "Y2": ...} (ICRA 2021
+// eqs. 11-15), for the robots of robot_catalog.hpp that have a static balance.
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -15,6 +16,7 @@
 #include <monopod/robots/static_balance.hpp>
 
 #include "commands.hpp"
+#include "robot_catalog.hpp"
 #include "robot_options.hpp"
 
 namespace monopod::cli {
@@ -34,21 +36,29 @@ void add_balance_point(CLI::App& app) {
       ->required();
   cmd->add_flag("--absolute", args->absolute, "qa is the torso's absolute angle q1 + q3");
   cmd->callback([args] {
-    const robots::SpringyDip<double> robot(robot_params(args->robot));
-    const auto angle = args->absolute ? robots::Angle::absolute : robots::Angle::relative;
-    const auto bp = robots::balance_point(robot, args->qa, angle);
-    if (!bp.converged) {
-      throw std::invalid_argument("balance point for qa = " + std::to_string(args->qa) +
-                                  " did not converge in " + std::to_string(bp.iterations) +
-                                  " Newton iterations");
-    }
-    nlohmann::json out;
-    out["q"] = {bp.q(0), bp.q(1), bp.q(2)};
-    out["Tc"] = bp.Tc;
-    out["Gv"] = bp.Gv;
-    out["Y1"] = bp.Y1;
-    out["Y2"] = bp.Y2;
-    std::printf("%s\n", out.dump(2).c_str());
+    with_robot(args->robot.robot, [&](auto entry) {
+      using Entry = decltype(entry);
+      const auto robot = Entry::make(robot_params(args->robot));
+      const auto angle = args->absolute ? robots::Angle::absolute : robots::Angle::relative;
+      if constexpr (requires { robots::balance_point(robot, args->qa, angle); }) {
+        const auto bp = robots::balance_point(robot, args->qa, angle);
+        if (!bp.converged) {
+          throw std::invalid_argument("balance point for qa = " + std::to_string(args->qa) +
+                                      " did not converge in " + std::to_string(bp.iterations) +
+                                      " Newton iterations");
+        }
+        nlohmann::json out;
+        out["q"] = nlohmann::json::array();
+        for (int i = 0; i < bp.q.size(); ++i) out["q"].push_back(bp.q(i));
+        out["Tc"] = bp.Tc;
+        out["Gv"] = bp.Gv;
+        out["Y1"] = bp.Y1;
+        out["Y2"] = bp.Y2;
+        std::printf("%s\n", out.dump(2).c_str());
+      } else {
+        throw std::invalid_argument("robot '" + std::string(Entry::name) + "' has no static balance point");
+      }
+    });
   });
 }
 

@@ -5,11 +5,14 @@
 #include <monopod/robots/presets.hpp>
 
 #include "assignments.hpp"
+#include "robot_catalog.hpp"
 
 namespace monopod::cli {
 
 void add_robot_options(CLI::App* cmd, RobotOptions& options) {
-  cmd->add_option("robot", options.robot, "Robot model")->required()->check(CLI::IsMember({"springy-dip"}));
+  std::string names;
+  for (const auto& n : robot_names()) names += (names.empty() ? "" : ", ") + n;
+  cmd->add_option("robot", options.robot, "Robot model: " + names)->required()->check(CLI::IsMember(robot_names()));
   cmd->add_option("--preset", options.preset, "Parameter set: icra2021, hosm, hosm-failed")->capture_default_str();
   cmd->add_option("--set", options.sets, "Override a parameter, NAME=VALUE (repeatable)")->take_all();
 }
