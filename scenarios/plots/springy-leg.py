@@ -20,9 +20,11 @@ def read_csv(path):
 
 
 def shade_bounce(ax, s):
-    a, b = s.get("bounce_liftoff_s"), s.get("bounce_touchdown_s")
-    if a is not None and b is not None and not (math.isnan(a) or math.isnan(b)):
-        ax.axvspan(a, b, color="0.85", zorder=0)
+    """Shades every flight of the summary (located lift-off to touchdown)."""
+    for f in s.get("flights", []):
+        a, b = f.get("liftoff_s"), f.get("touchdown_s")
+        if a is not None and b is not None:
+            ax.axvspan(a, b, color="0.85", zorder=0)
 
 
 def main(out):
@@ -43,7 +45,7 @@ def main(out):
         ax.set_ylabel(label)
         ax.grid(True, lw=0.3)
     axes[-1].set_xlabel("t  [s]")
-    axes[0].set_title("Controller state variables through landing (shaded: foot off the ground)")
+    axes[0].set_title("Controller state variables through landing (shaded: every located flight)")
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig3_landing_state.png"), dpi=110)
     plt.close(fig)
