@@ -20,11 +20,13 @@ def read_csv(path):
 
 
 def shade_bounce(ax, s):
-    """Shades every flight of the summary (located lift-off to touchdown)."""
+    """Shades every flight of the summary (located lift-off to touchdown) inside the axis."""
+    lo, hi = ax.get_xlim()
     for f in s.get("flights", []):
         a, b = f.get("liftoff_s"), f.get("touchdown_s")
-        if a is not None and b is not None:
+        if a is not None and b is not None and a < hi and b > lo:
             ax.axvspan(a, b, color="0.85", zorder=0)
+    ax.set_xlim(lo, hi)
 
 
 def main(out):
