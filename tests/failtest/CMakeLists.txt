@@ -39,3 +39,7 @@ monopod_failtest(duplicate_bus_signal "static assertion failed: monopod: duplica
                  "signals_are_unique<monopod::bus<double, monopod::signal<monopod::tag::q, 1>, monopod::signal<monopod::tag::q, 2> >")
 monopod_failtest(model_missing_mass_matrix "static assertion failed: monopod: robot model: missing mass_matrix\\(q\\)"
                  "check_robot_model() [with M = failtest::PointMass];ContactPlant<failtest::PointMass>")
+monopod_failtest(switch_outputs "static assertion failed: monopod: Switch: the two branches must write the same signals"
+                 "switch_branches_write_the_same_signals<monopod::Chain<toy::PdLaw>, monopod::Chain<monopod::UnitDelay<monopod::signal<monopod::tag::q, 1>")
+monopod_failtest(controller_continuous "static assertion failed: monopod: Controller: a sampled controller holds discrete blocks only"
+                 "sampled_controller_has_no_continuous_state<monopod::Chain<failtest::Integral> >")
