@@ -11,3 +11,4 @@
 #include <monopod/laws/balance_law.hpp>
 #include <monopod/laws/torque_map.hpp>
 #include <monopod/laws/icra_balance.hpp>
+#include <monopod/laws/lag_reference.hpp>

@@ -5,6 +5,7 @@
 //
 //   sig::qa        1  rad        actuated angle the law controls: q3 or q1 + q3
 //   sig::qc        1  rad        commanded qa;  sig::qc_rate rad/s, sig::qc_accel rad/s^2
+//   sig::q_t       1  rad        the linear theory's qa for the command (laws::LagReference)
 //   sig::af        3  rad, rad/s, rad/s^2   acausal-filter output (y, y', y'')
 //   sig::u         1  rad        balance-law input after zero insertion
 //   sig::tc        1  s          toppling time constant Tc
@@ -23,6 +24,7 @@ MONOPOD_SIGNAL_TAG(qa, "rad", "actuated-joint angle the balance law controls (q3
 MONOPOD_SIGNAL_TAG(qc, "rad", "commanded qa");
 MONOPOD_SIGNAL_TAG(qc_rate, "rad/s", "time derivative of the command");
 MONOPOD_SIGNAL_TAG(qc_accel, "rad/s^2", "second time derivative of the command");
+MONOPOD_SIGNAL_TAG(q_t, "rad", "linear-theory response to qc: the closed loop 1/(1 - s/lambda1)");
 MONOPOD_SIGNAL_TAG(af, "rad", "acausal-filter output y and its derivatives (y, y', y'')");
 MONOPOD_SIGNAL_TAG(u, "rad", "balance-law input after zero insertion");
 MONOPOD_SIGNAL_TAG(tc, "s", "toppling time constant Tc used by the filter and the law");
@@ -38,6 +40,7 @@ using qa = signal<tag::qa, 1>;
 using qc = signal<tag::qc, 1>;
 using qc_rate = signal<tag::qc_rate, 1>;
 using qc_accel = signal<tag::qc_accel, 1>;
+using q_t = signal<tag::q_t, 1>;
 using af = signal<tag::af, 3>;
 using u = signal<tag::u, 1>;
 using tc = signal<tag::tc, 1>;

@@ -55,10 +55,10 @@ inline constexpr int window = 2048;  // preview samples: 2.048 s at 1 ms, > 7 Tc
 using Robot = robots::SpringyDip<double>;
 using Rigid = robots::RigidDip<double>;
 
-// The logged signals (one row per tick).
-template <int n>
+// The logged signals (one row per tick); the rigid run also logs the linear theory q_t.
+template <int n, class... Extra>
 using Log = sim::Logger<sig::t, sig::qc, sig::q<n>, sig::dq<n>, sig::foot, sig::foot_force, sig::L, sig::qa, sig::tc,
-                        sig::u, sig::Lddd, sig::tau3>;
+                        sig::u, sig::Lddd, sig::tau3, Extra...>;
 }  // namespace springy_leg_detail
 
 struct PhaseStats {
@@ -69,11 +69,10 @@ struct PhaseStats {
 
 struct SpringyLegResult {
   springy_leg_detail::Log<3> springy;  // landing and tracking, springy leg
-  springy_leg_detail::Log<2> rigid;    // tracking, rigid leg
+  springy_leg_detail::Log<2, sig::q_t> rigid;  // tracking, rigid leg, and the theory q_t
   // Every event of the springy run: touchdown, liftoff (the contact plant's witnesses) and
   // the pole switch (a time event at t_track), located inside the integrator's steps.
   sim::EventLog<Eigen::Matrix<double, 11, 1>> events{256};
-  std::vector<double> theory;          // q_t at each tracking row of `rigid` (same ticks)
   PhaseStats landing, tracking_springy, tracking_rigid;
   double q2_locked = 0.0;  // m, the rigid robot's joint 2 (static balance at qa = 0)
   double t_end = 0.0;
@@ -149,7 +148,6 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
                                                          all.jacobian_evals - result.landing.steps.jacobian_evals,
                                                          all.newton_iterations - result.landing.steps.newton_iterations};
   result.tracking_springy.simulated_s = loop.state().t - t0;
-  const laws::Command<double, 16> command{tracking_schedule, 0.0};
 
   // ---- tracking, rigid leg: joint 2 locked at the static balance of the springy robot
   // (qa = 0), started from the springy state at t0: the same foot position, q1 and q3,
@@ -172,28 +170,17 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   const Eigen::Vector4d dqr = Hrr.ldlt().solve(pr);
   Eigen::Matrix<double, 9, 1> xr;
   xr << xs(0), xs(1), xs(2), xs(4), dqr, xs(10);
-  const auto rigid_ctrl = laws::icra_balance<window>(rigid, tracking_schedule, o.tick, tracking_law);
-  sim::ClosedLoop rigid_loop{rigid_plant, rigid_ctrl, Integrator<9, double>{iopt}, lopt};
+  // The linear theory q_t' = l1 (q_t - qc) from the springy qa at t0 (= the rigid qa:
+  // same q3) rides along as a block with continuous state, integrated with the plant.
+  const auto rigid_ctrl = laws::icra_balance<window>(rigid, tracking_schedule, o.tick, tracking_law) |
+                          laws::LagReference{o.tracking_pole, xs(4)};
+  sim::ClosedLoop rigid_loop{rigid_plant, rigid_ctrl, Integrator<10, double>{iopt}, lopt};
   rigid_loop.reset(t0, xr);  // primes the command and the preview window for t0
   result.tracking_rigid.faults = rigid_loop.run_until(t_end, [&](const auto& l) { result.rigid.record(l.bus()); });
   result.rigid.record(rigid_loop.bus());
   result.tracking_rigid.steps = rigid_loop.integrator().stats();
   result.tracking_rigid.simulated_s = rigid_loop.state().t - t0;
 
-  // ---- theory: the linear closed loop qa/qc = 1/(1 - s/lambda1) (SEED-NOTES: eq. 20 names
-  // lambda4, the pole roles of the text make it lambda1), from qa(t0), by RK4 per tick.
-  result.theory.reserve(result.rigid.rows());
-  double qt = result.rigid.value<sig::qa>(0);  // = the springy qa at t0 (same state)
-  const double l1 = o.tracking_pole;
-  const auto f = [&](double t, double y) { return l1 * (y - command.value(t)); };
-  for (std::size_t r = 0; r < result.rigid.rows(); ++r) {
-    const double t = result.rigid.value<sig::t>(r);
-    result.theory.push_back(qt);
-    const double h = o.tick;
-    const double k1 = f(t, qt), k2 = f(t + h / 2, qt + h / 2 * k1), k3 = f(t + h / 2, qt + h / 2 * k2),
-                 k4 = f(t + h, qt + h * k3);
-    qt += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-  }
   return result;
 }
 }  // namespace springy_leg_detail
@@ -279,7 +266,8 @@ inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLeg
   double e_st = 0, e_rt = 0, e_sr = 0, max_sr = 0, max_st = 0, q2lo = 1e9, q2hi = -1e9;
   double tcmin = 1e9, tcmax = -1e9, qamin = 1e9, qamax = -1e9, taumax = 0;
   for (std::size_t k = 0; k < m; ++k) {
-    const double qs = L.value<sig::qa>(r0 + k), qr = res.rigid.value<sig::qa>(k), qt = res.theory[k];
+    const double qs = L.value<sig::qa>(r0 + k), qr = res.rigid.value<sig::qa>(k),
+                 qt = res.rigid.value<sig::q_t>(k);
     e_st += (qs - qt) * (qs - qt);
     e_rt += (qr - qt) * (qr - qt);
     e_sr += (qs - qr) * (qs - qr);

@@ -114,7 +114,7 @@ struct SpringyLegSummary {
 };
 
 // The registry entry (see scenario.hpp); run() is apps/monopod/scenarios/springy_leg.cpp:
-// it writes log.csv, rigid.csv, tracking.csv and events.csv and prints the paper's figures beside ours.
+// it writes log.csv, rigid.csv (with the theory q_t) and events.csv and prints the paper's figures beside ours.
 struct SpringyLeg {
   static constexpr std::string_view name = "springy-leg";
   static constexpr std::string_view description =

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Figures of the springy-leg scenario, mirroring Figs. 3, 4 and 5 of Gamba & Featherstone
-(ICRA 2021). Usage: springy-leg.py OUT_DIR   (reads log.csv, tracking.csv, summary.json)."""
+(ICRA 2021). Usage: springy-leg.py OUT_DIR   (reads log.csv, rigid.csv, summary.json)."""
 import csv
 import json
 import math
@@ -31,11 +31,14 @@ def shade_bounce(ax, s):
 
 def main(out):
     log = read_csv(os.path.join(out, "log.csv"))
-    trk = read_csv(os.path.join(out, "tracking.csv"))
+    rig = read_csv(os.path.join(out, "rigid.csv"))
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
     t = log["t"]
-    t_track = trk["t"][0]
+    t_track = rig["t"][0]
+    # The springy rows from t_track on line up tick for tick with the rigid rows.
+    first = next(i for i, ti in enumerate(t) if ti >= t_track - 1e-9)
+    qa_springy = log["qa"][first:first + len(rig["t"])]
     landing = [i for i, ti in enumerate(t) if ti < t_track]
 
     # Fig. 3: controller state variables from landing until settled.
@@ -54,10 +57,10 @@ def main(out):
 
     # Fig. 4: tracking, qc, theory, springy, rigid.
     fig, ax = plt.subplots(figsize=(9, 4.5))
-    ax.plot(trk["t"], trk["qc"], "k:", lw=1.2, label="qc (command)")
-    ax.plot(trk["t"], trk["q_t"], "g-", lw=1.2, label="q_t (theory, 1/(1 - s/l1))")
-    ax.plot(trk["t"], trk["qa_springy"], "b-", lw=1.0, label="qa springy")
-    ax.plot(trk["t"], trk["qa_rigid"], "r--", lw=1.0, label="qa rigid")
+    ax.plot(rig["t"], rig["qc"], "k:", lw=1.2, label="qc (command)")
+    ax.plot(rig["t"], rig["q_t"], "g-", lw=1.2, label="q_t (theory, 1/(1 - s/l1))")
+    ax.plot(rig["t"][:len(qa_springy)], qa_springy, "b-", lw=1.0, label="qa springy")
+    ax.plot(rig["t"], rig["qa"], "r--", lw=1.0, label="qa rigid")
     ax.set_xlabel("t  [s]")
     ax.set_ylabel("angle  [rad]")
     ax.set_title("Tracking: springy leg RMS %.3f rad, rigid %.3f rad from theory; springy vs rigid RMS %.3f rad"

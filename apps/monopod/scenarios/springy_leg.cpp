@@ -1,5 +1,5 @@
 // `monopod run springy-leg`: the ICRA 2021 experiment (scenarios/springy_leg.hpp), its logs
-// (log.csv, rigid.csv, tracking.csv, events.csv) and the table of the paper's figures beside ours; the
+// (log.csv: springy, rigid.csv: rigid with the theory q_t, events.csv) and the table of the paper's figures beside ours; the
 // CLI writes summary.json from the returned SpringyLegSummary.
 #include <chrono>
 #include <cmath>
@@ -12,23 +12,6 @@
 
 namespace monopod {
 
-namespace {
-void write_tracking_csv(const scenarios::SpringyLegResult& r, const scenarios::SpringyLegParams& o,
-                        const std::filesystem::path& path) {
-  std::ofstream out(path);
-  out << "t,qc,q_t,qa_springy,qa_rigid,q2_springy,tau3_springy,tau3_rigid\n";
-  out.precision(10);
-  std::size_t r0 = 0;
-  while (r0 < r.springy.rows() && r.springy.value<sig::t>(r0) < o.t_track - 0.5 * o.tick) ++r0;
-  for (std::size_t k = 0; k < r.rigid.rows() && r0 + k < r.springy.rows(); ++k) {
-    out << r.rigid.value<sig::t>(k) << ',' << r.rigid.value<sig::qc>(k) << ',' << r.theory[k] << ','
-        << r.springy.value<sig::qa>(r0 + k) << ',' << r.rigid.value<sig::qa>(k) << ','
-        << r.springy.value<sig::q<3>>(r0 + k, 1) << ',' << r.springy.value<sig::tau3>(r0 + k) << ','
-        << r.rigid.value<sig::tau3>(k) << '\n';
-  }
-}
-
-}  // namespace
 
 scenarios::Outcome<scenarios::SpringyLegSummary> scenarios::SpringyLeg::run(const SpringyLegParams& o,
                                                                            const std::filesystem::path& out) {
@@ -41,7 +24,6 @@ scenarios::Outcome<scenarios::SpringyLegSummary> scenarios::SpringyLeg::run(cons
   r.springy.write_csv((out / "log.csv").string());
   r.rigid.write_csv((out / "rigid.csv").string());
   r.events.write_csv((out / "events.csv").string());
-  write_tracking_csv(r, o, out / "tracking.csv");
 
   const double simulated = r.landing.simulated_s + r.tracking_springy.simulated_s + r.tracking_rigid.simulated_s;
   s.wall_time_s = wall;
