@@ -16,9 +16,9 @@ void preview_tick(benchmark::State& state) {
   const laws::Command<double, 16> command{tracking_schedule(), filter.preview_horizon()};
   const auto chain = command | filter;
   auto s = chain.initial_state();
-  std::get<1>(s.blocks) = filter.primed_state([&](double t) { return command.value(t); }, 0.0);
-  const auto start = s;
   bus_of<double, typename decltype(chain)::outputs> b;
+  chain.prime(s, b, 0.0, tick);  // a full window at t = 0
+  const auto start = s;
   double t = 0.0;
   long k = 0;
   const LoopAllocations allocs;

@@ -73,9 +73,8 @@ Trace simulate(const Robot& robot, const laws::Schedule<double, 16>& sch, double
   using X = Eigen::Matrix<double, 2 * n + 1, 1>;
   const auto chain = make_chain<Robot, A, N>(robot, sch, h, poles);
   auto s = chain.initial_state();
-  const auto& cmd = chain.template block<0>();
-  std::get<1>(s.blocks) = chain.template block<1>().primed_state([&](double t) { return cmd.value(t); }, 0.0);
   typename Controller<Robot, A, N>::bus_t b{};
+  chain.prime(s, b, 0.0, h);  // the command and a full preview window at t = 0
   const auto bp = robots::balance_point(robot, 0.0, A);
   X x = X::Zero();
   if constexpr (n == 3) {
