@@ -37,6 +37,8 @@
 //   direct feedthrough: yes.
 #pragma once
 
+#include <string_view>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -100,6 +102,7 @@ template <Angle A, class S>
 
 template <class S, Angle A, class Robot = robots::SpringyDip<S>>
 struct BalanceLaw {
+  static constexpr std::string_view name = "balance_law";  // chain.named<"balance_law">()
   static constexpr int n = Robot::fixed_dofs;
   using scalar = S;
   using inputs = signals<sig::q<n>, sig::dq<n>, sig::u>;

@@ -22,6 +22,8 @@
 //   direct feedthrough: no (outputs depend on t only). Stateless. value(t) is O(Cap).
 #pragma once
 
+#include <string_view>
+
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -114,6 +116,7 @@ class Schedule {
 
 template <class S = double, int Cap = 16>
 struct Command {
+  static constexpr std::string_view name = "command";  // chain.named<"command">()
   using scalar = S;
   using inputs = signals<>;
   using outputs = signals<sig::qc, sig::qc_rate, sig::qc_accel, sig::qc_ahead>;

@@ -9,6 +9,8 @@
 // direct feedthrough (the output is the state). No discrete state.
 #pragma once
 
+#include <string_view>
+
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +22,7 @@
 namespace monopod::laws {
 
 struct LagReference {
+  static constexpr std::string_view name = "lag_reference";  // chain.named<"lag_reference">()
   using scalar = double;
   using inputs = signals<sig::qc>;
   using outputs = signals<sig::q_t>;

@@ -49,6 +49,8 @@
 //   direct feedthrough: yes (qc, qc_rate).
 #pragma once
 
+#include <string_view>
+
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -146,6 +148,7 @@ class TcTable {
 
 template <int N, class S = double, int M = 129>
 struct PreviewFilter {
+  static constexpr std::string_view name = "preview_filter";  // chain.named<"preview_filter">()
   static_assert(N >= 2, "monopod: PreviewFilter needs a window of at least 2 samples");
 
   using scalar = S;

@@ -33,6 +33,8 @@
 //   direct feedthrough: yes. Stateless.
 #pragma once
 
+#include <string_view>
+
 #include <cmath>
 #include <type_traits>
 
@@ -63,6 +65,7 @@ struct torque_map_inputs<n, SpringSource::signal> {
 
 template <class S, class Robot = robots::SpringyDip<S>, SpringSource Src = SpringSource::model>
 struct TorqueMap {
+  static constexpr std::string_view name = "torque_map";  // chain.named<"torque_map">()
   static constexpr int n = Robot::fixed_dofs;
   using scalar = S;
   using inputs = typename detail::torque_map_inputs<n, Src>::type;

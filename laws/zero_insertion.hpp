@@ -18,6 +18,8 @@
 //   direct feedthrough: yes. Stateless.
 #pragma once
 
+#include <string_view>
+
 #include <stdexcept>
 
 #include <Eigen/Core>
@@ -30,6 +32,7 @@ namespace monopod::laws {
 
 template <class S = double>
 struct ZeroInsertion {
+  static constexpr std::string_view name = "zero_insertion";  // chain.named<"zero_insertion">()
   using scalar = S;
   using inputs = signals<sig::af>;
   using outputs = signals<sig::u, sig::zeros_status>;

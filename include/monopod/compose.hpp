@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <string_view>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -224,7 +225,43 @@ constexpr int index_of_type() {
 }
 }  // namespace detail
 
+// A string usable as a template argument: chain.named<"preview_filter">().
+template <std::size_t N>
+struct fixed_string {
+  char text[N]{};
+  constexpr fixed_string(const char (&s)[N]) {
+    for (std::size_t i = 0; i < N; ++i) text[i] = s[i];
+  }
+  constexpr std::string_view view() const { return std::string_view(text, N - 1); }
+};
+
+namespace detail {
+template <class B>
+constexpr std::string_view name_of() {
+  if constexpr (requires { { B::name } -> std::convertible_to<std::string_view>; }) {
+    return B::name;
+  } else {
+    return {};
+  }
+}
+template <fixed_string Name, class... Bs>
+constexpr int count_named() {
+  return ((name_of<Bs>() == Name.view() ? 1 : 0) + ... + 0);
+}
+template <fixed_string Name, class... Bs>
+constexpr int index_of_named() {
+  constexpr bool hits[] = {(name_of<Bs>() == Name.view())..., false};
+  for (int i = 0; i < static_cast<int>(sizeof...(Bs)); ++i)
+    if (hits[i]) return i;
+  return 0;
+}
+}  // namespace detail
+
 namespace check {
+template <class Chain, std::size_t N>
+struct chain_holds_block_named_once {
+  static constexpr bool value = false;
+};
 template <class Wanted, class Chain>
 struct chain_holds_block_once {
   static constexpr bool value = false;
@@ -382,6 +419,22 @@ class Chain {
   template <class B>
   static const auto& state_of(const state& s) noexcept {
     return state_of<B>(const_cast<state&>(s));
+  }
+  // The block whose `static constexpr std::string_view name` is Name (exactly one), and
+  // its state: chain.named<"preview_filter">(), Chain::named_state<"balance_law">(s).
+  template <fixed_string Name>
+  const auto& named() const noexcept {
+    static_assert(detail::count_named<Name, Bs...>() == 1 ||
+                      check::chain_holds_block_named_once<Chain, sizeof(Name.text)>::value,
+                  "monopod: block lookup: the chain must hold exactly one block of the name asked for");
+    return std::get<static_cast<std::size_t>(detail::index_of_named<Name, Bs...>())>(blocks_);
+  }
+  template <fixed_string Name>
+  static auto& named_state(state& s) noexcept {
+    static_assert(detail::count_named<Name, Bs...>() == 1 ||
+                      check::chain_holds_block_named_once<Chain, sizeof(Name.text)>::value,
+                  "monopod: block lookup: the chain must hold exactly one block of the name asked for");
+    return std::get<static_cast<std::size_t>(detail::index_of_named<Name, Bs...>())>(s.blocks);
   }
   // Block B's part of the joined continuous state.
   template <class B>

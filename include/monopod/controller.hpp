@@ -8,7 +8,8 @@
 //       ctrl.tick();                             // evaluate at t, then advance one period
 //       apply(ctrl.output<sig::tau3>());        // command computed from this tick's sensors
 // or tick(sensors) with any bus holding the inputs. Blocks are reached by type:
-// ctrl.block<laws::PreviewFilter<2048>>(), ctrl.state_of<...>().
+// ctrl.block<laws::PreviewFilter<2048>>(), ctrl.state_of<...>(), or by name:
+// ctrl.named<"preview_filter">().
 //
 // What it holds: the chain (immutable), its discrete state, time, the bus of (time, every
 // input the chain reads from outside, every output) and the OR of every fault signal the
@@ -136,6 +137,10 @@ class Controller {
   template <class B>
   [[nodiscard]] auto& state_of() noexcept {
     return chain_type::template state_of<B>(state_);
+  }
+  template <fixed_string Name>
+  [[nodiscard]] const auto& named() const noexcept {
+    return chain_.template named<Name>();
   }
 
  private:

@@ -30,6 +30,7 @@ struct Clock {
 };
 // Sums a window of the last three inputs; asks for three ticks of warm-up.
 struct Window3 {
+  static constexpr std::string_view name = "window3";
   using scalar = double;
   using inputs = signals<source_sig>;
   using outputs = signals<sum_sig>;
@@ -67,6 +68,7 @@ struct TickCounter {
     ++s.n;
   }
 };
+inline auto laws_free_chain() { return Clock{} | Window3{} | TickCounter{}; }
 }  // namespace
 
 TEST_CASE("a torque limit inserted between a law and the plant by renaming the law's output") {
@@ -98,6 +100,16 @@ TEST_CASE("blocks and their states are reached by type") {
   CHECK(c.block<Window3>().preroll_ticks() == 3);
   decltype(c)::state_of<TickCounter>(s).n = 7;
   CHECK(std::get<2>(s.blocks).n == 7);
+}
+
+TEST_CASE("blocks and their states are reached by name") {
+  auto c = Clock{} | Window3{} | TickCounter{};
+  auto s = c.initial_state();
+  CHECK(c.named<"window3">().preroll_ticks() == 3);
+  decltype(c)::named_state<"window3">(s).n = 5;
+  CHECK(std::get<1>(s.blocks).n == 5);
+  Controller ctrl{laws_free_chain(), 0.1};
+  CHECK(ctrl.named<"window3">().preroll_ticks() == 3);
 }
 
 TEST_CASE("prime warms up the plant-independent blocks only, ending at t0") {

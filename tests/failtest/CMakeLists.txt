@@ -43,3 +43,5 @@ monopod_failtest(switch_outputs "static assertion failed: monopod: Switch: the t
                  "switch_branches_write_the_same_signals<monopod::Chain<toy::PdLaw>, monopod::Chain<monopod::UnitDelay<monopod::signal<monopod::tag::q, 1>")
 monopod_failtest(controller_continuous "static assertion failed: monopod: Controller: a sampled controller holds discrete blocks only"
                  "sampled_controller_has_no_continuous_state<monopod::Chain<failtest::Integral> >")
+monopod_failtest(block_name_lookup "static assertion failed: monopod: block lookup: the chain must hold exactly one block of the name"
+                 "chain_holds_block_named_once<monopod::Chain<failtest::NamedLaw>")
