@@ -207,17 +207,26 @@ struct BalanceLaw {
 };
 
 // Tc [s] of the static balance point against qa [rad], for PreviewFilter: M nodes over
-// [qa_min, qa_max]. Throws std::invalid_argument if a balance point does not exist or does
-// not converge (choose a range the robot can balance in).
+// [qa_min, qa_max]. Throws std::invalid_argument when the robot cannot balance somewhere in
+// that range (no balance point, Newton not converging, or a balance point whose Tc^2 =
+// -Y2/Y1 is not positive: a robot that topples faster than any lean can catch), saying so
+// first and naming the range, then the node that failed.
 template <int M = 129, class Robot, class S = typename Robot::Scalar>
 [[nodiscard]] TcTable<S, M> balanced_tc_table(const Robot& robot, Angle angle, S qa_min, S qa_max) {
-  return TcTable<S, M>(qa_min, qa_max, [&](S qa) {
-    const auto bp = robots::balance_point(robot, qa, angle);
-    if (!bp.converged)
-      throw std::invalid_argument("qa = " + detail::number(monopod::value_of(qa)) +
-                                  ": the static balance did not converge");
-    return bp.Tc;
-  });
+  try {
+    return TcTable<S, M>(qa_min, qa_max, [&](S qa) {
+      const auto bp = robots::balance_point(robot, qa, angle);
+      if (!bp.converged)
+        throw std::invalid_argument("qa = " + detail::number(monopod::value_of(qa)) +
+                                    ": the static balance did not converge");
+      return bp.Tc;
+    });
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("the robot cannot balance over the command's range qa in [" +
+                                detail::number(monopod::value_of(qa_min)) + ", " +
+                                detail::number(monopod::value_of(qa_max)) +
+                                "] rad with these parameters (check the spring K and the masses): " + e.what());
+  }
 }
 
 }  // namespace monopod::laws

@@ -6,10 +6,13 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
+#include <string>
 #include <vector>
 #include <string_view>
 
 #include <monopod/integrators/compliant_contact.hpp>
+#include <monopod/laws/command.hpp>
 #include <monopod/params.hpp>
 #include <monopod/robots/presets.hpp>
 #include <monopod/scenarios/scenario.hpp>
@@ -46,9 +49,21 @@ struct SpringyLegParams {
     (robots::SpringyDipParams<double>, robot, robots::presets::icra2021(), "", any, "robot (ICRA 2021 Table I)"),
     (contact::CompliantParams, ground, {}, "", any, "ground contact (ICRA 2021 eq. 2)"))
 
+  // A run's logs hold one row per tick, allocated before it starts: at most this many.
+  static constexpr double max_log_rows = 1e7;  // 10^4 s at 1 ms, about 4 GB of logs
+
   void validate_relations(const params::Names& n) const {
     params::require(*this, n, "t_track", t_track > t_touchdown,
                     "> " + n("t_touchdown") + " = " + params::format_number(t_touchdown));
+    // Refused up front, before anything is allocated: a run whose logs would not fit.
+    const double t_end = laws::icra2021_tracking<double>(t_track, gap).t_end();
+    const double rows = (t_end - t_touchdown) / tick;
+    if (!(rows <= max_log_rows))
+      throw std::invalid_argument(
+          "the run would be " + params::format_number(t_end - t_touchdown) + " s long (" + n("gap") + " = " +
+          params::format_number(gap) + " s, " + n("t_track") + " = " + params::format_number(t_track) + " s, " +
+          n("tick") + " = " + params::format_number(tick) + " s): its logs would need " +
+          params::format_number(rows) + " rows, should be at most " + params::format_number(max_log_rows));
   }
 };
 
