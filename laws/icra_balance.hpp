@@ -26,13 +26,20 @@ struct IcraBalanceOptions {
   double qa_min = -1.3, qa_max = 1.3;               // rad, range of the Tc(qa) table
 };
 
+namespace detail {
+// Command | PreviewFilter<N>, the window's Tc(qa) from the robot's static balance.
+template <int N, Angle A, class Robot, int Cap>
+auto command_and_preview(const Robot& robot, const Schedule<double, Cap>& schedule, double tick,
+                         const IcraBalanceOptions& o) {
+  const PreviewFilter<N> filter{tick, balanced_tc_table(robot, A, o.qa_min, o.qa_max)};
+  return Command<double, Cap>{schedule, filter.preview_horizon()} | filter;
+}
+}  // namespace detail
+
 template <int N, Angle A = Angle::relative, class Robot, int Cap = 16>
 [[nodiscard]] auto icra_balance(const Robot& robot, const Schedule<double, Cap>& schedule, double tick,
                                 const IcraBalanceOptions& o = {}) {
-  const auto table = balanced_tc_table(robot, A, o.qa_min, o.qa_max);
-  const PreviewFilter<N> filter{tick, table};
-  const Command<double, Cap> command{schedule, filter.preview_horizon()};
-  return command | filter | ZeroInsertion<double>{o.zero2, o.zero3} |
+  return detail::command_and_preview<N, A>(robot, schedule, tick, o) | ZeroInsertion<double>{o.zero2, o.zero3} |
          BalanceLaw<double, A, Robot>{robot, o.poles} | TorqueMap<double, Robot>{robot};
 }
 
@@ -45,10 +52,7 @@ template <int N, Angle A = Angle::relative, class Robot, int Cap = 16>
 [[nodiscard]] auto icra_balance_switched(const Robot& robot, const Schedule<double, Cap>& schedule, double tick,
                                          const IcraBalanceOptions& before, double t_switch,
                                          const IcraBalanceOptions& after) {
-  const auto table = balanced_tc_table(robot, A, before.qa_min, before.qa_max);
-  const PreviewFilter<N> filter{tick, table};
-  const Command<double, Cap> command{schedule, filter.preview_horizon()};
-  return command | filter |
+  return detail::command_and_preview<N, A>(robot, schedule, tick, before) |
          switch_at(t_switch,
                    ZeroInsertion<double>{before.zero2, before.zero3} | BalanceLaw<double, A, Robot>{robot, before.poles},
                    ZeroInsertion<double>{after.zero2, after.zero3} | BalanceLaw<double, A, Robot>{robot, after.poles}) |

@@ -136,29 +136,35 @@ class ContactPlant {
     }
   }
 
+  // q, v, the contact forces and the deformation rates at x: what both derivative and
+  // output need.
+  struct Contact {
+    qvector q;
+    vvector v;
+    forces f;
+    tangential_vector dw;
+  };
+  Contact contact_state(const vector& x) const {
+    Contact c{positions(x), velocities(x), forces{}, tangential_vector{}};
+    contact_forces(c.q, c.v, tangential(x), c.f, c.dw);
+    return c;
+  }
+
   template <class In>
   void derivative(S, const vector& x, const In& in, vector& dx) const {
     if constexpr (model_ok) {
-      const qvector q = positions(x);
-      const vvector v = velocities(x);
-      forces f;
-      tangential_vector dw;
-      contact_forces(q, v, tangential(x), f, dw);
-      dx.template head<nq>() = v;
-      dx.template segment<nv>(nq) = robots::forward_dynamics(model_, q, v, input_vector(in), f);
-      dx.template tail<contact_points>() = dw;
+      const Contact c = contact_state(x);
+      dx.template head<nq>() = c.v;
+      dx.template segment<nv>(nq) = robots::forward_dynamics(model_, c.q, c.v, input_vector(in), c.f);
+      dx.template tail<contact_points>() = c.dw;
     }
   }
 
   template <class Out>
   void output(S, const vector& x, Out& y) const {
     if constexpr (model_ok) {
-      const qvector q = positions(x);
-      const vvector v = velocities(x);
-      forces f;
-      tangential_vector dw;
-      contact_forces(q, v, tangential(x), f, dw);
-      model_.sense(q, v, f, y);
+      const Contact c = contact_state(x);
+      model_.sense(c.q, c.v, c.f, y);
     }
   }
 

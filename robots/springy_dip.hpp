@@ -45,24 +45,12 @@
 
 #include <monopod/bus.hpp>
 #include <monopod/robots/dip_signals.hpp>
+#include <monopod/scalar.hpp>
 #include <monopod/robots/springy_dip_params.hpp>
 
 namespace monopod::robots {
 
 namespace detail {
-// Plain double view of a scalar, for error messages and parameter checks only.
-template <class S>
-double to_double(const S& s) {
-  if constexpr (std::is_arithmetic_v<S>) {
-    return static_cast<double>(s);
-  } else if constexpr (requires { s.value(); }) {
-    return to_double(s.value());
-  } else if constexpr (requires { s.real(); }) {
-    return to_double(s.real());
-  } else {
-    return static_cast<double>(s);
-  }
-}
 
 // Solves A x = b for a small symmetric positive definite A (N = 2 or 3) by LDL^T without
 // pivoting: H is SPD by construction, so pivoting buys nothing. Written out by hand

@@ -12,6 +12,7 @@
 #pragma once
 
 #include <monopod/params.hpp>
+#include <monopod/scalar.hpp>
 
 namespace monopod::robots {
 
@@ -40,7 +41,7 @@ struct SpringyDipParams {
   // c_i in [0, l_i], named as the user wrote them.
   void validate_relations(const params::Names& n) const {
     const auto within = [&](std::string_view c, const S& cv, std::string_view l, const S& lv) {
-      const double x = params::to_double(cv), lx = params::to_double(lv);
+      const double x = monopod::value_of(cv), lx = monopod::value_of(lv);
       params::require(*this, n, c, x >= 0.0 && x <= lx,
                       "in [0, " + n(l) + " = " + params::format_number(lx) + "]");
     };

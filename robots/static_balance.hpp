@@ -27,6 +27,7 @@
 
 #include <monopod/robots/rigid_dip.hpp>
 #include <monopod/robots/springy_dip.hpp>
+#include <monopod/scalar.hpp>
 
 namespace monopod::robots {
 
@@ -115,10 +116,10 @@ S rigid_q1(const SpringyDipParams<S>& p, const S& q2, const S& qa, Angle angle) 
     return atan2(mc3 * cos(qa), M1 + mc3 * sin(qa));
   }
   const S s = mc3 * cos(qa) / M1;  // sin q1
-  if (!(to_double(s) <= 1.0 && to_double(s) >= -1.0)) {
-    no_balance_point(to_double(qa), angle,
+  if (!(monopod::value_of(s) <= 1.0 && monopod::value_of(s) >= -1.0)) {
+    no_balance_point(monopod::value_of(qa), angle,
                      "the torso's moment m3 c3 cos(qa) exceeds the leg's M1 = " +
-                         format_number(to_double(M1)) + " kg m at every lean");
+                         format_number(monopod::value_of(M1)) + " kg m at every lean");
   }
   return asin(s);  // the root with the leg above the foot (cos q1 > 0)
 }
@@ -173,11 +174,11 @@ template <class S>
     const S d2 = (j11 * r2 - j21 * r1) / det;
     q1 -= d1;
     q2 -= d2;
-    if (!std::isfinite(detail::to_double(q1)) || !std::isfinite(detail::to_double(q2))) {
-      detail::no_balance_point(detail::to_double(qa), angle, "Newton diverged");
+    if (!std::isfinite(monopod::value_of(q1)) || !std::isfinite(monopod::value_of(q2))) {
+      detail::no_balance_point(monopod::value_of(qa), angle, "Newton diverged");
     }
-    if (std::abs(detail::to_double(d1)) <= step_tolerance &&
-        std::abs(detail::to_double(d2)) <= step_tolerance) {
+    if (std::abs(monopod::value_of(d1)) <= step_tolerance &&
+        std::abs(monopod::value_of(d2)) <= step_tolerance) {
       bp.converged = true;
       break;
     }
@@ -212,10 +213,10 @@ template <class S>
     const S j11 = angle == Angle::relative ? H(0, 1) : S(H(0, 1) - H(0, 3));
     const S d1 = r1 / j11;
     q1 -= d1;
-    if (!std::isfinite(detail::to_double(q1))) {
-      detail::no_balance_point(detail::to_double(qa), angle, "Newton diverged");
+    if (!std::isfinite(monopod::value_of(q1))) {
+      detail::no_balance_point(monopod::value_of(qa), angle, "Newton diverged");
     }
-    if (std::abs(detail::to_double(d1)) <= step_tolerance) {
+    if (std::abs(monopod::value_of(d1)) <= step_tolerance) {
       bp.converged = true;
       break;
     }

@@ -357,12 +357,13 @@ class ClosedLoop {
   Fault evaluate_on(bus_type& b, double t, const vector& x) const {
     if constexpr (wiring_ok) {
       get<sig::t>(b) = t;
-      const plant_vector_type xp = x.template head<plant_size>();
-      plant_output(b, t, xp);
       if constexpr (continuous_size > 0) {
+        const plant_vector_type xp = x.template head<plant_size>();
+        plant_output(b, t, xp);
         const typename chain_type::cvector z = x.template tail<continuous_size>();
         controller_.evaluate(state_.controller, z, b, t);
       } else {
+        plant_output(b, t, x);  // x is the plant state itself: no copy
         controller_.evaluate(state_.controller, b, t);
       }
       return sanitize_plant_inputs(b, typename P::inputs{});
@@ -388,20 +389,26 @@ class ClosedLoop {
 
   // dx/dt of the joined vector on bus b (inputs read from b).
   void derivative_on(const bus_type& b, double t, const vector& x, vector& dx) const {
-    const plant_vector_type xp = x.template head<plant_size>();
-    plant_vector_type dxp;
     const port_view<P, bus_type, typename P::inputs, false> u{b};
-    if constexpr (requires { plant_.derivative(t, xp, state_.mode, u, dxp); }) {
-      plant_.derivative(t, xp, state_.mode, u, dxp);
+    if constexpr (continuous_size == 0) {
+      plant_derivative(t, x, u, dx);  // the joined vector is the plant's: no copies
     } else {
-      plant_.derivative(t, xp, u, dxp);
-    }
-    dx.template head<plant_size>() = dxp;
-    if constexpr (continuous_size > 0) {
+      const plant_vector_type xp = x.template head<plant_size>();
+      plant_vector_type dxp;
+      plant_derivative(t, xp, u, dxp);
+      dx.template head<plant_size>() = dxp;
       const typename chain_type::cvector z = x.template tail<continuous_size>();
       typename chain_type::cvector dz;
       controller_.derivative(state_.controller, z, b, dz, t);
       dx.template tail<continuous_size>() = dz;
+    }
+  }
+  template <class U>
+  void plant_derivative(double t, const plant_vector_type& x, const U& u, plant_vector_type& dx) const {
+    if constexpr (requires { plant_.derivative(t, x, state_.mode, u, dx); }) {
+      plant_.derivative(t, x, state_.mode, u, dx);
+    } else {
+      plant_.derivative(t, x, u, dx);
     }
   }
 
@@ -412,20 +419,25 @@ class ClosedLoop {
   double guard_value(int k, double t, const vector& x) const {
     if (k >= plant_guard_count) return t - state_.time_events[static_cast<std::size_t>(k - plant_guard_count)].t;
     double v = 0.0;
-    const plant_vector_type xp = x.template head<plant_size>();
-    for_each_guard([&](int i, const auto& g) {
-      if (i == k) v = detail::guard_value(g, t, xp, state_.mode);
-    });
+    const auto on = [&](const plant_vector_type& xp) {
+      for_each_guard([&](int i, const auto& g) {
+        if (i == k) v = detail::guard_value(g, t, xp, state_.mode);
+      });
+    };
+    if constexpr (continuous_size == 0) {
+      on(x);
+    } else {
+      on(x.template head<plant_size>());
+    }
     return v;
   }
   template <class F>
   void for_each_guard(F&& f) const {
     if constexpr (plant_guard_count > 0) {
-      const auto gs = detail::guards_of(plant_);
       std::apply([&](const auto&... g) {
         int i = 0;
         (f(i++, g), ...);
-      }, gs);
+      }, guards_);
     }
   }
   bool guard_watched(int k) const {
@@ -520,14 +532,20 @@ class ClosedLoop {
     return n;
   }
 
-  template <class Observer>
-  void report_witness(const Crossing& c, Observer& observe) {
+  // The event record of crossing c, before any reset (mode and x as they are at c).
+  event_type event_at(const Crossing& c) const {
     event_type e;
     e.t = c.t;
     e.guard = c.guard < plant_guard_count ? c.guard : -1 - (c.guard - plant_guard_count);
     e.name = guard_name(c.guard);
     e.mode_before = e.mode_after = state_.mode;
     e.x_before = e.x_after = c.x.template head<plant_size>();
+    return e;
+  }
+
+  template <class Observer>
+  void report_witness(const Crossing& c, Observer& observe) {
+    const event_type e = event_at(c);
     ++state_.events;
     notify_event(observe, static_cast<const ClosedLoop&>(*this), e);
   }
@@ -542,14 +560,9 @@ class ClosedLoop {
 
   template <class Observer>
   void apply_event(const Crossing& c, Observer& observe) {
-    event_type e;
-    e.t = c.t;
-    e.guard = c.guard < plant_guard_count ? c.guard : -1 - (c.guard - plant_guard_count);
-    e.name = guard_name(c.guard);
-    e.mode_before = state_.mode;
+    event_type e = event_at(c);
     state_.x = c.x;
-    plant_vector_type xp = state_.x.template head<plant_size>();
-    e.x_before = xp;
+    plant_vector_type xp = e.x_before;
     int mode = state_.mode;
     for_each_guard([&](int i, const auto& g) {
       if (i == c.guard) detail::guard_reset(g, c.t, xp, mode);
@@ -635,6 +648,7 @@ class ClosedLoop {
   }
 
   P plant_;
+  decltype(detail::guards_of(std::declval<const P&>())) guards_ = detail::guards_of(plant_);  // built once
   chain_type controller_;
   LoopOptions options_;
   State state_;

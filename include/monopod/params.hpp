@@ -43,6 +43,8 @@
 #include <vector>
 
 #include <boost/hana/accessors.hpp>
+#include <monopod/scalar.hpp>
+
 #include <boost/hana/for_each.hpp>
 #include <boost/hana/pair.hpp>
 #include <boost/hana/string.hpp>
@@ -156,19 +158,6 @@ struct is_list : std::false_type {};
 template <class T, class A>
 struct is_list<std::vector<T, A>> : std::true_type {};
 
-// Plain double view of a scalar (double, float, or a dual number's value).
-template <class S>
-double to_double(const S& s) {
-  if constexpr (std::is_arithmetic_v<S>) {
-    return static_cast<double>(s);
-  } else if constexpr (requires { s.value(); }) {
-    return to_double(s.value());
-  } else if constexpr (requires { s.real(); }) {
-    return to_double(s.real());
-  } else {
-    return static_cast<double>(s);
-  }
-}
 
 // Shortest text that reads back to the same double ("2000", "0.2", "1e-06").
 inline std::string format_number(double x) {
@@ -254,8 +243,8 @@ std::string value_text(const V& v) {
   if constexpr (k == Kind::boolean) return v ? "true" : "false";
   else if constexpr (k == Kind::choice) return std::string(choice_name(v));
   else if constexpr (k == Kind::integer) return std::to_string(v);
-  else if constexpr (k == Kind::optional_number) return v ? format_number(to_double(*v)) : "null";
-  else if constexpr (k == Kind::number) return format_number(to_double(v));
+  else if constexpr (k == Kind::optional_number) return v ? format_number(monopod::value_of(*v)) : "null";
+  else if constexpr (k == Kind::number) return format_number(monopod::value_of(v));
   else if constexpr (k == Kind::list) return "[" + std::to_string(v.size()) + " entries]";
   else static_assert(k != Kind::nested, "value_text of a nested set");
 }
@@ -474,7 +463,7 @@ void validate(const T& p, const Names& names) {
     if constexpr (k == Kind::nested) {
       validate(v, Names{names.spelling, join(names.prefix, name)});
     } else if constexpr (k == Kind::number) {
-      check_number(names, name, to_double(v), info);
+      check_number(names, name, monopod::value_of(v), info);
     } else if constexpr (k == Kind::integer) {
       if (!info.bound.contains(static_cast<double>(v))) reject(names, name, std::to_string(v), info.unit, info.bound.text());
     } else if constexpr (k == Kind::choice) {

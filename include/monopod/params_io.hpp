@@ -17,6 +17,8 @@
 // library.
 #pragma once
 
+#include <monopod/scalar.hpp>
+
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -100,8 +102,8 @@ nlohmann::ordered_json to_json(const T& p) {
       for (const auto& e : v) slot.push_back(to_json(e));
     } else if constexpr (k == Kind::choice) slot = std::string(choice_name(v));
     else if constexpr (k == Kind::boolean || k == Kind::integer) slot = v;
-    else if constexpr (k == Kind::optional_number) slot = v ? nlohmann::ordered_json(to_double(*v)) : nlohmann::ordered_json(nullptr);
-    else slot = to_double(v);
+    else if constexpr (k == Kind::optional_number) slot = v ? nlohmann::ordered_json(monopod::value_of(*v)) : nlohmann::ordered_json(nullptr);
+    else slot = monopod::value_of(v);
   });
   return j;
 }
@@ -208,10 +210,10 @@ void to_toml(const T& p, const std::string& prefix, std::ostringstream& os) {
     } else if constexpr (k == Kind::boolean || k == Kind::integer) {
       os << name << " = " << value_text(v) << toml_comment(info);
     } else if constexpr (k == Kind::optional_number) {
-      if (v) os << name << " = " << toml_number(to_double(*v)) << toml_comment(info);
+      if (v) os << name << " = " << toml_number(monopod::value_of(*v)) << toml_comment(info);
       else os << "# " << name << " is absent" << toml_comment(info);
     } else {
-      os << name << " = " << toml_number(to_double(v)) << toml_comment(info);
+      os << name << " = " << toml_number(monopod::value_of(v)) << toml_comment(info);
     }
     os << '\n';
   });

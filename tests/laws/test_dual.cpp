@@ -2,8 +2,7 @@
 // respect to the joint positions q (Eigen::AutoDiffScalar, fixed-size derivatives), against
 // central finite differences of the double laws; ZeroInsertion's exact linear map; the
 // preview filter's output differentiated with respect to Tc. Value parts against double.
-#include <Eigen/Core>
-#include <unsupported/Eigen/AutoDiff>
+#include "support/dual.hpp"
 
 #include <doctest/doctest.h>
 
@@ -18,21 +17,9 @@ using robots::Angle;
 
 namespace {
 
-template <int N>
-using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
-
-template <int N>
-Eigen::Matrix<Dual<N>, N, 1> seeded(const Eigen::Matrix<double, N, 1>& q) {
-  Eigen::Matrix<Dual<N>, N, 1> out;
-  for (int i = 0; i < N; ++i) out(i) = Dual<N>(q(i), N, i);
-  return out;
-}
-template <int N>
-Eigen::Matrix<Dual<N>, N, 1> constant(const Eigen::Matrix<double, N, 1>& v) {
-  Eigen::Matrix<Dual<N>, N, 1> out;
-  for (int i = 0; i < N; ++i) out(i) = Dual<N>(v(i));
-  return out;
-}
+using dual_test::constant;
+using dual_test::Dual;
+using dual_test::seeded;
 
 struct Errors {
   double derivative = 0, value = 0;

@@ -1,8 +1,7 @@
 // Dual numbers through the robot models: Eigen::AutoDiffScalar with a fixed-size derivative
 // vector. The derivatives of H, C and the forward dynamics with respect to q against central
 // finite differences of the double model, and the value part against the double result.
-#include <Eigen/Core>
-#include <unsupported/Eigen/AutoDiff>
+#include "support/dual.hpp"
 
 #include <doctest/doctest.h>
 
@@ -19,22 +18,9 @@ using namespace monopod;
 
 namespace {
 
-template <int N>
-using Dual = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
-
-// q as duals seeded with the identity: d q_i / d q_k = delta_ik.
-template <int N>
-Eigen::Matrix<Dual<N>, N, 1> seeded(const Eigen::Matrix<double, N, 1>& q) {
-  Eigen::Matrix<Dual<N>, N, 1> out;
-  for (int i = 0; i < N; ++i) out(i) = Dual<N>(q(i), N, i);
-  return out;
-}
-template <int N, class V>
-Eigen::Matrix<Dual<N>, V::RowsAtCompileTime, 1> constant(const V& v) {
-  Eigen::Matrix<Dual<N>, V::RowsAtCompileTime, 1> out;
-  for (int i = 0; i < v.size(); ++i) out(i) = Dual<N>(v(i));
-  return out;
-}
+using dual_test::constant;
+using dual_test::Dual;
+using dual_test::seeded;
 
 // Worst relative error over outputs and directions of a dual function f_dual(q) against
 // central differences of f(q); `value_error` gets max |value(dual) - f(q)| / max |f(q)|.
