@@ -11,12 +11,14 @@
 // without a bound. Faults in the loop come back as a StepStatus, never as a NaN state.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <concepts>
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include <Eigen/Core>
 
@@ -32,15 +34,14 @@ enum class StepStatus : std::uint8_t {
   newton_failed,        // the implicit solve did not converge, even on the smallest step tried
 };
 
+// The names, in enum order; found by argument-dependent lookup, they also make StepStatus a
+// typed choice of the parameter system (a summary field writes "newton_failed").
+constexpr std::array<std::string_view, 5> monopod_choice_names(StepStatus) noexcept {
+  return {"ok", "nonfinite_state", "step_size_underflow", "too_many_rejections", "newton_failed"};
+}
 [[nodiscard]] constexpr const char* to_string(StepStatus s) noexcept {
-  switch (s) {
-    case StepStatus::ok: return "ok";
-    case StepStatus::nonfinite_state: return "nonfinite_state";
-    case StepStatus::step_size_underflow: return "step_size_underflow";
-    case StepStatus::too_many_rejections: return "too_many_rejections";
-    case StepStatus::newton_failed: return "newton_failed";
-  }
-  return "unknown";
+  const auto i = static_cast<std::size_t>(s);
+  return i < monopod_choice_names(s).size() ? monopod_choice_names(s)[i].data() : "unknown";
 }
 
 // Work counters, cumulative since construction or reset_stats(). rhs_evals counts every

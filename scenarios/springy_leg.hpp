@@ -64,7 +64,11 @@ using Log = sim::Logger<sig::t, sig::qc, sig::q<n>, sig::dq<n>, sig::foot, sig::
 struct PhaseStats {
   integrators::StepStats steps{};
   Fault faults = Fault::none;
+  integrators::StepStatus status = integrators::StepStatus::ok;  // the integrator's last outcome
   double simulated_s = 0.0;
+  double t_reached = 0.0;  // s, where the phase ended (its end, or where it failed)
+  bool ran = false;        // false: skipped, an earlier phase failed
+  [[nodiscard]] bool completed() const { return ran && !any(faults); }
 };
 
 struct SpringyLegResult {
@@ -74,7 +78,7 @@ struct SpringyLegResult {
   // the pole switch (a time event at t_track), located inside the integrator's steps.
   sim::EventLog<Eigen::Matrix<double, 11, 1>> events{256};
   PhaseStats landing, tracking_springy, tracking_rigid;
-  double q2_locked = 0.0;  // m, the rigid robot's joint 2 (static balance at qa = 0)
+  double q2_locked = NAN;  // m, the rigid robot's joint 2 (static balance at qa = 0)
   double t_end = 0.0;
   explicit SpringyLegResult(std::size_t rows) : springy{rows}, rigid{rows} {}
 };
@@ -134,20 +138,30 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
     void on_tick(const decltype(loop)& l) { r->springy.record(l.bus()); }
     void on_event(const decltype(loop)&, const typename decltype(loop)::event_type& e) { r->events.record(e); }
   } observer{&result};
-  result.landing.faults = loop.run_until(o.t_track, observer);
+  // A phase that fails ends the run there: the logs keep every tick up to the failure and
+  // the phases after it do not run (their figures stay empty).
+  const auto finish = [&](PhaseStats& p, Fault f, const auto& l, double t_from) {
+    p.ran = true;
+    p.faults = f;
+    p.status = l.last_status();
+    p.t_reached = l.state().t;
+    p.simulated_s = l.state().t - t_from;
+    return p.completed();
+  };
+  const bool landed = finish(result.landing, loop.run_until(o.t_track, observer), loop, o.t_touchdown);
   result.landing.steps = loop.integrator().stats();
-  result.landing.simulated_s = loop.state().t - o.t_touchdown;
+  if (!landed) return result;
   const double t0 = loop.state().t;
   const Eigen::Matrix<double, 11, 1> xs = loop.state().x;  // the springy state at t_track
-  result.tracking_springy.faults = loop.run_until(t_end, observer);
-  result.springy.record(loop.bus());
+  const bool tracked = finish(result.tracking_springy, loop.run_until(t_end, observer), loop, t0);
+  if (tracked) result.springy.record(loop.bus());
   const auto& all = loop.integrator().stats();
   result.tracking_springy.steps = integrators::StepStats{all.accepted - result.landing.steps.accepted,
                                                          all.rejected - result.landing.steps.rejected,
                                                          all.rhs_evals - result.landing.steps.rhs_evals,
                                                          all.jacobian_evals - result.landing.steps.jacobian_evals,
                                                          all.newton_iterations - result.landing.steps.newton_iterations};
-  result.tracking_springy.simulated_s = loop.state().t - t0;
+  if (!tracked) return result;
 
   // ---- tracking, rigid leg: joint 2 locked at the static balance of the springy robot
   // (qa = 0), started from the springy state at t0: the same foot position, q1 and q3,
@@ -176,10 +190,9 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
                           laws::LagReference{o.tracking_pole, xs(4)};
   sim::ClosedLoop rigid_loop{rigid_plant, rigid_ctrl, Integrator<10, double>{iopt}, lopt};
   rigid_loop.reset(t0, xr);  // primes the command and the preview window for t0
-  result.tracking_rigid.faults = rigid_loop.run_until(t_end, [&](const auto& l) { result.rigid.record(l.bus()); });
-  result.rigid.record(rigid_loop.bus());
+  const Fault rigid_faults = rigid_loop.run_until(t_end, [&](const auto& l) { result.rigid.record(l.bus()); });
+  if (finish(result.tracking_rigid, rigid_faults, rigid_loop, t0)) result.rigid.record(rigid_loop.bus());
   result.tracking_rigid.steps = rigid_loop.integrator().stats();
-  result.tracking_rigid.simulated_s = rigid_loop.state().t - t0;
 
   return result;
 }
@@ -196,6 +209,15 @@ inline SpringyLegResult simulate_springy_leg(const SpringyLegParams& o) {
 }
 
 // ---- analysis -----------------------------------------------------------------------
+
+// The first phase that failed, if any: what, when and where.
+inline std::optional<Failure> springy_leg_failure(const SpringyLegResult& r) {
+  const std::pair<const PhaseStats*, const char*> phases[] = {
+      {&r.landing, "landing"}, {&r.tracking_springy, "tracking springy"}, {&r.tracking_rigid, "tracking rigid"}};
+  for (const auto& [p, name] : phases)
+    if (p->ran && any(p->faults)) return failure_of(p->faults, p->status, p->t_reached, name);
+  return std::nullopt;
+}
 
 
 inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLegParams& o,
@@ -239,16 +261,21 @@ inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLeg
       t_rest_from = *b.touchdown_s;
     }
   }
+  // The figures of a phase that did not complete did not happen: they stay empty (null).
+  const bool landed = res.landing.completed();
+  const bool tracked = landed && res.tracking_springy.completed() && res.tracking_rigid.completed();
   // Peak compression of the first landing: down to the lift-off (or to tracking).
-  double q2min = 0.0, q3min = 0.0, q3max = 0.0;
-  for (std::size_t r = 0; r < n && t(r) < o.t_track; ++r) {
+  double q2min = 0.0, q3min = INFINITY, q3max = -INFINITY;
+  for (std::size_t r = 0; landed && r < n && t(r) < o.t_track; ++r) {
     if (t(r) <= t_first_liftoff) q2min = std::min(q2min, L.value<sig::q<3>>(r, 1));
     q3min = std::min(q3min, L.value<sig::q<3>>(r, 2));
     q3max = std::max(q3max, L.value<sig::q<3>>(r, 2));
   }
-  s.landing_peak_compression_m = -q2min;
-  s.q3_min_landing_rad = q3min;
-  s.q3_max_landing_rad = q3max;
+  if (landed) {
+    s.landing_peak_compression_m = -q2min;
+    s.q3_min_landing_rad = q3min;
+    s.q3_max_landing_rad = q3max;
+  }
   // Settling: the last row before tracking at which a rate still exceeds the criterion.
   double last_moving = t_rest_from;
   for (std::size_t r = 0; r < n && t(r) < o.t_track; ++r) {
@@ -258,11 +285,11 @@ inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLeg
                         std::abs(L.value<sig::dq<3>>(r, 1)) > settle.spring_rate;
     if (moving) last_moving = t(r);
   }
-  if (last_moving < o.t_track - 0.05) s.settle_time_s = last_moving - t_rest_from;
+  if (landed && last_moving < o.t_track - 0.05) s.settle_time_s = last_moving - t_rest_from;
   // Tracking: rows of the springy log from t_track on line up with the rigid log.
   std::size_t r0 = 0;
   while (r0 < n && t(r0) < o.t_track - 0.5 * o.tick) ++r0;
-  const std::size_t m = std::min(n - r0, res.rigid.rows());
+  const std::size_t m = tracked ? std::min(n - r0, res.rigid.rows()) : 0;
   double e_st = 0, e_rt = 0, e_sr = 0, max_sr = 0, max_st = 0, q2lo = 1e9, q2hi = -1e9;
   double tcmin = 1e9, tcmax = -1e9, qamin = 1e9, qamax = -1e9, taumax = 0;
   for (std::size_t k = 0; k < m; ++k) {
@@ -308,7 +335,7 @@ inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLeg
   s.t_end_s = res.t_end;
   const auto phase = [](const PhaseStats& p) {
     return PhaseSummary{p.steps.accepted, p.steps.rejected, p.steps.rhs_evals, p.simulated_s,
-                        static_cast<unsigned>(p.faults)};
+                        static_cast<unsigned>(p.faults), p.status};
   };
   s.steps_landing = phase(res.landing);
   s.steps_tracking_springy = phase(res.tracking_springy);

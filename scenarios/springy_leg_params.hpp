@@ -74,7 +74,9 @@ struct PhaseSummary {
     (long, rejected, 0, "-", any, "rejected integrator steps"),
     (long, rhs_evals, 0, "-", any, "right-hand side evaluations"),
     (double, simulated_s, 0.0, "s", any, "simulated time"),
-    (unsigned, faults, 0u, "-", any, "monopod::Fault bits raised"))
+    (unsigned, faults, 0u, "-", any, "monopod::Fault bits raised"),
+    (integrators::StepStatus, integrator_status, integrators::StepStatus::ok, "", any,
+     "the integrator's last outcome (not ok: why it refused the step)"))
 };
 
 // One flight of the springy robot: between a located lift-off and the next touchdown.

@@ -6,6 +6,7 @@
 // resulting set as TOML (which --config reads back) and runs nothing. A run writes
 // DIR/summary.json: {"scenario", "status": "ok"|"failed", "parameters": {...}, figures...}.
 // Exit status: 2 bad input (main), 1 the run failed.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -57,20 +58,36 @@ void run_scenario(const RunArgs& a) {
   const std::filesystem::path out{a.out};
   std::filesystem::create_directories(out);
   nlohmann::ordered_json j = {{"scenario", S::name}, {"status", "failed"}, {"parameters", params::to_json(p)}};
-  bool ok = false;
+  std::string failure;  // the one line of a failed run
   try {
     const auto outcome = S::run(p, out);
-    ok = outcome.status == scenarios::Status::ok;
+    const bool ok = outcome.status == scenarios::Status::ok;
     j["status"] = ok ? "ok" : "failed";
+    if (!ok) {
+      const auto f = outcome.failure.value_or(scenarios::Failure{"the run reported a failure", NAN, "unknown"});
+      j["failure"] = {{"reason", f.reason}, {"t_s", std::isfinite(f.t_s) ? nlohmann::json(f.t_s) : nlohmann::json()},
+                      {"phase", f.phase}};
+      failure = f.line();
+    }
     j.update(params::to_json(outcome.summary));
   } catch (const std::exception& e) {  // valid input, failed run: exit 1, not 2
-    j["error"] = e.what();
+    j["failure"] = {{"reason", e.what()}, {"t_s", nullptr}, {"phase", nullptr}};
+    failure = e.what();
   }
-  std::ofstream(out / "summary.json") << j.dump(2) << '\n';
-  if (!ok) {
-    std::fprintf(stderr, "monopod: %s failed%s%s (see %s)\n", std::string(S::name).c_str(),
-                 j.contains("error") ? ": " : "", j.contains("error") ? j["error"].template get<std::string>().c_str() : "",
-                 (out / "summary.json").string().c_str());
+  // Written under a temporary name and renamed when complete: a summary.json on disk is
+  // always a whole one.
+  const auto summary = out / "summary.json";
+  const auto partial = out / "summary.json.partial";
+  {
+    std::ofstream f(partial);
+    f << j.dump(2) << '\n';
+    f.close();
+    if (!f) throw std::runtime_error("cannot write " + partial.string());
+  }
+  std::filesystem::rename(partial, summary);
+  if (!failure.empty()) {
+    std::fprintf(stderr, "monopod: %s failed: %s (logs up to the failure and summary.json in %s)\n",
+                 std::string(S::name).c_str(), failure.c_str(), out.string().c_str());
     throw CLI::RuntimeError(1);
   }
 }

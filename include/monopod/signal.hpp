@@ -32,6 +32,19 @@ constexpr Fault operator|(Fault a, Fault b) noexcept {
 }
 constexpr Fault& operator|=(Fault& a, Fault b) noexcept { return a = a | b; }
 constexpr bool any(Fault f) noexcept { return f != Fault::none; }
+// What one fault bit means, in words (for messages; `faults` lists a set).
+[[nodiscard]] constexpr const char* describe(Fault single) noexcept {
+  switch (single) {
+    case Fault::none: return "no fault";
+    case Fault::nonfinite_input: return "a non-finite value reached a block input";
+    case Fault::singular_configuration: return "the balance law met a singular configuration";
+    case Fault::nonfinite_output: return "a block computed a non-finite output";
+    case Fault::integrator_failure: return "the integrator refused the step";
+    case Fault::preview_underrun: return "the preview window ran short of command samples";
+    case Fault::event_overflow: return "more events in one tick than the runner allows (Zeno)";
+  }
+  return "an unknown fault";
+}
 
 template <class Tag, int N>
 struct signal {

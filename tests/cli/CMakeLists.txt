@@ -41,7 +41,10 @@ add_test(NAME cli:registry_list_and_set
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/registry_cli.cmake)
 set_tests_properties(cli:registry_list_and_set PROPERTIES LABELS unit)
 # A valid run that fails (RK4 unstable at this tick: the state overflows): exit 1, status failed.
-monopod_cli_test(run_failed 1 "monopod: damped-oscillator failed \\(see " run damped-oscillator --out ${out}/failed --set tick=1 --set duration=1000)
+monopod_cli_test(run_failed 1 "monopod: damped-oscillator failed: .*the integrator refused the step \\(nonfinite_state\\), at t = [0-9.e+]+ s in the run phase" run damped-oscillator --out ${out}/failed --set tick=1 --set duration=1000)
+# A landing far too hard for the contact: the run fails, and says what, when and in which
+# phase in one line; summary.json says "failed" with the same reason (tests/scenario).
+monopod_cli_test(run_failed_landing 1 "monopod: springy-leg failed: the integrator refused the step \\(step_size_underflow\\), at t = 2.38[0-9]* s in the landing phase" run springy-leg --out ${out}/failed-landing --set touchdown_speed=50)
 monopod_cli_test(run_toy 0 "max error" run damped-oscillator --out ${out} --set duration=1)
 monopod_cli_test(inspect_json 0 "\"H\": \\[" inspect springy-dip --preset icra2021 --base floating --q 0,0,0.5,-0.01,0 --dq 0,0,0,0,0)
 monopod_cli_test(balance_point_json 0 "\"Tc\": 0.257" balance-point springy-dip --preset icra2021 --qa 0)

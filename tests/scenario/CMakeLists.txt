@@ -1,9 +1,9 @@
 # Paper scenarios and whole closed loops of the balance controller on the floating robot.
-foreach(t test_springy_leg_scenario test_balance_hold test_balance_loop_alloc)
+foreach(t test_springy_leg_scenario test_balance_hold test_balance_loop_alloc test_failed_run)
   set(label scenario)
   if(t STREQUAL test_balance_loop_alloc)
     set(label alloc)
-  elseif(t STREQUAL test_balance_hold)
+  elseif(t STREQUAL test_balance_hold OR t STREQUAL test_failed_run)
     set(label unit)
   endif()
   monopod_test(NAME ${t} SOURCES ${t}.cpp LABEL ${label})

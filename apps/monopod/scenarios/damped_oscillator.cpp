@@ -38,9 +38,14 @@ scenarios::Outcome<scenarios::DampedOscillatorSummary> scenarios::DampedOscillat
   s.ticks = loop.state().ticks;
   s.rhs_evaluations = loop.integrator().stats().rhs_evals;
   s.faults = static_cast<unsigned>(faults);
-  std::printf("damped-oscillator: final x = %.6f m (closed form %.6f), max error %.3g m, %ld ticks\n",
-              s.final_position_m, x_ss, max_err, s.ticks);
-  return {s, any(faults) ? Status::failed : Status::ok};
+  auto failure = failure_of(faults, loop.last_status(), loop.state().t, "run");
+  if (failure) {
+    s.max_error_vs_closed_form_m = NAN;  // not over the whole run: not a figure
+  } else {
+    std::printf("damped-oscillator: final x = %.6f m (closed form %.6f), max error %.3g m, %ld ticks\n",
+                s.final_position_m, x_ss, max_err, s.ticks);
+  }
+  return outcome(s, std::move(failure));
 }
 
 }  // namespace monopod
