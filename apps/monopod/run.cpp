@@ -17,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <monopod/logger.hpp>
 #include <monopod/params_io.hpp>
 #include <monopod/scenarios/registry.hpp>
 
@@ -56,7 +57,15 @@ void run_scenario(const RunArgs& a) {
   }
   if (a.out.empty()) throw std::invalid_argument("run " + std::string(S::name) + ": --out DIR is required");
   const std::filesystem::path out{a.out};
-  std::filesystem::create_directories(out);
+  // The output folder must take files before the run starts, not after an hour of it.
+  try {
+    std::filesystem::create_directories(out);
+    const auto probe = out / ".monopod-write-probe";
+    sim::write_whole_file(probe, [](std::ostream& f) { f << "probe\n"; });
+    std::filesystem::remove(probe);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument("--out " + a.out + ": the output folder cannot be written (" + e.what() + ")");
+  }
   nlohmann::ordered_json j = {{"scenario", S::name}, {"status", "failed"}, {"parameters", params::to_json(p)}};
   std::string failure;  // the one line of a failed run
   try {
@@ -74,17 +83,7 @@ void run_scenario(const RunArgs& a) {
     j["failure"] = {{"reason", e.what()}, {"t_s", nullptr}, {"phase", nullptr}};
     failure = e.what();
   }
-  // Written under a temporary name and renamed when complete: a summary.json on disk is
-  // always a whole one.
-  const auto summary = out / "summary.json";
-  const auto partial = out / "summary.json.partial";
-  {
-    std::ofstream f(partial);
-    f << j.dump(2) << '\n';
-    f.close();
-    if (!f) throw std::runtime_error("cannot write " + partial.string());
-  }
-  std::filesystem::rename(partial, summary);
+  sim::write_whole_file(out / "summary.json", [&](std::ostream& f) { f << j.dump(2) << '\n'; });
   if (!failure.empty()) {
     std::fprintf(stderr, "monopod: %s failed: %s (logs up to the failure and summary.json in %s)\n",
                  std::string(S::name).c_str(), failure.c_str(), out.string().c_str());

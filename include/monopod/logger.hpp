@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -19,6 +20,29 @@
 #include <monopod/bus.hpp>
 
 namespace monopod::sim {
+
+// Writes a file whole or not at all: `write(std::ostream&)` fills PATH.partial, which is
+// renamed to PATH only when every byte reached the disk, so a file under its real name is
+// never a truncated one (a full disk, a killed run). Throws naming the path on failure and
+// removes the partial file.
+template <class Writer>
+void write_whole_file(const std::filesystem::path& path, Writer&& write) {
+  std::filesystem::path partial = path;
+  partial += ".partial";
+  {
+    std::ofstream out(partial);
+    if (!out) throw std::runtime_error("cannot open " + partial.string() + " for writing");
+    write(static_cast<std::ostream&>(out));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ignored;
+      std::filesystem::remove(partial, ignored);
+      throw std::runtime_error("write failed (disk full?): " + path.string());
+    }
+  }
+  std::filesystem::rename(partial, path);
+}
 
 template <Signal... Sigs>
 class Logger {
@@ -71,17 +95,16 @@ class Logger {
   }
 
   void write_csv(const std::string& path) const {
-    std::ofstream out(path);
-    if (!out) throw std::runtime_error("cannot open " + path + " for writing");
-    const auto names = column_names();
-    for (std::size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
-    out << '\n';
-    out.precision(12);
-    for (std::size_t r = 0; r < rows_; ++r) {
-      for (int c = 0; c < width; ++c) out << (c ? "," : "") << at(r, c);
+    write_whole_file(path, [&](std::ostream& out) {
+      const auto names = column_names();
+      for (std::size_t i = 0; i < names.size(); ++i) out << (i ? "," : "") << names[i];
       out << '\n';
-    }
-    if (!out) throw std::runtime_error("write failed: " + path);
+      out.precision(12);
+      for (std::size_t r = 0; r < rows_; ++r) {
+        for (int c = 0; c < width; ++c) out << (c ? "," : "") << at(r, c);
+        out << '\n';
+      }
+    });
   }
 
  private:
@@ -153,20 +176,19 @@ class EventLog {
   }
 
   void write_csv(const std::string& path) const {
-    std::ofstream out(path);
-    if (!out) throw std::runtime_error("cannot open " + path + " for writing");
-    out << "t,guard,name,mode_before,mode_after";
-    for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ",x_before_" << i;
-    for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ",x_after_" << i;
-    out << '\n';
-    out.precision(17);
-    for (const auto& e : events_) {
-      out << e.t << ',' << e.guard << ',' << e.name << ',' << e.mode_before << ',' << e.mode_after;
-      for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ',' << e.x_before(i);
-      for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ',' << e.x_after(i);
+    write_whole_file(path, [&](std::ostream& out) {
+      out << "t,guard,name,mode_before,mode_after";
+      for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ",x_before_" << i;
+      for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ",x_after_" << i;
       out << '\n';
-    }
-    if (!out) throw std::runtime_error("write failed: " + path);
+      out.precision(17);
+      for (const auto& e : events_) {
+        out << e.t << ',' << e.guard << ',' << e.name << ',' << e.mode_before << ',' << e.mode_after;
+        for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ',' << e.x_before(i);
+        for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ',' << e.x_after(i);
+        out << '\n';
+      }
+    });
   }
 
  private:

@@ -45,6 +45,7 @@ monopod_cli_test(run_failed 1 "monopod: damped-oscillator failed: .*the integrat
 # A landing far too hard for the contact: the run fails, and says what, when and in which
 # phase in one line; summary.json says "failed" with the same reason (tests/scenario).
 monopod_cli_test(run_failed_landing 1 "monopod: springy-leg failed: the integrator refused the step \\(step_size_underflow\\), at t = 2.38[0-9]* s in the landing phase" run springy-leg --out ${out}/failed-landing --set touchdown_speed=50)
+monopod_cli_test(out_not_writable 2 "--out /proc/monopod-out: the output folder cannot be written" run damped-oscillator --out /proc/monopod-out)
 monopod_cli_test(run_toy 0 "max error" run damped-oscillator --out ${out} --set duration=1)
 monopod_cli_test(inspect_json 0 "\"H\": \\[" inspect springy-dip --preset icra2021 --base floating --q 0,0,0.5,-0.01,0 --dq 0,0,0,0,0)
 monopod_cli_test(balance_point_json 0 "\"Tc\": 0.257" balance-point springy-dip --preset icra2021 --qa 0)
