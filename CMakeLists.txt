@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.22)
-project(monopod VERSION 0.1.0 LANGUAGES CXX
+project(monopod VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Compile-time block-diagram control DSL for springy-leg balancing and hopping robots")
 
 option(MONOPOD_BUILD_TESTS "Build the doctest suites" ON)
@@ -42,7 +42,22 @@ foreach(family robots laws integrators scenarios)
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(TARGETS monopod EXPORT monopodTargets)
-install(EXPORT monopodTargets NAMESPACE monopod:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/monopod)
+# The CMake package (find_package(monopod 0.2)) and a pkg-config file. The library target
+# asks for Eigen and the Boost headers only: the CLI's, the tests' and the benchmarks'
+# dependencies (MuJoCo, CLI11, nlohmann-json, toml11, doctest, Google Benchmark) stay theirs.
+include(CMakePackageConfigHelpers)
+set(monopod_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/monopod)
+install(EXPORT monopodTargets NAMESPACE monopod:: DESTINATION ${monopod_cmake_dir})
+configure_package_config_file(cmake/monopodConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/monopodConfig.cmake
+                              INSTALL_DESTINATION ${monopod_cmake_dir})
+# Header-only: the package fits any architecture (ARCH_INDEPENDENT), and a 0.x minor
+# release is not compatible with the next one.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/monopodConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/monopodConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/monopodConfigVersion.cmake
+        DESTINATION ${monopod_cmake_dir})
+configure_file(cmake/monopod.pc.in ${CMAKE_CURRENT_BINARY_DIR}/monopod.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/monopod.pc DESTINATION ${CMAKE_INSTALL_DATADIR}/pkgconfig)
 
 # Shared by tests and benchmarks (the MJCF writer, the benchmark robot and controller, the
 # MuJoCo loop): reached as <monopod_support/...>; neither includes the other's folders.

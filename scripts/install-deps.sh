@@ -13,6 +13,7 @@ packages=(
   nlohmann-json3-dev             # JSON output and --config files
   libtoml11-dev                  # TOML config files (--config, --print-config)
   python3 python3-matplotlib     # figures from the scenario logs
+  pkgconf                        # checks the installed monopod.pc (tests)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -28,3 +28,14 @@ foreach(dir core params robots integrators laws sim cli scenario failtest)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# The installed package as another project uses it (tests/consumer): install, find_package,
+# build, run a balanced second; pkg-config flags compile.
+find_program(MONOPOD_PKG_CONFIG pkg-config)
+if(MONOPOD_PKG_CONFIG AND TARGET monopod_cli)
+  add_test(NAME package:consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${CMAKE_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                   -DWORK=${CMAKE_BINARY_DIR}/consumer -DCXX=${CMAKE_CXX_COMPILER}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/consumer.cmake)
+  set_tests_properties(package:consumer PROPERTIES LABELS unit)
+endif()
