@@ -15,6 +15,10 @@ packages=(
   python3 python3-matplotlib     # figures from the scenario logs
   pkgconf                        # checks the installed monopod.pc (tests)
 )
+# The fuzz targets (scripts/fuzz.sh, the CI's fuzz smoke) need clang and its libFuzzer.
+if [ "${MONOPOD_WITH_FUZZ:-0}" = 1 ]; then
+  packages+=(clang-14 libclang-rt-14-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

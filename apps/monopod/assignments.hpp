@@ -13,6 +13,10 @@ namespace monopod::cli {
 // Parses a finite double from the whole of `word`, or throws naming `what` and the word.
 double parse_number(std::string_view word, std::string_view what);
 
+// "a,b,c" -> exactly n finite numbers, or throws naming `option`, the count expected
+// (`what` says why) and the count given.
+std::vector<double> parse_list(std::string_view option, std::string_view text, std::size_t n, std::string_view what);
+
 // Applies each "NAME=VALUE" to p (params::set: dotted path or unique leaf name, typed
 // value) and records how the user wrote each name, for validation messages.
 template <params::Reflected P>

@@ -27,25 +27,6 @@ namespace monopod::cli {
 
 namespace {
 
-// "a,b,c" -> exactly n numbers.
-std::vector<double> parse_list(std::string_view option, const std::string& text,
-                               std::size_t n, std::string_view what) {
-  std::vector<double> out;
-  std::string_view rest = text;
-  while (true) {
-    const auto comma = rest.find(',');
-    out.push_back(parse_number(rest.substr(0, comma), option));
-    if (comma == std::string_view::npos) break;
-    rest.remove_prefix(comma + 1);
-  }
-  if (out.size() != n) {
-    throw std::invalid_argument(std::string(option) + ": expected " + std::to_string(n) +
-                                " comma-separated values (" + std::string(what) + "), got " +
-                                std::to_string(out.size()));
-  }
-  return out;
-}
-
 template <class M>
 nlohmann::json matrix_json(const M& m) {
   nlohmann::json rows = nlohmann::json::array();

@@ -70,3 +70,8 @@ if(TARGET compose_pipeline)
   add_test(NAME example:compose_pipeline COMMAND compose_pipeline WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(example:compose_pipeline PROPERTIES LABELS scenario PASS_REGULAR_EXPRESSION "qa = 0.3000 rad after the ramp to 0.3 rad; faults: 0;")
 endif()
+# Two runs of every scenario write byte-identical logs and summaries (label scenario).
+add_test(NAME cli:determinism
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out}/determinism
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
+set_tests_properties(cli:determinism PROPERTIES LABELS scenario)
