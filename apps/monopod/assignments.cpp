@@ -14,7 +14,7 @@ double parse_number(std::string_view word, std::string_view what) {
   const auto* last = word.data() + word.size();
   const auto [ptr, ec] = std::from_chars(first, last, v);
   if (word.empty() || ec != std::errc{} || ptr != last || !std::isfinite(v))
-    throw std::invalid_argument("malformed value '" + std::string(word) + "' for " + std::string(what) +
+    throw std::invalid_argument("malformed value " + params::user_text(word) + " for " + std::string(what) +
                                 ", should be a finite number");
   return v;
 }

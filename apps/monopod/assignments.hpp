@@ -24,7 +24,7 @@ void apply_assignments(P& p, const std::vector<std::string>& assignments, params
   for (const auto& a : assignments) {
     const auto eq = a.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw std::invalid_argument("malformed --set '" + a + "', should be NAME=VALUE with NAME one of: " +
+      throw std::invalid_argument("malformed --set " + params::user_text(a) + ", should be NAME=VALUE with NAME one of: " +
                                   params::accepted_names(p));
     const std::string name = a.substr(0, eq);
     spelling.add(params::set(p, name, std::string_view(a).substr(eq + 1)), name);

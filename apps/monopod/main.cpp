@@ -2,6 +2,9 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <string_view>
+
+#include <monopod/params.hpp>
 
 #include "commands.hpp"
 
@@ -20,6 +23,12 @@ std::string accepted_subcommands(const CLI::App& app) {
   for (const CLI::App* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
   return names;
 }
+// Every message the CLI prints for bad input is one line, whatever the input held.
+std::string one_line(std::string_view message) {
+  std::string s;
+  for (const char c : message) s += c == '\n' ? std::string("\\n") : std::string(1, c);
+  return s;
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -32,7 +41,8 @@ int main(int argc, char** argv) {
   bool known = argc < 2 || argv[1][0] == '-';
   for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
   if (!known) {
-    std::fprintf(stderr, "monopod: unknown command '%s', accepted: %s\n", argv[1], accepted_subcommands(app).c_str());
+    std::fprintf(stderr, "monopod: unknown command %s, accepted: %s\n", monopod::params::user_text(argv[1]).c_str(),
+                 accepted_subcommands(app).c_str());
     return 2;
   }
   try {
@@ -46,14 +56,14 @@ int main(int argc, char** argv) {
   } catch (const CLI::ExtrasError& e) {
     const auto parsed = app.get_subcommands();
     const CLI::App& where = parsed.empty() ? app : *parsed.front();
-    std::fprintf(stderr, "monopod: %s; %s accepts: %s\n", e.what(), parsed.empty() ? "monopod" : where.get_name().c_str(),
+    std::fprintf(stderr, "monopod: %s; %s accepts: %s\n", one_line(e.what()).c_str(), parsed.empty() ? "monopod" : where.get_name().c_str(),
                  accepted_options(where).c_str());
     return 2;
   } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "monopod: %s\n", e.what());
+    std::fprintf(stderr, "monopod: %s\n", one_line(e.what()).c_str());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "monopod: %s\n", e.what());
+    std::fprintf(stderr, "monopod: %s\n", one_line(e.what()).c_str());
     return 2;
   }
   return 0;

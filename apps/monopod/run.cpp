@@ -125,7 +125,7 @@ void add_run(CLI::App& app) {
       found = true;
       run_scenario<S>(*args);
     });
-    if (!found) throw std::invalid_argument("unknown scenario '" + args->scenario + "', accepted: " + scenario_names());
+    if (!found) throw std::invalid_argument("unknown scenario " + params::user_text(args->scenario) + ", accepted: " + scenario_names());
   });
 }
 

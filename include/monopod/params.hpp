@@ -159,6 +159,28 @@ template <class T, class A>
 struct is_list<std::vector<T, A>> : std::true_type {};
 
 
+// Text the user typed, quoted for a one-line message: 'K=2x00'. Control characters are
+// escaped (\n, \t, \x1b) so a message stays one line, and a word longer than 64
+// characters is cut ("...") so a message stays readable.
+inline std::string user_text(std::string_view text) {
+  constexpr std::size_t longest = 64;
+  std::string q = "'";
+  for (std::size_t i = 0; i < text.size() && i < longest; ++i) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') q += "\\n";
+    else if (c == '\t') q += "\\t";
+    else if (c == '\r') q += "\\r";
+    else if (c < 0x20 || c == 0x7f) {
+      constexpr char hex[] = "0123456789abcdef";
+      q += "\\x";
+      q += hex[c >> 4];
+      q += hex[c & 15];
+    } else q += static_cast<char>(c);
+  }
+  if (text.size() > longest) q += "...";
+  return q + "'";
+}
+
 // Shortest text that reads back to the same double ("2000", "0.2", "1e-06").
 inline std::string format_number(double x) {
   if (std::isnan(x)) return "nan";
@@ -355,9 +377,9 @@ std::string resolve(const T& p, std::string_view name) {
   if (matches.size() > 1) {
     std::string list;
     for (const auto& m : matches) list += (list.empty() ? "" : ", ") + m;
-    throw std::invalid_argument("ambiguous parameter '" + std::string(name) + "', write one of: " + list);
+    throw std::invalid_argument("ambiguous parameter " + user_text(name) + ", write one of: " + list);
   }
-  throw std::invalid_argument("unknown parameter '" + std::string(name) + "', accepted: " + accepted_names(p));
+  throw std::invalid_argument("unknown parameter " + user_text(name) + ", accepted: " + accepted_names(p));
 }
 
 // Calls f(field&, info) on the leaf at the full path `path`; false when there is none.
@@ -383,7 +405,7 @@ std::string set(T& p, std::string_view name, std::string_view text) {
     using V = std::remove_cvref_t<decltype(v)>;
     const auto parsed = parse_value<V>(text);
     if (!parsed)
-      throw std::invalid_argument("malformed value '" + std::string(text) + "' for " + std::string(name) +
+      throw std::invalid_argument("malformed value " + user_text(text) + " for " + std::string(name) +
                                   ", should be " + accepted_values<V>());
     v = *parsed;
   });

@@ -133,7 +133,7 @@ namespace detail {
 inline void read_json(const nlohmann::json& j, const std::string& prefix, const std::string& where,
                       std::vector<ConfigEntry>& out) {
   if (!j.is_object())
-    throw std::invalid_argument(where + ": " + (prefix.empty() ? "the file" : "'" + prefix + "'") +
+    throw std::invalid_argument(where + ": " + (prefix.empty() ? "the file" : user_text(prefix)) +
                                 " should be a JSON object of name: value");
   for (const auto& [key, value] : j.items()) {
     const std::string name = join(prefix, key);

@@ -72,9 +72,9 @@ inline std::vector<ConfigEntry> read_config_file(const std::filesystem::path& fi
   const std::string name = file.string();
   const auto ext = file.extension().string();
   if (ext != ".toml" && ext != ".json")
-    throw std::invalid_argument("config file '" + name + "' should end in .toml or .json");
+    throw std::invalid_argument("config file " + user_text(name) + " should end in .toml or .json");
   std::ifstream in(file);
-  if (!in) throw std::invalid_argument("cannot read config file '" + name + "'");
+  if (!in) throw std::invalid_argument("cannot read config file " + user_text(name));
   std::ostringstream text;
   text << in.rdbuf();
   return ext == ".toml" ? read_toml(text.str(), name) : read_json_text(text.str(), name);
