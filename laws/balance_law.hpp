@@ -20,7 +20,8 @@
 // -Y2/Y1 is not in [tc_min^2, tc_max^2] (this covers Y1 -> 0, Tc -> infinity, and a negative
 // Tc^2), the law raises Fault::singular_configuration and uses the last safe (Y1, Y2), held in
 // its state by update() (initially the balance point at qa = 0). Non-finite q, dq or u raise
-// Fault::nonfinite_input and give L = 0, qa = 0, L''' = 0.
+// Fault::nonfinite_input, finite ones beyond monopod::sensor_limit Fault::implausible_input;
+// both give L = 0, qa = 0, L''' = 0 and leave the state as it was (nothing is computed).
 //
 // Robots: SpringyDip<S> (q = (q1, q2, q3)) or RigidDip<S> (q = (q1, q3), joint 2 locked): the
 // rigid model is padded to the same eq. (7) form with q2' = 0 (see robots/dip_fixed_model.hpp).
@@ -33,7 +34,8 @@
 //            sig::qa     [rad]                     q3 or q1 + q3
 //            sig::tc     [s]                       Tc used this evaluation
 //            sig::Lddd   [N m/s^2]                 L''' commanded
-//            sig::law_status                       singular_configuration, nonfinite_input
+//            sig::law_status                       singular_configuration, nonfinite_input,
+//                                                  implausible_input, nonfinite_output
 //   direct feedthrough: yes.
 #pragma once
 
@@ -93,6 +95,7 @@ template <Angle A, class S>
   const auto y = robots::balance_ys<S>(H(0, 1), H(0, 3), H(1, 1), H(1, 3), g, A);
   p.Y1 = y.Y1;
   p.Y2 = y.Y2;
+  if (!(abs(p.Y1) > S(0)) || !detail::finite(p.Y1) || !detail::finite(p.Y2)) return p;  // Y1 -> 0: Tc -> infinity
   const S tc2 = -p.Y2 / p.Y1;
   p.safe = detail::finite(tc2) && detail::finite(p.Y1) && tc2 >= o.tc_min * o.tc_min &&
            tc2 <= o.tc_max * o.tc_max;
@@ -140,12 +143,12 @@ struct BalanceLaw {
   [[nodiscard]] Evaluation evaluate(const state& s, const Vec& q, const Vec& dq, const S& u) const {
     Evaluation e{};
     e.fault = Fault::none;
-    if (!detail::all_finite(q) || !detail::all_finite(dq) || !detail::finite(u)) {
+    if (const Fault bad = detail::input_faults(q, dq, u); any(bad)) {
       e.L.setZero();
       e.qa = S(0);
       e.Tc = s.Tc;
       e.Lddd = S(0);
-      e.fault = Fault::nonfinite_input;
+      e.fault = bad;
       return e;
     }
     const auto m = robots::dip::fixed_model<S>(robot_, q, dq);
@@ -190,7 +193,7 @@ struct BalanceLaw {
   template <class In>
   void update(state& s, const In& in, double, double) const {
     const Vec& q = get<sig::q<n>>(in);
-    if (!detail::all_finite(q)) return;
+    if (any(detail::input_faults(q))) return;
     const auto m = robots::dip::fixed_model<S>(robot_, q, Vec::Zero().eval());
     const auto ys = plant_ys<A>(m.H, robot_.params().g, opt_);
     if (ys.safe) s = state{ys.Y1, ys.Y2, ys.Tc};

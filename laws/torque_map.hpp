@@ -19,8 +19,9 @@
 // (the measured-model case of the paper); SpringSource::signal reads sig::tau_s, so an
 // observer's estimate can be plugged in. For the rigid leg tau_s is not used (joint 2 locked).
 //
-// Faults: non-finite input -> Fault::nonfinite_input; |det| <= 1e-9 * (product of the row
-// norms) -> Fault::singular_configuration; in both cases tau3 = 0 and q'' = 0.
+// Faults: non-finite input -> Fault::nonfinite_input, finite beyond monopod::sensor_limit ->
+// Fault::implausible_input (refused before any arithmetic); |det| <= 1e-9 * (product of the
+// row norms) -> Fault::singular_configuration; in each case tau3 = 0 and q'' = 0.
 //
 // Ports (n = Robot::fixed_dofs)
 //   inputs   sig::q<n>, sig::dq<n>   fixed-base joint positions / velocities
@@ -88,9 +89,8 @@ struct TorqueMap {
   [[nodiscard]] Solution solve(const Vec& q, const Vec& dq, const S& lddd, const S& tau_s_in) const {
     using std::sqrt;
     Solution r{S(0), Eigen::Matrix<S, 3, 1>::Zero(), S(0), Fault::none};
-    if (!detail::all_finite(q) || !detail::all_finite(dq) || !detail::finite(lddd) ||
-        !detail::finite(tau_s_in)) {
-      r.fault = Fault::nonfinite_input;
+    if (const Fault bad = detail::input_faults(q, dq, lddd, tau_s_in); any(bad)) {
+      r.fault = bad;
       return r;
     }
     const auto m = robots::dip::fixed_model<S>(robot_, q, dq);

@@ -14,7 +14,8 @@
 // Ports
 //   inputs   sig::af   [rad, rad/s, rad/s^2]  3   (y, y', y'') from PreviewFilter
 //   outputs  sig::u    [rad]                  1   balance-law input
-//            sig::zeros_status                    nonfinite_input: u = y if y is finite, else 0
+//            sig::zeros_status                    nonfinite_input or implausible_input: u = y if y
+//                                                 is usable, else 0
 //   direct feedthrough: yes. Stateless.
 #pragma once
 
@@ -53,9 +54,9 @@ struct ZeroInsertion {
   template <class In, class Out>
   void output(const state&, const In& in, Out& out, double) const {
     const auto& af = get<sig::af>(in);
-    if (!detail::all_finite(af)) {
-      get<sig::u>(out) = detail::finite(af(0)) ? af(0) : S(0);
-      get<sig::zeros_status>(out) = Fault::nonfinite_input;
+    if (const Fault bad = detail::input_faults(af); any(bad)) {
+      get<sig::u>(out) = any(detail::input_faults(af(0))) ? S(0) : af(0);
+      get<sig::zeros_status>(out) = bad;
       return;
     }
     get<sig::u>(out) = af(0) - c1_ * af(1) + c2_ * af(2);

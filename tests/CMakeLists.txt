@@ -8,14 +8,14 @@ add_library(monopod_test_main STATIC support/test_main.cpp)
 target_link_libraries(monopod_test_main PUBLIC monopod::monopod doctest::doctest monopod_warnings)
 target_include_directories(monopod_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-# monopod_test(NAME name SOURCES a.cpp ... LABEL unit|alloc|crosscheck|scenario [LIBS ...])
+# monopod_test(NAME name SOURCES a.cpp ... LABEL unit|alloc|crosscheck|scenario|fault|soak [LIBS ...])
 # Builds one small doctest binary and registers each of its TEST_CASEs with ctest under one
 # label, so that `ctest -L alloc` runs one family. One label per binary: doctest's
 # discovery script cannot carry a list of labels.
 function(monopod_test)
   cmake_parse_arguments(T "" "NAME;LABEL" "SOURCES;LIBS" ${ARGN})
-  if(NOT T_LABEL MATCHES "^(unit|alloc|crosscheck|scenario)$")
-    message(FATAL_ERROR "monopod_test(${T_NAME}): LABEL '${T_LABEL}' should be one of unit, alloc, crosscheck, scenario")
+  if(NOT T_LABEL MATCHES "^(unit|alloc|crosscheck|scenario|fault|soak)$")
+    message(FATAL_ERROR "monopod_test(${T_NAME}): LABEL '${T_LABEL}' should be one of unit, alloc, crosscheck, scenario, fault, soak")
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE monopod_test_main ${T_LIBS})
@@ -23,7 +23,7 @@ function(monopod_test)
   doctest_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}:" PROPERTIES LABELS ${T_LABEL})
 endfunction()
 
-foreach(dir core params robots integrators laws sim cli scenario failtest)
+foreach(dir core params robots integrators laws sim cli scenario failtest fault)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -26,12 +26,20 @@ enum class Fault : std::uint32_t {
   integrator_failure = 1u << 3,   // the integrator refused the step (see its StepStatus)
   preview_underrun = 1u << 4,     // the preview window ran short of command samples
   event_overflow = 1u << 5,       // more guard crossings in one tick than the runner allows (Zeno)
+  implausible_input = 1u << 6,    // a finite block input beyond sensor_limit (a sensor fault)
 };
+// A sensor value beyond this magnitude (in the signal's SI unit: rad, m, rad/s, m/s, N m) is
+// a fault, not a measurement: the laws refuse it before computing with it, so their products
+// cannot overflow. A robot's joints and rates are many orders of magnitude below.
+inline constexpr double sensor_limit = 1e6;
 constexpr Fault operator|(Fault a, Fault b) noexcept {
   return static_cast<Fault>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b));
 }
 constexpr Fault& operator|=(Fault& a, Fault b) noexcept { return a = a | b; }
 constexpr bool any(Fault f) noexcept { return f != Fault::none; }
+constexpr Fault operator&(Fault a, Fault b) noexcept {
+  return static_cast<Fault>(static_cast<std::uint32_t>(a) & static_cast<std::uint32_t>(b));
+}
 // What one fault bit means, in words (for messages; `faults` lists a set).
 [[nodiscard]] constexpr const char* describe(Fault single) noexcept {
   switch (single) {
@@ -42,6 +50,7 @@ constexpr bool any(Fault f) noexcept { return f != Fault::none; }
     case Fault::integrator_failure: return "the integrator refused the step";
     case Fault::preview_underrun: return "the preview window ran short of command samples";
     case Fault::event_overflow: return "more events in one tick than the runner allows (Zeno)";
+    case Fault::implausible_input: return "a block input exceeded the sensor limit (1e6)";
   }
   return "an unknown fault";
 }
