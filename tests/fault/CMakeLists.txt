@@ -6,6 +6,9 @@ target_include_directories(fault_integrator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/
 # Soak: 1e5 ticks (100 s simulated) in every run; 1e7 ticks (2.8 h simulated) only with
 # `ctest -C soak -L soak` (minutes of wall time: not in the default run).
 monopod_test(NAME fault_soak SOURCES test_soak.cpp LABEL soak)
+if(NOT TARGET fault_soak)
+  return()  # not in the sanitizer build
+endif()
 target_compile_definitions(fault_soak PRIVATE MONOPOD_SOAK_TICKS=100000 "MONOPOD_SOAK_LABEL=\"1e5\"")
 target_include_directories(fault_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 add_executable(fault_soak_long test_soak.cpp)
