@@ -12,7 +12,10 @@
 // the failure and leaves every figure of a phase that did not complete empty (null).
 #pragma once
 
+#include <algorithm>
+#include <chrono>
 #include <concepts>
+#include <cstdio>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -20,6 +23,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include <monopod/integrators/step_status.hpp>
 #include <monopod/params.hpp>
@@ -56,12 +60,93 @@ inline std::string fault_reason(Fault faults, integrators::StepStatus status = i
   return r.empty() ? std::string("no fault") : r;
 }
 
+// One row of a scenario's table of the paper's figures beside ours: the CLI prints it,
+// `run all` gathers every scenario's, summary.json carries it ("paper_table"). `ours` is
+// empty when the figure did not happen; `note` says in a sentence why ours differs.
+struct FigureRow {
+  std::string quantity;
+  std::string paper;            // as the paper states it ("2.5091 s", "about 6 cm", "(figure only)")
+  std::optional<double> ours;   // in `unit`
+  std::string unit;
+  std::string note;             // empty: no difference to explain
+  bool key = false;             // one of the scenario's key figures (the `run all` table)
+};
+
 template <class Summary>
 struct Outcome {
   Summary summary;
   Status status = Status::ok;
   std::optional<Failure> failure;  // set when status == failed
+  std::vector<FigureRow> figures;  // the paper's figures beside ours (may be empty)
 };
+
+// Progress of a long run, on stderr, for whoever runs a scenario: scenarios report their
+// phase and simulated time; the sink decides what to show. Per thread (runs on other
+// threads show nothing unless their thread sets a sink), off unless the CLI turns it on.
+// Cheap to call every tick: it looks at the wall clock every 256 calls.
+class Progress {
+ public:
+  enum class Style { off, terminal, lines };
+  void configure(Style style) noexcept { style_ = style; }
+  // A new phase covering simulated time [t_from, t_to] (s).
+  void phase(const char* name, double t_from, double t_to) noexcept {
+    if (style_ == Style::off) return;
+    finish_line();
+    phase_ = name;
+    t_from_ = t_from;
+    t_to_ = t_to;
+    if (started_ && style_ == Style::lines) print(t_from);
+  }
+  void at(double t) noexcept {
+    if (style_ == Style::off || (++calls_ & 255u) != 0) return;
+    const double w = wall();
+    if (!started_) {
+      if (w < 1.0) return;  // runs shorter than a second show nothing
+      started_ = true;
+    }
+    if (w - last_print_ < (style_ == Style::terminal ? 0.1 : 5.0)) return;
+    print(t);
+  }
+  // The run is over: end the line a terminal redraws.
+  void done() noexcept { finish_line(); }
+
+ private:
+  double wall() const noexcept {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  void print(double t) noexcept {
+    last_print_ = wall();
+    const double span = t_to_ - t_from_;
+    const double frac = span > 0 ? std::clamp((t - t_from_) / span, 0.0, 1.0) : 1.0;
+    if (style_ == Style::terminal) {
+      char bar[21];
+      const int filled = static_cast<int>(frac * 20);
+      for (int i = 0; i < 20; ++i) bar[i] = i < filled ? '#' : '.';
+      bar[20] = 0;
+      std::fprintf(stderr, "\r  [%s] %-18s t = %7.3f / %.3f s   wall %6.1f s ", bar, phase_, t, t_to_, last_print_);
+      open_line_ = true;
+    } else {
+      std::fprintf(stderr, "  %s: t = %.3f / %.3f s (%3.0f %%), wall %.1f s\n", phase_, t, t_to_, 100 * frac,
+                   last_print_);
+    }
+    std::fflush(stderr);
+  }
+  void finish_line() noexcept {
+    if (open_line_) std::fprintf(stderr, "\n");
+    open_line_ = false;
+  }
+  Style style_ = Style::off;
+  const char* phase_ = "";
+  double t_from_ = 0, t_to_ = 0, last_print_ = -1e9;
+  unsigned calls_ = 0;
+  bool started_ = false, open_line_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+// The calling thread's progress sink (off by default).
+inline Progress& progress() noexcept {
+  thread_local Progress p;
+  return p;
+}
 
 // The failure of a loop phase that raised `faults` (none: no failure), at the time t it
 // reached, with the integrator's last StepStatus.
@@ -72,9 +157,9 @@ inline std::optional<Failure> failure_of(Fault faults, integrators::StepStatus s
 
 // A run's outcome: failed exactly when it has a failure.
 template <class Summary>
-Outcome<Summary> outcome(Summary s, std::optional<Failure> failure) {
+Outcome<Summary> outcome(Summary s, std::optional<Failure> failure, std::vector<FigureRow> figures = {}) {
   const Status st = failure ? Status::failed : Status::ok;
-  return Outcome<Summary>{std::move(s), st, std::move(failure)};
+  return Outcome<Summary>{std::move(s), st, std::move(failure), std::move(figures)};
 }
 
 template <class S>

@@ -135,7 +135,10 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   loop.reset(o.t_touchdown, reconstructed_touchdown(robot, o.touchdown_speed));
   struct Observer {
     SpringyLegResult* r;
-    void on_tick(const decltype(loop)& l) { r->springy.record(l.bus()); }
+    void on_tick(const decltype(loop)& l) {
+      r->springy.record(l.bus());
+      progress().at(l.state().t);
+    }
     void on_event(const decltype(loop)&, const typename decltype(loop)::event_type& e) { r->events.record(e); }
   } observer{&result};
   // A phase that fails ends the run there: the logs keep every tick up to the failure and
@@ -148,11 +151,13 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
     p.simulated_s = l.state().t - t_from;
     return p.completed();
   };
+  progress().phase("landing", o.t_touchdown, o.t_track);
   const bool landed = finish(result.landing, loop.run_until(o.t_track, observer), loop, o.t_touchdown);
   result.landing.steps = loop.integrator().stats();
   if (!landed) return result;
   const double t0 = loop.state().t;
   const Eigen::Matrix<double, 11, 1> xs = loop.state().x;  // the springy state at t_track
+  progress().phase("tracking springy", t0, t_end);
   const bool tracked = finish(result.tracking_springy, loop.run_until(t_end, observer), loop, t0);
   if (tracked) result.springy.record(loop.bus());
   const auto& all = loop.integrator().stats();
@@ -190,7 +195,11 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
                           laws::LagReference{o.tracking_pole, xs(4)};
   sim::ClosedLoop rigid_loop{rigid_plant, rigid_ctrl, Integrator<10, double>{iopt}, lopt};
   rigid_loop.reset(t0, xr);  // primes the command and the preview window for t0
-  const Fault rigid_faults = rigid_loop.run_until(t_end, [&](const auto& l) { result.rigid.record(l.bus()); });
+  progress().phase("tracking rigid", t0, t_end);
+  const Fault rigid_faults = rigid_loop.run_until(t_end, [&](const auto& l) {
+    result.rigid.record(l.bus());
+    progress().at(l.state().t);
+  });
   if (finish(result.tracking_rigid, rigid_faults, rigid_loop, t0)) result.rigid.record(rigid_loop.bus());
   result.tracking_rigid.steps = rigid_loop.integrator().stats();
 

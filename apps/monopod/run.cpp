@@ -1,13 +1,19 @@
-// `monopod list` and `monopod run SCENARIO --out DIR [--config FILE.toml|FILE.json]
-// [--set NAME=VALUE]... [--print-config]`, for every scenario of the registry.
+// `monopod list`, `monopod run SCENARIO --out DIR [--config FILE.toml|FILE.json]
+// [--set NAME=VALUE]... [--print-config] [--quiet]` for every scenario of the registry, and
+// `monopod run all --out DIR` (every scenario into DIR/NAME/, then one table of key figures).
 //
 // Parameters: the scenario's defaults, then the config file, then each --set, then
 // validation (messages name a parameter as the user wrote it). --print-config prints the
 // resulting set as TOML (which --config reads back) and runs nothing. A run writes
-// DIR/summary.json: {"scenario", "status": "ok"|"failed", "parameters": {...}, figures...}.
+// DIR/summary.json: {"scenario", "status": "ok"|"failed", "failure"?, "parameters": {...},
+// figures..., "paper_table"?: [{quantity, paper, ours, unit, note, key}]}. Progress goes to
+// stderr (redrawn on a terminal, plain lines otherwise) for runs longer than a second.
 // Exit status: 2 bad input (main), 1 the run failed.
 #include <cmath>
 #include <cstdio>
+#include <string_view>
+
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -40,15 +46,102 @@ struct RunArgs {
   std::string config;
   std::vector<std::string> sets;
   bool print_config = false;
+  bool quiet = false;
 };
 
+// What one run produced, for the `run all` table.
+struct RunReport {
+  std::string scenario;
+  bool ok = false;
+  std::string failure;  // the one line of a failed run
+  std::vector<scenarios::FigureRow> figures;
+};
+
+std::string figure_text(const scenarios::FigureRow& r, bool failed) {
+  if (!r.ours) return failed ? "not reached (the run failed)" : "none";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.4g %s", *r.ours, r.unit.c_str());
+  return buf;
+}
+
+void print_table(std::string_view title, const std::vector<scenarios::FigureRow>& rows, bool failed) {
+  if (rows.empty()) return;
+  std::printf("%s\n  %-44s %-22s %s\n", std::string(title).c_str(), "quantity", "paper", "monopod");
+  for (const auto& r : rows)
+    std::printf("  %-44s %-22s %s\n", r.quantity.c_str(), r.paper.c_str(), figure_text(r, failed).c_str());
+}
+
+nlohmann::ordered_json table_json(const std::vector<scenarios::FigureRow>& rows) {
+  auto t = nlohmann::ordered_json::array();
+  for (const auto& r : rows)
+    t.push_back({{"quantity", r.quantity}, {"paper", r.paper},
+                 {"ours", r.ours ? nlohmann::ordered_json(*r.ours) : nlohmann::ordered_json()}, {"unit", r.unit},
+                 {"note", r.note}, {"key", r.key}});
+  return t;
+}
+
+// Parameters: defaults, then the config file, then each --set, then validation.
 template <class S>
-void run_scenario(const RunArgs& a) {
+typename S::params resolved_params(const RunArgs& a) {
   typename S::params p{};
   params::Spelling spelling;
   if (!a.config.empty()) params::apply_entries(p, read_config_file(a.config), &spelling);
   apply_assignments(p, a.sets, spelling);
   params::validate(p, &spelling);
+  return p;
+}
+
+// The output folder must take files before the run starts, not after an hour of it.
+void require_writable(const std::filesystem::path& out, const std::string& as_given) {
+  try {
+    std::filesystem::create_directories(out);
+    const auto probe = out / ".monopod-write-probe";
+    sim::write_whole_file(probe, [](std::ostream& f) { f << "probe\n"; });
+    std::filesystem::remove(probe);
+  } catch (const std::exception& e) {
+    throw std::invalid_argument("--out " + as_given + ": the output folder cannot be written (" + e.what() + ")");
+  }
+}
+
+// Runs S with parameters p into `out`: prints the table, writes summary.json. Never throws
+// for a run that fails (that is the report's `ok`); throws for bad input only.
+template <class S>
+RunReport run_into(const typename S::params& p, const std::filesystem::path& out, bool quiet) {
+  scenarios::progress().configure(quiet ? scenarios::Progress::Style::off
+                                        : (isatty(fileno(stderr)) ? scenarios::Progress::Style::terminal
+                                                                  : scenarios::Progress::Style::lines));
+  nlohmann::ordered_json j = {{"scenario", S::name}, {"status", "failed"}, {"parameters", params::to_json(p)}};
+  RunReport report{std::string(S::name)};
+  try {
+    auto outcome = S::run(p, out);
+    scenarios::progress().done();
+    report.ok = outcome.status == scenarios::Status::ok;
+    j["status"] = report.ok ? "ok" : "failed";
+    if (!report.ok) {
+      const auto f = outcome.failure.value_or(scenarios::Failure{"the run reported a failure", NAN, "unknown"});
+      j["failure"] = {{"reason", f.reason}, {"t_s", std::isfinite(f.t_s) ? nlohmann::json(f.t_s) : nlohmann::json()},
+                      {"phase", f.phase}};
+      report.failure = f.line();
+    }
+    j.update(params::to_json(outcome.summary));
+    if (!outcome.figures.empty()) j["paper_table"] = table_json(outcome.figures);
+    print_table(std::string(S::name) + ": the paper's figures beside ours", outcome.figures, !report.ok);
+    report.figures = std::move(outcome.figures);
+  } catch (const std::exception& e) {  // valid input, failed run: exit 1, not 2
+    scenarios::progress().done();
+    j["failure"] = {{"reason", e.what()}, {"t_s", nullptr}, {"phase", nullptr}};
+    report.failure = e.what();
+  }
+  sim::write_whole_file(out / "summary.json", [&](std::ostream& f) { f << j.dump(2) << '\n'; });
+  if (!report.ok)
+    std::fprintf(stderr, "monopod: %s failed: %s (logs up to the failure and summary.json in %s)\n",
+                 std::string(S::name).c_str(), report.failure.c_str(), out.string().c_str());
+  return report;
+}
+
+template <class S>
+void run_scenario(const RunArgs& a) {
+  const auto p = resolved_params<S>(a);
   if (a.print_config) {
     const std::string heading = std::string(S::name) + ": " + std::string(S::description) +
                                 "\nmonopod run " + std::string(S::name) + " --out DIR --config THIS_FILE.toml";
@@ -56,37 +149,43 @@ void run_scenario(const RunArgs& a) {
     return;
   }
   if (a.out.empty()) throw std::invalid_argument("run " + std::string(S::name) + ": --out DIR is required");
-  const std::filesystem::path out{a.out};
-  // The output folder must take files before the run starts, not after an hour of it.
-  try {
-    std::filesystem::create_directories(out);
-    const auto probe = out / ".monopod-write-probe";
-    sim::write_whole_file(probe, [](std::ostream& f) { f << "probe\n"; });
-    std::filesystem::remove(probe);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument("--out " + a.out + ": the output folder cannot be written (" + e.what() + ")");
-  }
-  nlohmann::ordered_json j = {{"scenario", S::name}, {"status", "failed"}, {"parameters", params::to_json(p)}};
-  std::string failure;  // the one line of a failed run
-  try {
-    const auto outcome = S::run(p, out);
-    const bool ok = outcome.status == scenarios::Status::ok;
-    j["status"] = ok ? "ok" : "failed";
-    if (!ok) {
-      const auto f = outcome.failure.value_or(scenarios::Failure{"the run reported a failure", NAN, "unknown"});
-      j["failure"] = {{"reason", f.reason}, {"t_s", std::isfinite(f.t_s) ? nlohmann::json(f.t_s) : nlohmann::json()},
-                      {"phase", f.phase}};
-      failure = f.line();
+  require_writable(a.out, a.out);
+  if (!run_into<S>(p, a.out, a.quiet).ok) throw CLI::RuntimeError(1);
+}
+
+// `run all --out DIR`: every scenario with its defaults into DIR/NAME/, then one table of
+// each scenario's key figures beside the paper's. Exit 1 if any run failed.
+void run_all(const RunArgs& a) {
+  if (a.out.empty()) throw std::invalid_argument("run all: --out DIR is required");
+  if (!a.config.empty() || !a.sets.empty() || a.print_config)
+    throw std::invalid_argument("run all: runs every scenario with its defaults; --config, --set and --print-config "
+                                "apply to one scenario (monopod run NAME ...)");
+  require_writable(a.out, a.out);
+  std::vector<RunReport> reports;
+  scenarios::all::for_each([&](auto s) {
+    using S = typename decltype(s)::type;
+    const std::filesystem::path dir = std::filesystem::path(a.out) / std::string(S::name);
+    require_writable(dir, dir.string());
+    std::printf("== %s: %s\n", std::string(S::name).c_str(), std::string(S::description).c_str());
+    std::fflush(stdout);
+    reports.push_back(run_into<S>(typename S::params{}, dir, a.quiet));
+  });
+  std::printf("\nall scenarios: key figures, the paper's beside ours (every figure: DIR/NAME/summary.json)\n");
+  std::printf("  %-20s %-40s %-22s %s\n", "scenario", "quantity", "paper", "monopod");
+  int failed = 0;
+  for (const auto& r : reports) {
+    if (!r.ok) {
+      ++failed;
+      std::printf("  %-20s FAILED: %s\n", r.scenario.c_str(), r.failure.c_str());
     }
-    j.update(params::to_json(outcome.summary));
-  } catch (const std::exception& e) {  // valid input, failed run: exit 1, not 2
-    j["failure"] = {{"reason", e.what()}, {"t_s", nullptr}, {"phase", nullptr}};
-    failure = e.what();
+    for (const auto& f : r.figures)
+      if (f.key)
+        std::printf("  %-20s %-40s %-22s %s\n", r.scenario.c_str(), f.quantity.c_str(), f.paper.c_str(),
+                    figure_text(f, !r.ok).c_str());
   }
-  sim::write_whole_file(out / "summary.json", [&](std::ostream& f) { f << j.dump(2) << '\n'; });
-  if (!failure.empty()) {
-    std::fprintf(stderr, "monopod: %s failed: %s (logs up to the failure and summary.json in %s)\n",
-                 std::string(S::name).c_str(), failure.c_str(), out.string().c_str());
+  std::printf("  %zu scenarios, %d failed\n", reports.size(), failed);
+  if (failed > 0) {
+    std::fprintf(stderr, "monopod: run all: %d of %zu scenarios failed (see above)\n", failed, reports.size());
     throw CLI::RuntimeError(1);
   }
 }
@@ -110,14 +209,16 @@ void add_list(CLI::App& app) {
 void add_run(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   auto* cmd = app.add_subcommand("run", "Run a scenario; writes DIR/log.csv, DIR/summary.json and more");
-  cmd->add_option("scenario", args->scenario, "Scenario name (see `monopod list`)")->required();
+  cmd->add_option("scenario", args->scenario, "Scenario name (see `monopod list`), or all")->required();
   cmd->add_option("--out", args->out, "Output directory (created)");
   cmd->add_option("--config", args->config, "Parameters from FILE.toml (as --print-config writes) or FILE.json");
   cmd->add_option("--set", args->sets, "Override a parameter, NAME=VALUE (repeatable; NAME as in `monopod list`, "
                                        "or its last part when unique: K for robot.K)")
       ->take_all();
   cmd->add_flag("--print-config", args->print_config, "Print the parameters as TOML, with units, and run nothing");
+  cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args] {
+    if (args->scenario == "all") return run_all(*args);
     bool found = false;
     scenarios::all::for_each([&](auto s) {
       using S = typename decltype(s)::type;

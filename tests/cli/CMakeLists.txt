@@ -75,3 +75,7 @@ add_test(NAME cli:determinism
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out}/determinism
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
 set_tests_properties(cli:determinism PROPERTIES LABELS scenario)
+# Every scenario into DIR/NAME/, then one table of the key figures (label scenario).
+monopod_cli_test(run_all 0 "all scenarios: key figures.*springy-leg +bounce lift-off +2.5091 s +2.49[0-9]* s.*scenarios, 0 failed" run all --out ${out}/all --quiet)
+set_tests_properties(cli:run_all PROPERTIES LABELS scenario)
+monopod_cli_test(run_all_no_set 2 "run all: runs every scenario with its defaults" run all --out ${out}/all --set K=1)
