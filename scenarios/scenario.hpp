@@ -6,7 +6,9 @@
 //   using summary = R;   a reflected struct of the run's figures (JSON: summary.json)
 //   static Outcome<R> run(const P&, const std::filesystem::path& out_dir);
 // run() gets validated parameters and an existing out_dir, writes its logs there and
-// returns its figures with a status; the CLI writes summary.json from them. A failed run
+// returns its figures with a status; the CLI writes summary.json from them. With an empty
+// out_dir it only computes: no file written, nothing printed (`monopod sweep` runs it so,
+// many times, on several threads at once: run() must not touch shared mutable state). A failed run
 // says why in `failure` (what failed, at what simulated time, in which phase): the CLI
 // prints it as one line and writes it to summary.json; the scenario keeps its logs up to
 // the failure and leaves every figure of a phase that did not complete empty (null).

@@ -111,7 +111,8 @@ RunReport run_into(const typename S::params& p, const std::filesystem::path& out
                                         : (isatty(fileno(stderr)) ? scenarios::Progress::Style::terminal
                                                                   : scenarios::Progress::Style::lines));
   nlohmann::ordered_json j = {{"scenario", S::name}, {"status", "failed"}, {"parameters", params::to_json(p)}};
-  RunReport report{std::string(S::name)};
+  RunReport report;
+  report.scenario = std::string(S::name);
   try {
     auto outcome = S::run(p, out);
     scenarios::progress().done();

@@ -83,3 +83,10 @@ add_test(NAME cli:example_configs
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DDIR=${PROJECT_SOURCE_DIR}/examples/configs
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/example_configs.cmake)
 set_tests_properties(cli:example_configs PROPERTIES LABELS unit)
+# Parameter sweeps: thread-count independence, resume, failed runs (sweep_cli.cmake).
+add_test(NAME cli:sweep COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out}/sweep
+                                -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.cmake)
+set_tests_properties(cli:sweep PROPERTIES LABELS unit)
+monopod_cli_test(sweep_malformed_grid 2 "malformed --grid 'kp=1:2', should be NAME=LO:HI:N" sweep damped-oscillator --out ${out}/sw --grid kp=1:2)
+monopod_cli_test(sweep_unknown_parameter 2 "unknown parameter 'kq', accepted: kp, kd" sweep damped-oscillator --out ${out}/sw --grid kq=1:2:2)
+monopod_cli_test(sweep_nothing 2 "give at least one --grid" sweep damped-oscillator --out ${out}/sw)

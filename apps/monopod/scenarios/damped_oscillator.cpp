@@ -20,7 +20,7 @@ scenarios::Outcome<scenarios::DampedOscillatorSummary> scenarios::DampedOscillat
   sim::Logger<sig::t, sig::q<1>, sig::dq<1>, sig::tau<1>> log{rows};
   const Fault faults = loop.run_until(p.duration, [&](const auto& l) { log.record(l.bus()); });
   log.record(loop.bus());
-  log.write_csv((out / "log.csv").string());
+  if (!out.empty()) log.write_csv((out / "log.csv").string());  // empty: compute only (sweeps)
 
   const double m = plant.m, c = plant.c + law.kd, k = plant.k + law.kp;
   const double x_ss = law.kp * law.reference / k;
@@ -41,7 +41,7 @@ scenarios::Outcome<scenarios::DampedOscillatorSummary> scenarios::DampedOscillat
   auto failure = failure_of(faults, loop.last_status(), loop.state().t, "run");
   if (failure) {
     s.max_error_vs_closed_form_m = NAN;  // not over the whole run: not a figure
-  } else {
+  } else if (!out.empty()) {
     std::printf("damped-oscillator: final x = %.6f m (closed form %.6f), max error %.3g m, %ld ticks\n",
                 s.final_position_m, x_ss, max_err, s.ticks);
   }

@@ -13,21 +13,25 @@ namespace monopod {
 
 scenarios::Outcome<scenarios::SpringyLegSummary> scenarios::SpringyLeg::run(const SpringyLegParams& o,
                                                                            const std::filesystem::path& out) {
-  std::printf("springy-leg: simulating landing, bounce and tracking (springy and rigid)...\n");
-  std::fflush(stdout);
+  const bool files = !out.empty();  // empty: compute only (sweeps)
+  if (files) {
+    std::printf("springy-leg: simulating landing, bounce and tracking (springy and rigid)...\n");
+    std::fflush(stdout);
+  }
   const auto wall0 = std::chrono::steady_clock::now();
   const auto r = scenarios::simulate_springy_leg(o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   auto s = scenarios::summarize(r, o);
   const auto failure = scenarios::springy_leg_failure(r);
 
-  r.springy.write_csv((out / "log.csv").string());
-  r.rigid.write_csv((out / "rigid.csv").string());
-  r.events.write_csv((out / "events.csv").string());
-
   const double simulated = r.landing.simulated_s + r.tracking_springy.simulated_s + r.tracking_rigid.simulated_s;
-  s.wall_time_s = wall;
-  s.real_time_factor = simulated / wall;
+  if (files) {
+    r.springy.write_csv((out / "log.csv").string());
+    r.rigid.write_csv((out / "rigid.csv").string());
+    r.events.write_csv((out / "events.csv").string());
+    s.wall_time_s = wall;  // measured: left out of a sweep's rows, which are reproducible
+    s.real_time_factor = simulated / wall;
+  }
 
   using opt = std::optional<double>;
   const auto scaled = [](opt v, double k) { return v ? opt(k * *v) : v; };
@@ -62,8 +66,9 @@ scenarios::Outcome<scenarios::SpringyLegSummary> scenarios::SpringyLeg::run(cons
        "", true},
       {"tracking max |springy - rigid|", "(figure only)", finite(s.tracking_max_springy_vs_rigid_rad), "rad", "", false},
   };
-  std::printf("  simulated %.3f s (springy + rigid) in %.3f s wall: %.0fx real time\n", simulated, wall,
-              simulated / wall);
+  if (files)
+    std::printf("  simulated %.3f s (springy + rigid) in %.3f s wall: %.0fx real time\n", simulated, wall,
+                simulated / wall);
   return outcome(s, failure, std::move(rows));
 }
 

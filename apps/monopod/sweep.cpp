@@ -1,0 +1,312 @@
+// `monopod sweep SCENARIO --grid NAME=LO:HI:N ... [--random NAME=LO:HI ... --samples N
+// --seed S] [--set NAME=VALUE ...] [--threads T] --out DIR`: many closed-loop runs of one
+// scenario over its parameters, on every core.
+//
+// Runs: every combination of the --grid values (N points from LO to HI inclusive, the
+// first --grid varying slowest), each combined with --samples seeded uniform draws of the
+// --random parameters (all draws made up front in run order, so they do not depend on the
+// thread count); --set fixes other parameters for every run. Each run is the scenario's
+// run() without files (scenario.hpp), classified
+//     failed    the run failed, or its parameters were refused (with the reason)
+//     fell      it completed and its summary says fell = true
+//     survived  otherwise
+// and written as one row of DIR/runs.csv: run index, the swept values, class, reason, then
+// every scalar figure of its summary (nested names dotted; lists left out; null empty).
+// Threads take runs one at a time from a shared counter (runs differ in cost); each has its
+// own parameter set and loop, nothing mutable is shared but the counter and the row file.
+// Rows are sorted by run index at the end, so runs.csv is byte-identical whatever the
+// thread count. Resumable: finished rows are appended to DIR/runs.partial.csv as they come;
+// a sweep restarted with the same arguments (DIR/sweep.json) skips them.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <monopod/logger.hpp>
+#include <monopod/params_io.hpp>
+#include <monopod/scenarios/registry.hpp>
+
+#include "assignments.hpp"
+#include "commands.hpp"
+
+namespace monopod::cli {
+
+namespace {
+
+struct SweepArgs {
+  std::string scenario, out;
+  std::vector<std::string> grid, random, sets;
+  long samples = 1;
+  unsigned long long seed = 1;
+  unsigned threads = 0;
+  bool quiet = false;
+};
+
+struct Axis {
+  std::string name;
+  std::vector<double> values;  // grid
+  double lo = 0, hi = 0;       // random
+};
+
+std::vector<Axis> parse_axes(const std::vector<std::string>& specs, bool grid) {
+  std::vector<Axis> axes;
+  for (const auto& spec : specs) {
+    const std::string opt = grid ? "--grid" : "--random";
+    const auto eq = spec.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("malformed " + opt + " " + params::user_text(spec) + ", should be NAME=" +
+                                  (grid ? "LO:HI:N" : "LO:HI"));
+    Axis a;
+    a.name = spec.substr(0, eq);
+    const std::string rest = spec.substr(eq + 1);
+    std::vector<std::string> parts;
+    std::stringstream ss(rest);
+    for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
+    if (parts.size() != (grid ? 3u : 2u))
+      throw std::invalid_argument("malformed " + opt + " " + params::user_text(spec) + ", should be NAME=" +
+                                  (grid ? "LO:HI:N" : "LO:HI"));
+    a.lo = parse_number(parts[0], opt + " " + a.name + " LO");
+    a.hi = parse_number(parts[1], opt + " " + a.name + " HI");
+    if (grid) {
+      const double n = parse_number(parts[2], opt + " " + a.name + " N");
+      if (!(n >= 1 && n <= 1e6 && n == std::floor(n)))
+        throw std::invalid_argument(opt + " " + a.name + ": N = " + parts[2] + ", should be a whole number in [1, 1e6]");
+      for (int i = 0; i < static_cast<int>(n); ++i)
+        a.values.push_back(n == 1 ? a.lo : a.lo + (a.hi - a.lo) * i / (n - 1));
+    } else if (!(a.hi >= a.lo)) {
+      throw std::invalid_argument(opt + " " + a.name + ": HI = " + parts[1] + ", should be >= LO = " + parts[0]);
+    }
+    axes.push_back(std::move(a));
+  }
+  return axes;
+}
+
+// Scalar leaves of a JSON object, dotted; lists left out.
+void flatten(const nlohmann::ordered_json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
+  for (const auto& [k, v] : j.items()) {
+    const std::string name = prefix.empty() ? k : prefix + "." + k;
+    if (v.is_object()) flatten(v, name, out);
+    else if (v.is_array()) continue;
+    else if (v.is_null()) out.emplace_back(name, "");
+    else if (v.is_string()) out.emplace_back(name, v.get<std::string>());
+    else if (v.is_number_float()) out.emplace_back(name, params::format_number(v.get<double>()));
+    else out.emplace_back(name, v.dump());
+  }
+}
+
+std::string csv_field(std::string s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (const char c : s) q += c == '"' ? std::string("\"\"") : c == '\n' ? std::string(" ") : std::string(1, c);
+  return q + "\"";
+}
+
+template <class S>
+void sweep(const SweepArgs& a) {
+  if (a.out.empty()) throw std::invalid_argument("sweep " + std::string(S::name) + ": --out DIR is required");
+  const auto grid = parse_axes(a.grid, true);
+  const auto random = parse_axes(a.random, false);
+  if (grid.empty() && random.empty())
+    throw std::invalid_argument("sweep: give at least one --grid NAME=LO:HI:N or --random NAME=LO:HI");
+  if (!(a.samples >= 1 && a.samples <= 100000000))
+    throw std::invalid_argument("--samples = " + std::to_string(a.samples) + ", should be in [1, 1e8]");
+  typename S::params base{};
+  params::Spelling spelling;
+  apply_assignments(base, a.sets, spelling);
+  std::vector<std::string> names;  // full parameter paths, in column order
+  for (const auto* axes : {&grid, &random})
+    for (const auto& ax : *axes) names.push_back(params::resolve(base, ax.name));
+
+  // Every run's values, in run order: grid combinations (first axis slowest) x samples.
+  long n_grid = 1;
+  for (const auto& ax : grid) n_grid *= static_cast<long>(ax.values.size());
+  const long samples = random.empty() ? 1 : a.samples;
+  const double n_runs = static_cast<double>(n_grid) * static_cast<double>(samples);
+  if (n_runs > 1e8) throw std::invalid_argument("sweep: " + params::format_number(n_runs) + " runs, should be at most 1e8");
+  std::vector<std::vector<double>> runs;
+  runs.reserve(static_cast<std::size_t>(n_runs));
+  std::mt19937_64 rng{a.seed};
+  for (long g = 0; g < n_grid; ++g) {
+    std::vector<double> v(grid.size());
+    long rest = g;
+    for (int i = static_cast<int>(grid.size()) - 1; i >= 0; --i) {
+      const long n = static_cast<long>(grid[static_cast<std::size_t>(i)].values.size());
+      v[static_cast<std::size_t>(i)] = grid[static_cast<std::size_t>(i)].values[static_cast<std::size_t>(rest % n)];
+      rest /= n;
+    }
+    for (long k = 0; k < samples; ++k) {
+      auto row = v;
+      for (const auto& ax : random) row.push_back(std::uniform_real_distribution<double>(ax.lo, ax.hi)(rng));
+      runs.push_back(std::move(row));
+    }
+  }
+
+  const std::filesystem::path dir{a.out};
+  std::filesystem::create_directories(dir);
+  // The sweep's identity: a restart with other arguments must not mix rows.
+  nlohmann::ordered_json spec = {{"scenario", S::name}, {"grid", a.grid}, {"random", a.random},
+                                 {"samples", samples}, {"seed", a.seed}, {"set", a.sets}};
+  const auto spec_path = dir / "sweep.json";
+  if (std::filesystem::exists(spec_path)) {
+    std::ifstream in(spec_path);
+    nlohmann::ordered_json old;
+    try {
+      in >> old;
+    } catch (const std::exception&) {
+    }
+    if (old != spec)
+      throw std::invalid_argument("--out " + a.out + " holds a different sweep (sweep.json); use another folder");
+  } else {
+    sim::write_whole_file(spec_path, [&](std::ostream& f) { f << spec.dump(2) << '\n'; });
+  }
+
+  // Columns: index, swept values, class, reason, every scalar summary figure.
+  std::vector<std::pair<std::string, std::string>> figure_names;
+  flatten(params::to_json(typename S::summary{}), "", figure_names);
+  std::string header = "run";
+  for (const auto& n : names) header += "," + n;
+  header += ",class,reason";
+  for (const auto& [n, v] : figure_names) header += "," + csv_field(n);
+
+  // Rows already done (a restarted sweep), by index.
+  std::map<long, std::string> rows;
+  const auto partial = dir / "runs.partial.csv";
+  for (const auto& file : {dir / "runs.csv", partial}) {
+    std::ifstream in(file);
+    std::string line;
+    if (!std::getline(in, line)) continue;
+    if (line != header) throw std::invalid_argument("--out " + a.out + ": " + file.filename().string() +
+                                                    " has other columns (another monopod version?); use another folder");
+    while (std::getline(in, line)) {
+      const long idx = std::strtol(line.c_str(), nullptr, 10);
+      if (!line.empty() && idx >= 0 && idx < static_cast<long>(runs.size())) rows[idx] = line;
+    }
+  }
+  const long resumed = static_cast<long>(rows.size());
+  std::ofstream partial_out(partial, std::ios::app);
+  if (!partial_out) throw std::invalid_argument("--out " + a.out + ": cannot write " + partial.string());
+  if (std::filesystem::file_size(partial) == 0) partial_out << header << '\n';
+
+  std::vector<long> todo;
+  for (long i = 0; i < static_cast<long>(runs.size()); ++i)
+    if (!rows.count(i)) todo.push_back(i);
+  const unsigned threads =
+      a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<long> next{0}, done{0};
+  std::mutex mu;
+  const auto run_one = [&](long idx) {
+    const auto& v = runs[static_cast<std::size_t>(idx)];
+    std::string cls = "failed", reason;
+    std::vector<std::pair<std::string, std::string>> figures;
+    try {
+      typename S::params p = base;
+      params::Spelling sp = spelling;
+      for (std::size_t i = 0; i < names.size(); ++i) sp.add(params::set(p, names[i], params::format_number(v[i])), names[i]);
+      params::validate(p, &sp);
+      const auto o = S::run(p, {});
+      flatten(params::to_json(o.summary), "", figures);
+      if (o.status == scenarios::Status::failed) {
+        reason = o.failure ? o.failure->line() : "the run failed";
+      } else {
+        cls = "survived";
+        for (const auto& [n, val] : figures)
+          if (n == "fell" && val == "true") cls = "fell";
+      }
+    } catch (const std::exception& e) {
+      reason = e.what();
+    }
+    std::string line = std::to_string(idx);
+    for (const double x : v) line += "," + params::format_number(x);
+    line += "," + cls + "," + csv_field(reason);
+    std::map<std::string, std::string> by_name(figures.begin(), figures.end());
+    for (const auto& [n, unused] : figure_names) line += "," + csv_field(by_name.count(n) ? by_name[n] : "");
+    std::lock_guard<std::mutex> lock(mu);
+    rows[idx] = line;
+    partial_out << line << '\n' << std::flush;
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (long k; (k = next.fetch_add(1)) < static_cast<long>(todo.size());) {
+        run_one(todo[static_cast<std::size_t>(k)]);
+        ++done;
+      }
+    });
+  // Progress: runs done, runs per second, ETA (stderr, about once a second).
+  double last = 0;
+  while (done.load() < static_cast<long>(todo.size())) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!a.quiet && w - last >= 1.0) {
+      last = w;
+      const double rate = done.load() / w;
+      std::fprintf(stderr, "  sweep %s: %ld / %zu runs, %.2f runs/s, ETA %.0f s\n", std::string(S::name).c_str(),
+                   done.load() + resumed, runs.size(), rate,
+                   rate > 0 ? (static_cast<double>(todo.size()) - done.load()) / rate : 0.0);
+    }
+  }
+  for (auto& th : pool) th.join();
+  partial_out.close();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  std::map<std::string, long> classes;
+  sim::write_whole_file(dir / "runs.csv", [&](std::ostream& f) {
+    f << header << '\n';
+    for (const auto& [idx, line] : rows) {
+      f << line << '\n';
+      // class is the column after the swept values
+      std::size_t pos = 0;
+      for (std::size_t c = 0; c < names.size() + 1; ++c) pos = line.find(',', pos) + 1;
+      ++classes[line.substr(pos, line.find(',', pos) - pos)];
+    }
+  });
+  std::filesystem::remove(partial);
+  std::printf("sweep %s: %zu runs (%ld resumed) on %u threads in %.1f s (%.2f runs/s): ", std::string(S::name).c_str(),
+              runs.size(), resumed, threads, wall, wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0);
+  for (const char* c : {"survived", "fell", "failed"}) std::printf("%s %ld  ", c, classes[c]);
+  std::printf("\n  rows: %s\n", (dir / "runs.csv").string().c_str());
+}
+
+}  // namespace
+
+void add_sweep(CLI::App& app) {
+  auto a = std::make_shared<SweepArgs>();
+  auto* cmd = app.add_subcommand("sweep", "Run a scenario over a grid or random samples of its parameters, on every "
+                                          "core; writes DIR/runs.csv (one row per run)");
+  cmd->add_option("scenario", a->scenario, "Scenario name (see `monopod list`)")->required();
+  cmd->add_option("--out", a->out, "Output directory (created; a restarted sweep resumes there)");
+  cmd->add_option("--grid", a->grid, "NAME=LO:HI:N: N values from LO to HI (repeatable: every combination)")->take_all();
+  cmd->add_option("--random", a->random, "NAME=LO:HI: uniform draws (repeatable), --samples per grid point")->take_all();
+  cmd->add_option("--samples", a->samples, "Random draws per grid point (default 1)");
+  cmd->add_option("--seed", a->seed, "Seed of the random draws (default 1)");
+  cmd->add_option("--set", a->sets, "Fix a parameter for every run, NAME=VALUE (repeatable)")->take_all();
+  cmd->add_option("--threads", a->threads, "Worker threads (default: every core)");
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->callback([a] {
+    bool found = false;
+    scenarios::all::for_each([&](auto s) {
+      using S = typename decltype(s)::type;
+      if (found || a->scenario != S::name) return;
+      found = true;
+      sweep<S>(*a);
+    });
+    if (!found) throw std::invalid_argument("unknown scenario " + params::user_text(a->scenario));
+  });
+}
+
+}  // namespace monopod::cli
