@@ -8,3 +8,7 @@ foreach(t laws_pole_placement laws_preview_filter laws_linear_closed_loop laws_b
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 monopod_test(NAME laws_dual SOURCES test_dual.cpp LABEL unit)
+monopod_test(NAME laws_hosm_observer SOURCES test_hosm_observer.cpp LABEL unit)
+target_include_directories(laws_hosm_observer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+monopod_test(NAME laws_hosm_alloc SOURCES test_hosm_alloc.cpp LABEL alloc)
+target_include_directories(laws_hosm_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
