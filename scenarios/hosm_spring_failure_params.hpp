@@ -1,0 +1,138 @@
+// The hosm-spring-failure scenario's parameters, summary and registry entry (the simulation
+// is scenarios/hosm_spring_failure.hpp): light to include, for the registry and the CLI.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <monopod/integrators/compliant_contact.hpp>
+#include <monopod/params.hpp>
+#include <monopod/robots/presets.hpp>
+#include <monopod/scenarios/scenario.hpp>
+#include <monopod/scenarios/springy_leg_params.hpp>  // FlightInterval, PhaseSummary
+
+namespace monopod::scenarios {
+
+// The discretisation of the HOSM observer's sliding terms (laws::HosmStep) and the model
+// behind its regressor (laws::RegressorModel); both compile-time choices of the block, picked
+// here at run time among the instantiated four.
+MONOPOD_CHOICES(HosmObserverStep, implicit, explicit_euler)
+MONOPOD_CHOICES(HosmRegressor, floating, pinned)
+
+// Gamba, Leite & Featherstone, Section VI. touchdown_q2: docs/modeling.md ("HOSM scenario",
+// the touchdown reconstruction); the failure at 0.0114 s is out of reach from the rest length.
+struct HosmSpringFailureParams {
+  MONOPOD_PARAMS(HosmSpringFailureParams,
+    (double, touchdown_speed, 5.0, "m/s", non_negative, "vertical speed at touchdown (paper: 5 m/s)"),
+    (double, touchdown_q2, -0.0253, "m", any,
+     "spring coordinate at touchdown, joint rates zero (fitted to the failure at 0.0114 s; 0 = rest length)"),
+    (double, touchdown_cx, 0.0, "m", any, "CoM offset from the foot's vertical at touchdown (+x)"),
+    (double, failure_compression, 0.07, "m", positive, "compression at which one spring breaks"),
+    (double, failure_fraction, 0.5, "-", non_negative, "stiffness and damping kept after the failure"),
+    (double, t_track, 2.011, "s", positive, "start of the command sequence (paper)"),
+    (double, gap, 0.5, "s", positive, "hold after each command segment"),
+    (double, long_ramp_rate, 0.5, "rad/s", positive, "rate of the long ramp 0.8 -> -0.6 rad (not printed)"),
+    (double, sine_amplitude, 0.4, "rad", positive, "amplitude of the 1 Hz sine (not printed)"),
+    (double, tick, 1e-3, "s", positive, "controller period: preview sample, observer update"),
+    (double, rtol, 1e-6, "-", positive, "trapezoidal rule relative tolerance"),
+    (double, atol, 1e-6, "-", positive, "trapezoidal rule absolute tolerance (MATLAB's default, as the paper)"),
+    (double, pole, -20, "rad/s", negative, "poles 1, 2, 3 (the fourth is -1/Tc)"),
+    (double, zero, -20, "rad/s", negative, "the two inserted zeros"),
+    (double, k1, 10.83, "-", positive, "observer gain k1 (eq. 29)"),
+    (double, k2, 9.9e3, "-", positive, "observer gain k2 (eq. 30, Ks)"),
+    (double, k3, 18.26, "-", positive, "observer gain k3 (eq. 30, Ds)"),
+    (HosmObserverStep, observer_step, HosmObserverStep::implicit, "", any,
+     "observer discretisation: implicit closed-form step or explicit Euler"),
+    (HosmRegressor, regressor, HosmRegressor::pinned, "", any,
+     "observer model: floating base with the measured ground force, or the pinned-foot model"),
+    (bool, rigid, true, "", any, "also run the rigid-leg comparison of the tracking"),
+    (robots::SpringyDipParams<double>, robot, robots::presets::hosm(), "", any,
+     "robot before the failure (thin rods, K = 2000, D = 16)"),
+    (contact::CompliantParams, ground, {}, "", any, "ground contact (eq. 1-2)"))
+};
+
+// One spring-force variant of the torque map: hosm (the observer's estimate), unbroken (the
+// intact spring assumed) or measured (the true, failed spring force).
+struct HosmVariantSummary {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(HosmVariantSummary,
+    (bool, fell, false, "", any, "the robot fell (CoM below 0.15 m or |qa| > 1.3 rad)"),
+    (opt, fell_time_s, {}, "s", any, "when it fell (null: it stays up)"),
+    (opt, spring_failure_time_s, {}, "s", any, "located spring failure (null: never compressed so far)"),
+    (double, landing_max_compression_m, NAN, "m", any, "largest compression before the first lift-off"),
+    (opt, hop_liftoff_s, {}, "s", any, "first lift-off (null: no hop)"),
+    (opt, hop_touchdown_s, {}, "s", any, "touchdown that ends the hop"),
+    (opt, hop_max_foot_height_m, {}, "m", any, "highest foot point in the hop"),
+    (opt, second_landing_max_compression_m, {}, "m", any, "largest compression after the hop, before tracking"),
+    (opt, settle_time_s, {}, "s", any,
+     "at rest after the second landing, before tracking: |q1'|, |q3'| < 0.05 rad/s, |q2'| < 5 mm/s (null: never)"),
+    (std::vector<FlightInterval>, flights, {}, "", any, "every flight interval"),
+    (opt, Ks_hat_final, {}, "N/m", any, "observer's stiffness at the end (hosm variant only)"),
+    (opt, Ds_hat_final, {}, "N s/m", any, "observer's damping at the end (hosm variant only)"),
+    (opt, tracking_rms_vs_theory_rad, {}, "rad", any, "RMS qa - theory q_t over tracking (null: fell before)"),
+    (opt, tracking_rms_vs_rigid_rad, {}, "rad", any, "RMS qa - rigid qa over tracking"),
+    (opt, Tc_min_s, {}, "s", any, "smallest Tc during tracking"),
+    (opt, Tc_max_s, {}, "s", any, "largest Tc during tracking"),
+    (double, qa_max_landing_rad, NAN, "rad", any, "highest qa before tracking"),
+    (double, qa_min_landing_rad, NAN, "rad", any, "lowest qa before tracking"),
+    (PhaseSummary, steps, {}, "", any, "integrator work"),
+    (long, events, 0, "-", any, "located events"),
+    (unsigned, faults, 0u, "-", any, "monopod::Fault bits"))
+};
+
+struct HosmVariants {
+  MONOPOD_PARAMS(HosmVariants,
+    (HosmVariantSummary, hosm, {}, "", any, "torque map fed the HOSM estimate"),
+    (HosmVariantSummary, unbroken, {}, "", any, "torque map assumes the intact spring"),
+    (HosmVariantSummary, measured, {}, "", any, "torque map fed the true spring force"))
+};
+
+// The figures (top level: the hosm variant, the paper's experiment).
+struct HosmSpringFailureSummary {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(HosmSpringFailureSummary,
+    (double, touchdown_q2_m, NAN, "m", any, "spring coordinate at touchdown (chosen)"),
+    (opt, spring_failure_time_s, {}, "s", any, "located failure"),
+    (double, landing_max_compression_m, NAN, "m", any, "largest compression of the first landing"),
+    (opt, hop_liftoff_s, {}, "s", any, "hop lift-off"),
+    (opt, hop_touchdown_s, {}, "s", any, "hop touchdown"),
+    (opt, hop_max_foot_height_m, {}, "m", any, "highest foot point in the hop"),
+    (opt, second_landing_max_compression_m, {}, "m", any, "largest compression after the hop"),
+    (opt, Ks_hat_final, {}, "N/m", any, "final stiffness estimate"),
+    (opt, Ds_hat_final, {}, "N s/m", any, "final damping estimate"),
+    (double, Ks_true, NAN, "N/m", any, "stiffness after the failure"),
+    (double, Ds_true, NAN, "N s/m", any, "damping after the failure"),
+    (bool, fell, false, "", any, "the hosm variant fell"),
+    (opt, fell_time_s, {}, "s", any, "when (null: stays up)"),
+    (opt, settle_time_s, {}, "s", any, "at rest after the second landing within (null: never)"),
+    (std::vector<FlightInterval>, flights, {}, "", any, "every flight interval"),
+    (opt, tracking_rms_vs_theory_rad, {}, "rad", any, "RMS springy qa - theory over tracking"),
+    (opt, tracking_rms_springy_vs_rigid_rad, {}, "rad", any, "RMS springy qa - rigid qa over tracking"),
+    (opt, tracking_rms_rigid_vs_theory_rad, {}, "rad", any, "RMS rigid qa - theory over tracking"),
+    (opt, tracking_spring_range_m, {}, "m", any, "range of q2 during tracking"),
+    (opt, Tc_min_s, {}, "s", any, "smallest Tc during tracking"),
+    (opt, Tc_max_s, {}, "s", any, "largest Tc during tracking"),
+    (opt, rigid_q2_locked_m, {}, "m", any, "the rigid robot's joint 2 (static balance of the failed spring)"),
+    (HosmVariants, variants, {}, "", any, "the three spring-force variants"),
+    (PhaseSummary, steps_rigid, {}, "", any, "rigid-leg run"),
+    (long, steps_total, 0, "-", any, "accepted steps, all runs"),
+    (long, events_total, 0, "-", any, "located events, all runs"),
+    (double, simulated_s, 0.0, "s", any, "simulated time, all runs"),
+    (unsigned, faults, 0u, "-", any, "monopod::Fault bits, all runs"),
+    (opt, wall_time_s, {}, "s", any, "wall time of the simulation"),
+    (opt, real_time_factor, {}, "-", any, "simulated time / wall time"))
+};
+
+struct HosmSpringFailure {
+  static constexpr std::string_view name = "hosm-spring-failure";
+  static constexpr std::string_view description =
+      "HOSM paper: 5 m/s landing, the spring fails at 70 mm, hop, balance and tracking with the observer";
+  using params = HosmSpringFailureParams;
+  using summary = HosmSpringFailureSummary;
+  static Outcome<summary> run(const params& p, const std::filesystem::path& out);
+};
+
+}  // namespace monopod::scenarios
