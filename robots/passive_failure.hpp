@@ -12,8 +12,9 @@
 // Mode 0: intact; mode 1: failed. The guard "spring_failure" (g = q_dof - limit, direction
 // `direction`, watched in mode 0 only) has the reset s = fraction, mode = 1: located on the
 // integrator's step like any guard, reported with its time and state before and after.
-// While s == 1 the model's own fast forward dynamics is used; after the failure the generic
-// LDL^T solve with the scaled row (robots::generic_forward_dynamics' formula).
+// While s == 1 the model's own fast forward dynamics is used; after the failure that of the
+// failed model when one is given (checked at construction to be the same model with the row
+// scaled), else the generic LDL^T solve with the scaled row (generic_forward_dynamics' formula).
 // For the DIP (SpringyDip) the failing row is the leg spring, dof = 3 (q2), limit -0.07 m
 // (70 mm compression), direction falling: stiffness and damping both drop to `fraction`.
 //
@@ -24,6 +25,7 @@
 #pragma once
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -99,6 +101,31 @@ class PassiveFailurePlant {
       : inner_{std::move(model), ground}, failure_{failure} {
     failure_.template validate<Model>();
   }
+  // With the failed robot as a model of its own (e.g. a SpringyDip with K and D scaled by the
+  // fraction): its fast forward dynamics is used while s == fraction. It must be the intact
+  // model with row dof of passive_forces scaled by the fraction, and nothing else changed:
+  // checked here at a few states (H, C and every passive row), else std::invalid_argument.
+  PassiveFailurePlant(Model model, Model failed, contact::Compliant ground, const PassiveFailure& failure)
+      : PassiveFailurePlant(std::move(model), ground, failure) {
+    const Model& m = inner_.model();
+    for (int k = 0; k < 4; ++k) {
+      qvector q;
+      vvector v;
+      for (int i = 0; i < nq; ++i) q(i) = S(0.1 * (i + 1) * (k + 1) * (k % 2 == 0 ? 1 : -1) / nq);
+      for (int i = 0; i < nv; ++i) v(i) = S(0.3 * (k + 1) - 0.2 * i);
+      vvector want = m.passive_forces(q, v);
+      want(failure_.dof) *= S(failure_.fraction);
+      const auto close = [](const auto& a, const auto& b) {
+        return monopod::value_of((a - b).cwiseAbs().maxCoeff()) <= 1e-12 * (1.0 + monopod::value_of(b.cwiseAbs().maxCoeff()));
+      };
+      if (!close(failed.passive_forces(q, v), want) || !close(failed.mass_matrix(q), m.mass_matrix(q)) ||
+          !close(failed.bias(q, v), m.bias(q, v)))
+        throw std::invalid_argument("failed model: should be the model with passive row dof = " +
+                                    std::to_string(failure_.dof) + " scaled by fraction = " +
+                                    std::to_string(failure_.fraction) + " and nothing else changed");
+    }
+    failed_.emplace(std::move(failed), ground);
+  }
 
   const inner_type& contact_plant() const noexcept { return inner_; }
   const Model& model() const noexcept { return inner_.model(); }
@@ -127,9 +154,9 @@ class PassiveFailurePlant {
   void derivative(S t, const vector& x, const In& in, vector& dx) const {
     const inner_vector xc = contact_state(x);
     const S s = scale(x);
-    if (s == S(1)) {
+    if (s == S(1) || (failed_ && s == S(failure_.fraction))) {
       inner_vector dxc;
-      inner_.derivative(t, xc, in, dxc);
+      (s == S(1) ? inner_ : *failed_).derivative(t, xc, in, dxc);
       dx.template head<inner_size>() = dxc;
     } else {
       const auto c = inner_.contact_state(xc);
@@ -196,6 +223,7 @@ class PassiveFailurePlant {
 
   inner_type inner_;
   PassiveFailure failure_;
+  std::optional<inner_type> failed_;  // the failed robot's contact plant, when given
 };
 
 }  // namespace monopod::robots

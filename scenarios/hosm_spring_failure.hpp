@@ -222,21 +222,49 @@ HosmVariantRun run_variant(const HosmSpringFailureParams& o, const Plant& plant,
   return run;
 }
 
+inline laws::IcraBalanceOptions law_options(const HosmSpringFailureParams& o) {
+  laws::IcraBalanceOptions lo;
+  lo.poles = {o.pole, o.pole, o.pole};
+  lo.zero2 = lo.zero3 = o.zero;
+  return lo;
+}
+
+// The HOSM variant's controller: Command | PreviewFilter | ZeroInsertion | BalanceLaw (qa =
+// q1 + q3) | SpringForceEstimate | TorqueMap (spring force from the estimate) | HosmObserver.
 template <laws::HosmStep St, laws::RegressorModel Rm>
-HosmVariantRun run_hosm(const HosmSpringFailureParams& o, const Plant& plant, const laws::Schedule<double, 24>& plan,
-                        const laws::IcraBalanceOptions& lo, double t_end) {
-  const Robot& robot = plant.model();
+auto hosm_controller(const HosmSpringFailureParams& o, const Robot& robot, const laws::Schedule<double, 24>& plan) {
+  const auto lo = law_options(o);
   laws::HosmGains gains;
   gains.k1 = o.k1;
   gains.k2 = o.k2;
   gains.k3 = o.k3;
-  const auto chain = laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
-                     laws::ZeroInsertion<double>{lo.zero2, lo.zero3} |
-                     laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles} |
-                     laws::SpringForceEstimate{} |
-                     laws::TorqueMap<double, Robot, laws::SpringSource::signal>{robot} |
-                     laws::HosmObserver<St, Rm>{robot, gains};
-  return run_variant<SpringVariant::hosm>(o, plant, chain, t_end);
+  return laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
+         laws::ZeroInsertion<double>{lo.zero2, lo.zero3} |
+         laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles} | laws::SpringForceEstimate{} |
+         laws::TorqueMap<double, Robot, laws::SpringSource::signal>{robot} | laws::HosmObserver<St, Rm>{robot, gains};
+}
+
+// The plant: the robot on compliant ground, its spring failing at failure_compression.
+inline Plant hosm_plant(const HosmSpringFailureParams& o) {
+  const Robot robot{o.robot};
+  const contact::Compliant ground{o.ground};
+  robots::PassiveFailure failure;
+  failure.dof = Robot::i2;
+  failure.limit = -o.failure_compression;
+  failure.direction = integrators::Direction::falling;
+  failure.fraction = o.failure_fraction;
+  // The failed robot as its own model gives the fast forward dynamics after the failure (a
+  // fraction of 0 leaves no spring to model: the generic path then).
+  auto failed = o.robot;
+  failed.K *= o.failure_fraction;
+  failed.D *= o.failure_fraction;
+  return o.failure_fraction > 0.0 ? Plant{robot, Robot{failed}, ground, failure} : Plant{robot, ground, failure};
+}
+
+template <laws::HosmStep St, laws::RegressorModel Rm>
+HosmVariantRun run_hosm(const HosmSpringFailureParams& o, const Plant& plant, const laws::Schedule<double, 24>& plan,
+                        double t_end) {
+  return run_variant<SpringVariant::hosm>(o, plant, hosm_controller<St, Rm>(o, plant.model(), plan), t_end);
 }
 
 }  // namespace hosm_detail
@@ -245,28 +273,24 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
   using namespace hosm_detail;
   const Robot robot{o.robot};
   const contact::Compliant ground{o.ground};
-  robots::PassiveFailure failure;
-  failure.dof = Robot::i2;
-  failure.limit = -o.failure_compression;
-  failure.direction = integrators::Direction::falling;
-  failure.fraction = o.failure_fraction;
-  const Plant plant{robot, ground, failure};
+  const Plant plant = hosm_plant(o);
+  auto failed_params = o.robot;
+  failed_params.K *= o.failure_fraction;
+  failed_params.D *= o.failure_fraction;
   const auto plan = hosm_tracking(o);
   HosmSpringFailureResult res;
   res.t_end = plan.t_end();
   res.touchdown = hosm_touchdown(robot, o);
 
-  laws::IcraBalanceOptions lo;
-  lo.poles = {o.pole, o.pole, o.pole};
-  lo.zero2 = lo.zero3 = o.zero;
+  const laws::IcraBalanceOptions lo = law_options(o);
   using laws::HosmStep;
   using laws::RegressorModel;
   const bool imp = o.observer_step == HosmObserverStep::implicit;
   const bool flo = o.regressor == HosmRegressor::floating;
-  res.hosm = imp ? (flo ? run_hosm<HosmStep::implicit, RegressorModel::floating>(o, plant, plan, lo, res.t_end)
-                        : run_hosm<HosmStep::implicit, RegressorModel::pinned>(o, plant, plan, lo, res.t_end))
-                 : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(o, plant, plan, lo, res.t_end)
-                        : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(o, plant, plan, lo, res.t_end));
+  res.hosm = imp ? (flo ? run_hosm<HosmStep::implicit, RegressorModel::floating>(o, plant, plan, res.t_end)
+                        : run_hosm<HosmStep::implicit, RegressorModel::pinned>(o, plant, plan, res.t_end))
+                 : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(o, plant, plan, res.t_end)
+                        : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(o, plant, plan, res.t_end));
   const auto base = laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
                     laws::ZeroInsertion<double>{lo.zero2, lo.zero3} |
                     laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles};
@@ -278,11 +302,10 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
   // ---- rigid leg from the hosm run's state at t_track: joint 2 locked at the static balance
   // of the failed spring (qa = 0), the velocities of an instantaneous lock (the momenta
   // conjugate to x, y, q1, q3 kept), as in the springy-leg scenario.
-  if (o.rigid && res.hosm.reached_track) {
-    auto failed = o.robot;
-    failed.K *= o.failure_fraction;
-    failed.D *= o.failure_fraction;
-    res.q2_locked = robots::balance_point(Robot{failed}, 0.0, robots::Angle::absolute).q(1);
+  if (o.rigid && res.hosm.reached_track && o.failure_fraction > 0.0) {
+    res.q2_locked = o.failure_fraction > 0.0
+                        ? robots::balance_point(Robot{failed_params}, 0.0, robots::Angle::absolute).q(1)
+                        : std::optional<double>{};
     const Rigid rigid{robot, *res.q2_locked};
     const robots::FloatingPlant rigid_plant{rigid, ground};
     const X& xs = res.hosm.x_at_track;

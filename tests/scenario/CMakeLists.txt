@@ -8,3 +8,6 @@ foreach(t test_springy_leg_scenario test_balance_hold test_balance_loop_alloc)
   endif()
   monopod_test(NAME ${t} SOURCES ${t}.cpp LABEL ${label})
 endforeach()
+# The HOSM paper's scenario and its allocation check.
+monopod_test(NAME test_hosm_spring_failure_scenario SOURCES test_hosm_spring_failure_scenario.cpp LABEL scenario)
+monopod_test(NAME test_hosm_loop_alloc SOURCES test_hosm_loop_alloc.cpp LABEL alloc)

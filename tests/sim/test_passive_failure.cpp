@@ -143,6 +143,22 @@ TEST_CASE("spring failure: disabled, the plant is the contact plant exactly") {
   xs(FailPlant::scale_index) = 1.0;
   off.derivative(0.0, xs, u, df);
   CHECK((dg - df).norm() < 1e-9 * df.norm());
+  // The failed robot as a model of its own: the same derivative after the failure, by its
+  // fast path; a failed model that is not the scaled intact one is refused.
+  auto failed = robots::presets::hosm();
+  failed.K *= 0.5;
+  failed.D *= 0.5;
+  const FailPlant fast{Robot{robots::presets::hosm()}, Robot{failed}, contact::Compliant{}, robots::PassiveFailure{}};
+  const FailPlant slow = make_plant();
+  xs(FailPlant::scale_index) = 0.5;
+  X d_fast, d_slow;
+  fast.derivative(0.0, xs, u, d_fast);
+  slow.derivative(0.0, xs, u, d_slow);
+  CHECK((d_fast - d_slow).norm() < 1e-9 * d_slow.norm());
+  auto wrong = failed;
+  wrong.m3 = 1.9;
+  CHECK_THROWS_AS(FailPlant(Robot{robots::presets::hosm()}, Robot{wrong}, contact::Compliant{}, robots::PassiveFailure{}),
+                  std::invalid_argument);
   CHECK_THROWS_WITH_AS(FailPlant(Robot{robots::presets::hosm()}, contact::Compliant{}, robots::PassiveFailure{7}),
                        "dof = 7, should be in [0, 5)", std::invalid_argument);
 }

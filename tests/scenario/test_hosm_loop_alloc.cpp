@@ -1,0 +1,28 @@
+// Zero heap allocations per closed-loop tick with the HOSM observer in the loop: the scenario's
+// controller (command, preview, zeros, law, estimated spring force, torque map, observer) on
+// the failing-spring plant, through the 5 m/s touchdown and the located spring failure.
+#include "support/eigen_no_malloc.hpp"  // first: arms Eigen's own check
+#include <doctest/doctest.h>
+
+#include <monopod/scenarios/hosm_spring_failure.hpp>
+
+#include "support/alloc_check.hpp"
+
+using namespace monopod;
+
+TEST_CASE("a closed-loop tick with the HOSM observer allocates nothing") {
+  namespace hd = scenarios::hosm_detail;
+  using FailPlant = hd::Plant;
+  const scenarios::HosmSpringFailureParams o;
+  const FailPlant plant = hd::hosm_plant(o);
+  const auto plan = scenarios::hosm_tracking(o);
+  const auto ctrl = hd::hosm_controller<laws::HosmStep::implicit, laws::RegressorModel::pinned>(o, plant.model(), plan);
+  integrators::AdaptiveOptions io;
+  io.rtol = o.rtol;
+  io.atol = o.atol;
+  sim::ClosedLoop loop{plant, ctrl, integrators::ImplicitTrapezoidal<FailPlant::state_size>{io},
+                       {o.tick, sim::Mode::continuous, 1}};
+  loop.reset(0.0, scenarios::hosm_touchdown(plant.model(), o));
+  CHECK_NO_ALLOC(for (int k = 0; k < 60; ++k) CHECK(loop.step() == Fault::none));
+  CHECK(loop.state().x(FailPlant::scale_index) == o.failure_fraction);  // the failure happened inside
+}
