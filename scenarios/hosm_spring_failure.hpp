@@ -192,11 +192,15 @@ HosmVariantRun run_variant(const HosmSpringFailureParams& o, const Plant& plant,
     HosmVariantRun* r;
     const Robot* robot;
     bool fell = false;
+    double fell_t = 0.0;  // the first tick at which the fall criterion held
     void on_tick(const decltype(loop)& l) {
       // run_until reports its start state too: one row per time
       const bool fresh = r->rows.empty() || l.state().t > r->rows.back().t;
       if (fresh && r->rows.size() < r->rows.capacity()) r->rows.push_back(make_row<V>(l, *robot));
-      if (!fell && fallen(*robot, l.state().x)) fell = true;
+      if (!fell && fallen(*robot, l.state().x)) {
+        fell = true;
+        fell_t = l.state().t;
+      }
     }
     void on_event(const decltype(loop)&, const typename decltype(loop)::event_type& e) {
       if (r->events.size() < r->events.capacity()) r->events.push_back(HosmEvent{e.t, e.name, e.x_before, e.x_after});
@@ -215,7 +219,7 @@ HosmVariantRun run_variant(const HosmSpringFailureParams& o, const Plant& plant,
     }
     faults |= loop.run_until(t_next, observer);
   }
-  if (observer.fell) run.fell_time_s = loop.state().t;
+  if (observer.fell) run.fell_time_s = observer.fell_t;
   run.faults = faults;
   run.steps = loop.integrator().stats();
   run.simulated_s = loop.state().t;

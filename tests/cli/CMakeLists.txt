@@ -48,7 +48,9 @@ monopod_cli_test(balance_point_json 0 "\"Tc\": 0.257" balance-point springy-dip 
 # The paper scenario through the CLI, as a user runs it (label scenario).
 monopod_cli_test(run_springy_leg 0 "Tc min during tracking +0.2112 s +0.21" run springy-leg --out ${out}/springy-leg)
 set_tests_properties(cli:run_springy_leg PROPERTIES LABELS scenario)
-foreach(scenario damped-oscillator springy-leg)
+monopod_cli_test(run_hosm_spring_failure 0 "spring failure \\(70 mm compression\\) +0.0114 s +0.0114" run hosm-spring-failure --out ${out}/hosm-spring-failure)
+set_tests_properties(cli:run_hosm_spring_failure PROPERTIES LABELS scenario)
+foreach(scenario damped-oscillator springy-leg hosm-spring-failure)
   file(MAKE_DIRECTORY ${out}/round-trip-${scenario})
   add_test(NAME cli:config_round_trip_${scenario}
            COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DSCENARIO=${scenario}
