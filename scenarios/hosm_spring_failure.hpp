@@ -283,7 +283,7 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
   failed_params.D *= o.failure_fraction;
   const auto plan = hosm_tracking(o);
   HosmSpringFailureResult res;
-  res.t_end = plan.t_end();
+  res.t_end = o.stop_at > 0.0 ? std::min(o.stop_at, plan.t_end()) : plan.t_end();
   res.touchdown = hosm_touchdown(robot, o);
 
   const laws::IcraBalanceOptions lo = law_options(o);
@@ -306,7 +306,7 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
   // ---- rigid leg from the hosm run's state at t_track: joint 2 locked at the static balance
   // of the failed spring (qa = 0), the velocities of an instantaneous lock (the momenta
   // conjugate to x, y, q1, q3 kept), as in the springy-leg scenario.
-  if (o.rigid && res.hosm.reached_track && o.failure_fraction > 0.0) {
+  if (o.rigid && res.hosm.reached_track && o.failure_fraction > 0.0 && res.t_end > o.t_track) {
     res.q2_locked = o.failure_fraction > 0.0
                         ? robots::balance_point(Robot{failed_params}, 0.0, robots::Angle::absolute).q(1)
                         : std::optional<double>{};

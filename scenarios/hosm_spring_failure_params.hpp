@@ -49,6 +49,7 @@ struct HosmSpringFailureParams {
     (HosmRegressor, regressor, HosmRegressor::pinned, "", any,
      "observer model: floating base with the measured ground force, or the pinned-foot model"),
     (bool, rigid, true, "", any, "also run the rigid-leg comparison of the tracking"),
+    (double, stop_at, 0.0, "s", non_negative, "end the springy runs here (0: at the end of the command)"),
     (robots::SpringyDipParams<double>, robot, robots::presets::hosm(), "", any,
      "robot before the failure (thin rods, K = 2000, D = 16)"),
     (contact::CompliantParams, ground, {}, "", any, "ground contact (eq. 1-2)"))
@@ -124,6 +125,50 @@ struct HosmSpringFailureSummary {
     (unsigned, faults, 0u, "-", any, "monopod::Fault bits, all runs"),
     (opt, wall_time_s, {}, "s", any, "wall time of the simulation"),
     (opt, real_time_factor, {}, "-", any, "simulated time / wall time"))
+};
+
+// The landing survival map (scenario hosm-landing-map): a grid over the touchdown CoM offset
+// from the foot's vertical and the touchdown speed; each cell runs the three variants of the
+// hosm-spring-failure landing until `horizon` and records whether each stays up.
+struct HosmLandingMapParams {
+  MONOPOD_PARAMS(HosmLandingMapParams,
+    (double, cx_min, -0.005, "m", any, "smallest touchdown CoM offset"),
+    (double, cx_max, 0.005, "m", any, "largest touchdown CoM offset"),
+    (int, cx_steps, 21, "-", positive, "offsets in the grid"),
+    (double, speed_min, 3.0, "m/s", positive, "lowest touchdown speed"),
+    (double, speed_max, 6.0, "m/s", positive, "highest touchdown speed"),
+    (int, speed_steps, 7, "-", positive, "speeds in the grid"),
+    (double, horizon, 2.0, "s", positive, "a cell survives if the robot is up at this time"),
+    (HosmSpringFailureParams, base, {}, "", any, "everything else, as in hosm-spring-failure"))
+};
+
+struct HosmMapVariant {
+  MONOPOD_PARAMS(HosmMapVariant,
+    (long, survived, 0, "-", any, "cells in which the robot is up at the horizon"),
+    (long, cells, 0, "-", any, "cells run"),
+    (double, area_mm_m_per_s, 0.0, "mm m/s", any, "surviving cells x cell area (offset x speed)"),
+    (double, fraction, 0.0, "-", any, "survived / cells"))
+};
+
+struct HosmLandingMapSummary {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(HosmLandingMapSummary,
+    (HosmMapVariant, hosm, {}, "", any, "torque map fed the HOSM estimate"),
+    (HosmMapVariant, unbroken, {}, "", any, "torque map assumes the intact spring"),
+    (HosmMapVariant, measured, {}, "", any, "torque map fed the true spring force"),
+    (double, cell_area_mm_m_per_s, 0.0, "mm m/s", any, "area of one grid cell"),
+    (double, simulated_s, 0.0, "s", any, "simulated time, all runs"),
+    (unsigned, faults, 0u, "-", any, "monopod::Fault bits, all runs"),
+    (opt, wall_time_s, {}, "s", any, "wall time"))
+};
+
+struct HosmLandingMap {
+  static constexpr std::string_view name = "hosm-landing-map";
+  static constexpr std::string_view description =
+      "HOSM paper's landing over a grid of touchdown CoM offsets and speeds: where each spring-force variant survives";
+  using params = HosmLandingMapParams;
+  using summary = HosmLandingMapSummary;
+  static Outcome<summary> run(const params& p, const std::filesystem::path& out);
 };
 
 struct HosmSpringFailure {

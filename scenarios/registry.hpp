@@ -21,6 +21,6 @@
 
 namespace monopod::scenarios {
 
-using all = scenario_list<SpringyLeg, DampedOscillator, HosmSpringFailure>;
+using all = scenario_list<SpringyLeg, DampedOscillator, HosmSpringFailure, HosmLandingMap>;
 
 }  // namespace monopod::scenarios
