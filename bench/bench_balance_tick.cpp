@@ -6,8 +6,11 @@
 // every kCycle ticks so that the command sequence repeats.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "support/alloc_counter.hpp"
 #include <monopod_support/balance_setup.hpp>
@@ -39,10 +42,14 @@ struct DslTick {
   long k = 0;
 
   double tick() {
-    if (k == kCycle) {
-      s = primed;
-      k = 0;
-    }
+    if (k == kCycle) restart();
+    return tick_within_cycle();
+  }
+  void restart() {
+    s = primed;
+    k = 0;
+  }
+  double tick_within_cycle() {
     const auto& js = states()[static_cast<std::size_t>(k % kStates)];
     const double t = static_cast<double>(k) * kTick;
     get<sig::q<3>>(bus) = js.q;
@@ -129,6 +136,50 @@ static void baseline_tick(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(t.tick());
   allocs.report(state);
 }
+// Each tick timed alone (steady_clock around evaluate + update; the restart every kCycle
+// ticks, a copy of the primed state, is outside the timed interval), 1e6 ticks per
+// iteration. Counters: the median, the 99.99th percentile and the worst of the 1e6 ticks,
+// worst_over_median, and worst_position_ns: for each position in the kCycle-tick cycle (the
+// command and the window's block phase repeat with it) the fastest of its ~122 repetitions,
+// then the slowest position. A cost that some tick always pays (an O(N) flip at a block
+// boundary, say) shows in worst_position_ns; an interrupt or a preemption of this shared
+// machine, which lands on a random tick, shows only in the raw worst.
+template <int W>
+static void balance_tick_worst(benchmark::State& state) {
+  constexpr long kTicks = 1'000'000;
+  DslTick<W> t;
+  std::vector<double> ns(static_cast<std::size_t>(kTicks)), sorted(ns.size()),
+      best(static_cast<std::size_t>(kCycle));
+  const LoopAllocations allocs;
+  using clock = std::chrono::steady_clock;
+  for (auto _ : state) {
+    t.restart();
+    for (long i = 0; i < kTicks; ++i) {
+      if (t.k == kCycle) t.restart();
+      const auto a = clock::now();
+      benchmark::DoNotOptimize(t.tick_within_cycle());
+      const auto b = clock::now();
+      ns[static_cast<std::size_t>(i)] = std::chrono::duration<double, std::nano>(b - a).count();
+    }
+  }
+  allocs.report(state);
+  std::copy(ns.begin(), ns.end(), sorted.begin());
+  std::sort(sorted.begin(), sorted.end());
+  std::fill(best.begin(), best.end(), 1e300);
+  for (long i = 0; i < kTicks; ++i) {
+    auto& b = best[static_cast<std::size_t>(i % kCycle)];
+    b = std::min(b, ns[static_cast<std::size_t>(i)]);
+  }
+  const double median = sorted[sorted.size() / 2], worst = sorted.back();
+  state.counters["tick_median_ns"] = median;
+  state.counters["tick_p9999_ns"] = sorted[static_cast<std::size_t>(0.9999 * static_cast<double>(sorted.size()))];
+  state.counters["tick_worst_ns"] = worst;
+  state.counters["worst_over_median"] = worst / median;
+  state.counters["worst_position_ns"] = *std::max_element(best.begin(), best.end());
+  state.counters["worst_position_over_median"] = *std::max_element(best.begin(), best.end()) / median;
+  state.counters["window"] = W;
+}
+
 static void BM_BalanceTick(benchmark::State& state) { balance_tick<kWindow>(state); }
 static void BM_BalanceTickDynamicBaseline(benchmark::State& state) { baseline_tick<kWindow>(state); }
 static void BM_BalanceTickWindow64(benchmark::State& state) { balance_tick<kSmallWindow>(state); }
@@ -137,5 +188,18 @@ BENCHMARK(BM_BalanceTick);
 BENCHMARK(BM_BalanceTickDynamicBaseline);
 BENCHMARK(BM_BalanceTickWindow64);
 BENCHMARK(BM_BalanceTickDynamicBaselineWindow64);
+// The preview's cost against its window: O(1) means these agree (BM_BalanceTick is 2048).
+static void BM_BalanceTickWindow256(benchmark::State& state) { balance_tick<256>(state); }
+static void BM_BalanceTickWindow1024(benchmark::State& state) { balance_tick<1024>(state); }
+static void BM_BalanceTickWindow4096(benchmark::State& state) { balance_tick<4096>(state); }
+static void BM_BalanceTickWindow8192(benchmark::State& state) { balance_tick<8192>(state); }
+BENCHMARK(BM_BalanceTickWindow256);
+BENCHMARK(BM_BalanceTickWindow1024);
+BENCHMARK(BM_BalanceTickWindow4096);
+BENCHMARK(BM_BalanceTickWindow8192);
+static void BM_BalanceTickWorstOf1e6(benchmark::State& state) { balance_tick_worst<kWindow>(state); }
+static void BM_BalanceTickWorstOf1e6Window8192(benchmark::State& state) { balance_tick_worst<8192>(state); }
+BENCHMARK(BM_BalanceTickWorstOf1e6)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BalanceTickWorstOf1e6Window8192)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace monopod::bench

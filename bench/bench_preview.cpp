@@ -1,7 +1,7 @@
 // BM_PreviewFilterTick<N>: one tick of laws::PreviewFilter alone (output at the tick start,
-// then update: one new sample, the O(N) backward sweep), for windows of N samples of 1 ms,
-// with the ICRA 2021 command and the Tc(qc) table of the balanced robot. Shows the
-// documented cost per tick: a constant plus N - 2 multiply-adds.
+// then update: one new sample pushed into the O(1) sliding composition), for windows of N
+// samples of 1 ms, with the ICRA 2021 command and the Tc(qc) table of the balanced robot.
+// Shows the documented cost per tick: a constant, whatever N.
 #include <benchmark/benchmark.h>
 
 #include "support/alloc_counter.hpp"
@@ -42,8 +42,10 @@ static void BM_PreviewFilterTick256(benchmark::State& s) { preview_tick<256>(s);
 static void BM_PreviewFilterTick1024(benchmark::State& s) { preview_tick<1024>(s); }
 static void BM_PreviewFilterTick2048(benchmark::State& s) { preview_tick<2048>(s); }
 static void BM_PreviewFilterTick4096(benchmark::State& s) { preview_tick<4096>(s); }
+static void BM_PreviewFilterTick8192(benchmark::State& s) { preview_tick<8192>(s); }
 BENCHMARK(BM_PreviewFilterTick256);
 BENCHMARK(BM_PreviewFilterTick1024);
 BENCHMARK(BM_PreviewFilterTick2048);
 BENCHMARK(BM_PreviewFilterTick4096);
+BENCHMARK(BM_PreviewFilterTick8192);
 }  // namespace monopod::bench

@@ -29,9 +29,14 @@
 //
 // Cost: each interval's coefficients (e, and the input part of y_i) depend only on its two
 // samples, so they are computed once, when the far sample is appended, and kept beside the
-// window: update() is one table lookup, one exp and one expm1, plus a sweep of N - 1
-// multiply-adds in 4 independent runs (N is a compile-time constant); output() one lookup
-// pair and one exp. State: 3 N scalars.
+// window. y(t_{k+1}) = (intervals 1..N-2 composed)(w_{N-1}) is the composition of the last
+// N - 2 interval maps: an AffineWindow (laws/affine_window.hpp) keeps it with a worst-case
+// constant cost per tick (block-wise prefix and suffix compositions, the suffixes built in
+// the background, no O(N) flip on any tick) and without inverses, so rounding does not
+// accumulate over ticks. update() is one table lookup, one exp and one expm1, plus about 10
+// multiply-adds whatever N; output() one lookup pair and one exp. State: 5 N scalars.
+// The composition is the O(N) backward sweep's, reassociated: the outputs agree with the
+// sweep to rounding (tests/laws/test_preview_window.cpp keeps the sweep as the reference).
 //
 // Start. initial_state() has an empty window: output is y = qc, y' = y'' = 0 with
 // Fault::preview_underrun until N samples have been pushed. primed_state(qc_at, t0)
@@ -59,6 +64,7 @@
 #include <Eigen/Core>
 
 #include <monopod/block.hpp>
+#include <monopod/laws/affine_window.hpp>
 #include <monopod/laws/pole_placement.hpp>
 #include <monopod/laws/signals.hpp>
 
@@ -157,10 +163,16 @@ struct PreviewFilter {
   static constexpr bool direct_feedthrough = true;
   static constexpr int window = N;
 
+  // The intervals 1..N-2 that the window aggregates (interval 0 is applied on its own).
+  static constexpr int aggregated = N - 2;
+  static constexpr bool uses_window = aggregated >= 2;
+  using window_type = AffineWindow<S, uses_window ? aggregated : 2>;
+
   struct state {
     std::array<S, N> ring{};  // w_i = ring[(head + i) % N]
     // Interval from w_i to w_{i+1}, stored in w_i's slot: y_i = decay y_{i+1} + drive.
     std::array<S, N> decay{}, drive{};
+    window_type intervals{};  // composition of the last N - 2 intervals pushed
     int head = 0;
     int count = 0;            // samples pushed so far, saturates at N
     int bad_ticks = 0;        // ticks for which a substituted (non-finite) sample stays in the window
@@ -198,10 +210,10 @@ struct PreviewFilter {
       const S w = S(qc_at(t0 + monopod::value_of(h_) * i));
       s.ring[static_cast<std::size_t>(i)] = detail::finite(w) ? w : (i > 0 ? s.ring[static_cast<std::size_t>(i - 1)] : S(0));
       if (!detail::finite(w)) s.bad_ticks = i + 1;
+      s.count = i + 1;
+      if (s.count >= 2) append_interval(s);
     }
-    s.count = N;
     s.t_front = t0;
-    for (int i = 0; i + 1 < N; ++i) store_interval(s, i);
     backward_pass(s);
     return s;
   }
@@ -255,7 +267,7 @@ struct PreviewFilter {
       s.ring[static_cast<std::size_t>(s.head)] = w;
       s.head = (s.head + 1) % N;
     }
-    if (s.count >= 2) store_interval(s, s.count - 2);  // the interval that ends at w
+    if (s.count >= 2) append_interval(s);  // the interval that ends at w
     s.t_front = t + dt;
     if (s.count == N) backward_pass(s);
   }
@@ -296,33 +308,32 @@ struct PreviewFilter {
     s.drive[k] = c.drive;
   }
 
-  void backward_pass(state& s) const noexcept {
-    // y1 = the intervals 1..N-2 composed, applied to w_{N-1}. One multiply-add chain would
-    // be latency-bound, so the intervals are split into `lanes` contiguous runs, each
-    // composed independently into y_start = E y_end + G (exact: affine maps compose), and
-    // the runs are then applied from the far end. Slots are (head + i) mod N.
-    constexpr int lanes = 4;
-    constexpr int len = (N - 2) / lanes;
-    const auto slot = [&](int i) {
-      const int k = s.head + i;
-      return static_cast<std::size_t>(k >= N ? k - N : k);
-    };
-    S E[lanes], G[lanes];
-    for (int c = 0; c < lanes; ++c) E[c] = S(1), G[c] = S(0);
-    for (int i = N - 2; i >= 1 + lanes * len; --i) {  // the remainder tops the last run
-      const auto k = slot(i);
-      G[lanes - 1] = s.decay[k] * G[lanes - 1] + s.drive[k];
-      E[lanes - 1] *= s.decay[k];
+  // Stores the interval that ends at the newest sample and pushes it into the window.
+  void append_interval(state& s) const noexcept {
+    const int newest = s.count - 2;
+    store_interval(s, newest);
+    if constexpr (uses_window) {
+      const auto k = static_cast<std::size_t>((s.head + newest) % N);
+      s.intervals.push({s.decay[k], s.drive[k]}, [&](int d) {
+        const int i = newest - d;  // window index of the interval d pushes back
+        if (i < 0) return AffineMap<S>{};
+        const auto j = static_cast<std::size_t>((s.head + i) % N);
+        return AffineMap<S>{s.decay[j], s.drive[j]};
+      });
     }
-    for (int j = len - 1; j >= 0; --j) {
-      for (int c = 0; c < lanes; ++c) {
-        const auto k = slot(1 + c * len + j);
-        G[c] = s.decay[k] * G[c] + s.drive[k];
-        E[c] *= s.decay[k];
+  }
+
+  // y1 = the intervals 1..N-2 composed, applied to w_{N-1}; y0 one interval nearer.
+  void backward_pass(state& s) const noexcept {
+    S y = sample(s, N - 1);
+    if constexpr (uses_window) {
+      y = s.intervals.apply(y);
+    } else {
+      for (int i = N - 2; i >= 1; --i) {
+        const auto k = static_cast<std::size_t>((s.head + i) % N);
+        y = s.decay[k] * y + s.drive[k];
       }
     }
-    S y = sample(s, N - 1);
-    for (int c = lanes - 1; c >= 0; --c) y = E[c] * y + G[c];
     const auto k0 = static_cast<std::size_t>(s.head);
     s.y1 = y;
     s.y0 = s.decay[k0] * y + s.drive[k0];

@@ -1,10 +1,11 @@
 # Laws family: pole placement, preview filter, zero insertion, balance law, torque map, command.
 monopod_test(NAME laws_pole_placement SOURCES test_pole_placement.cpp LABEL unit)
 monopod_test(NAME laws_preview_filter SOURCES test_preview_filter.cpp LABEL unit)
+monopod_test(NAME laws_preview_window SOURCES test_preview_window.cpp LABEL unit)
 monopod_test(NAME laws_linear_closed_loop SOURCES test_linear_closed_loop.cpp LABEL unit)
 monopod_test(NAME laws_balance_torque SOURCES test_balance_torque.cpp LABEL unit)
 monopod_test(NAME laws_alloc SOURCES test_laws_alloc.cpp LABEL alloc)
-foreach(t laws_pole_placement laws_preview_filter laws_linear_closed_loop laws_balance_torque laws_alloc)
+foreach(t laws_pole_placement laws_preview_filter laws_preview_window laws_linear_closed_loop laws_balance_torque laws_alloc)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 monopod_test(NAME laws_dual SOURCES test_dual.cpp LABEL unit)
