@@ -12,3 +12,4 @@
 #include <monopod/laws/torque_map.hpp>
 #include <monopod/laws/icra_balance.hpp>
 #include <monopod/laws/lag_reference.hpp>
+#include <monopod/laws/sampled_torque.hpp>

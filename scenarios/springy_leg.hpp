@@ -9,7 +9,8 @@
 //             command laws::icra2021_tracking(); the same on the rigid-leg robot started
 //             from the springy robot's state at 3.374 s (joint 2 removed).
 // The controller runs in continuous mode (re-evaluated at every integrator stage, as the
-// paper's Simulink subsystem) with its preview window advanced every `tick`; the plant is
+// paper's Simulink subsystem) with its preview window advanced every `tick` (or sampled:
+// `controller`, docs/modeling.md "A sampled controller at 1 kHz"); the plant is
 // integrated by the implicit trapezoidal rule at rtol 1e-6 (the paper: ode23t at rtol
 // 1e-6), or by Dormand-Prince 5(4); the two agree (tests/scenario).
 //
@@ -34,7 +35,9 @@
 #include <monopod/integrators/event.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
 #include <monopod/laws/laws.hpp>
+#include <monopod/decimate.hpp>
 #include <monopod/monopod.hpp>
+#include <monopod/rename.hpp>
 #include <monopod/params.hpp>
 #include <monopod/scenarios/scenario.hpp>
 #include <monopod/robots/floating_plant.hpp>
@@ -114,7 +117,18 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   integrators::AdaptiveOptions iopt;
   iopt.rtol = o.rtol;
   iopt.atol = o.atol;
-  const sim::LoopOptions lopt{o.tick, sim::Mode::continuous, 1};
+  // Controller timing: continuous (re-evaluated at every stage, the paper's), or sampled
+  // and held per loop tick. The sampled mode runs the law and the torque map `inner_rate`
+  // times per preview tick (the preview window stays at `tick`: laws::PreviewFilter inside
+  // monopod::Decimated) and predicts the torque of unloaded ticks (laws::SampledTorque);
+  // see docs/modeling.md, "A sampled controller at 1 kHz".
+  const bool sampled_mode = o.controller == SpringyLegController::sampled;
+  const int inner = sampled_mode ? o.inner_rate : 1;
+  const double loop_tick = o.tick / inner;
+  const sim::LoopOptions lopt{loop_tick,
+                              o.controller == SpringyLegController::continuous ? sim::Mode::continuous
+                                                                               : sim::Mode::zero_order_hold,
+                              1};
 
   // ---- springy leg, one hybrid run: landing with poles (-20, -7, -7), then from the pole
   // switch at t_track (a time event: no integrator step straddles it) the tracking poles
@@ -124,16 +138,37 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   landing_law.zero2 = landing_law.zero3 = o.landing_zeros_track ? o.zero : o.landing_pole23;
   tracking_law.poles = {o.tracking_pole, o.tracking_pole, o.tracking_pole};
   tracking_law.zero2 = tracking_law.zero3 = o.zero;
+  // The chain of laws::icra_balance_switched, with the preview filter decimated to `tick`
+  // and the torque map's output renamed onto laws::SampledTorque's input (a pass-through
+  // outside the sampled mode).
+  using laws::BalanceLaw, laws::ZeroInsertion;
+  constexpr auto rel = robots::Angle::relative;
+  const laws::SampledTorque<double> hold{sampled_mode, o.unloaded_rate, loop_tick};
+  const auto command_and_preview = [&](const auto& rob, const laws::IcraBalanceOptions& opt) {
+    const laws::PreviewFilter<window> filter{o.tick, laws::balanced_tc_table(rob, rel, opt.qa_min, opt.qa_max)};
+    return laws::Command{tracking_schedule, filter.preview_horizon()} |
+           Decimated<laws::PreviewFilter<window>>{filter, inner};
+  };
   const auto controller =
-      laws::icra_balance_switched<window>(robot, tracking_schedule, o.tick, landing_law, o.t_track, tracking_law);
+      command_and_preview(robot, landing_law) |
+      switch_at(o.t_track,
+                ZeroInsertion<double>{landing_law.zero2, landing_law.zero3} |
+                    BalanceLaw<double, rel, Robot>{robot, landing_law.poles},
+                ZeroInsertion<double>{tracking_law.zero2, tracking_law.zero3} |
+                    BalanceLaw<double, rel, Robot>{robot, tracking_law.poles}) |
+      rename<sig::tau3, tag::tau3_demand>(laws::TorqueMap<double, Robot>{robot}) | hold;
   sim::ClosedLoop loop{plant, controller, Integrator<11, double>{iopt}, lopt};
   loop.add_time_event("pole_switch", o.t_track);
   loop.reset(o.t_touchdown, reconstructed_touchdown(robot, o.touchdown_speed));
   struct Observer {
     SpringyLegResult* r;
-    void on_tick(const decltype(loop)& l) { r->springy.record(l.bus()); }
+    int every;
+    long ticks = 0;  // one log row per `tick`: the inner ticks are not logged
+    void on_tick(const decltype(loop)& l) {
+      if (ticks++ % every == 0) r->springy.record(l.bus());
+    }
     void on_event(const decltype(loop)&, const typename decltype(loop)::event_type& e) { r->events.record(e); }
-  } observer{&result};
+  } observer{&result, inner};
   result.landing.faults = loop.run_until(o.t_track, observer);
   result.landing.steps = loop.integrator().stats();
   result.landing.simulated_s = loop.state().t - o.t_touchdown;
@@ -172,11 +207,18 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   xr << xs(0), xs(1), xs(2), xs(4), dqr, xs(10);
   // The linear theory q_t' = l1 (q_t - qc) from the springy qa at t0 (= the rigid qa:
   // same q3) rides along as a block with continuous state, integrated with the plant.
-  const auto rigid_ctrl = laws::icra_balance<window>(rigid, tracking_schedule, o.tick, tracking_law) |
-                          laws::LagReference{o.tracking_pole, xs(4)};
+  const auto rigid_ctrl =
+      command_and_preview(rigid, tracking_law) |
+      ZeroInsertion<double>{tracking_law.zero2, tracking_law.zero3} |
+      BalanceLaw<double, rel, Rigid>{rigid, tracking_law.poles} |
+      rename<sig::tau3, tag::tau3_demand>(laws::TorqueMap<double, Rigid>{rigid}) | hold |
+      laws::LagReference{o.tracking_pole, xs(4)};
   sim::ClosedLoop rigid_loop{rigid_plant, rigid_ctrl, Integrator<10, double>{iopt}, lopt};
   rigid_loop.reset(t0, xr);  // primes the command and the preview window for t0
-  result.tracking_rigid.faults = rigid_loop.run_until(t_end, [&](const auto& l) { result.rigid.record(l.bus()); });
+  long rigid_ticks = 0;
+  result.tracking_rigid.faults = rigid_loop.run_until(t_end, [&](const auto& l) {
+    if (rigid_ticks++ % inner == 0) result.rigid.record(l.bus());
+  });
   result.rigid.record(rigid_loop.bus());
   result.tracking_rigid.steps = rigid_loop.integrator().stats();
   result.tracking_rigid.simulated_s = rigid_loop.state().t - t0;

@@ -22,6 +22,10 @@ namespace monopod::scenarios {
 // dormand_prince54: explicit, steps limited by the contact's stiffness (about 0.1 ms);
 // trapezoidal: implicit (ode23t-like, the paper's integrator), steps set by accuracy.
 MONOPOD_CHOICES(SpringyLegIntegrator, dormand_prince54, trapezoidal)
+// continuous: the controller re-evaluated at every integrator stage (the paper's);
+// zero_order_hold: evaluated once per tick, its torque held (plain sampling: falls at 1 kHz);
+// sampled: once per tick and held, with laws::SampledTorque's one-tick prediction.
+MONOPOD_CHOICES(SpringyLegController, continuous, zero_order_hold, sampled)
 
 // The paper integrated with MATLAB's ode23t (trapezoidal rule) at RelTol 1e-6 and the
 // default AbsTol 1e-6; we use the trapezoidal rule at rtol 1e-6 and a tighter atol 1e-7.
@@ -37,7 +41,13 @@ struct SpringyLegParams {
     (double, t_touchdown, 2.374, "s", non_negative, "first landing (paper)"),
     (double, t_track, 3.374, "s", non_negative, "start of the command sequence (paper)"),
     (double, gap, 0.5, "s", positive, "hold after each command segment"),
-    (double, tick, 1e-3, "s", positive, "preview sample period (controller continuous within)"),
+    (double, tick, 1e-3, "s", positive, "controller tick = preview sample period"),
+    (SpringyLegController, controller, SpringyLegController::continuous, "", any,
+     "controller timing: continuous within the tick, zero_order_hold, or sampled (held, with prediction)"),
+    (int, inner_rate, 10, "-", positive,
+     "sampled: law and torque map ticks per preview tick (5 is the slowest that tracks at tick 1 ms)"),
+    (double, unloaded_rate, 9500, "1/s", positive,
+     "sampled: rate of the fast loop while the foot is unloaded (measured), for the prediction"),
     (double, rtol, 1e-6, "-", positive, "integrator relative tolerance"),
     (double, atol, 1e-7, "-", positive, "integrator absolute tolerance"),
     (double, landing_pole1, -20, "rad/s", negative, "landing: bandwidth pole"),

@@ -1,5 +1,5 @@
 # Paper scenarios and whole closed loops of the balance controller on the floating robot.
-foreach(t test_springy_leg_scenario test_balance_hold test_balance_loop_alloc)
+foreach(t test_springy_leg_scenario test_springy_leg_sampled test_balance_hold test_balance_loop_alloc)
   set(label scenario)
   if(t STREQUAL test_balance_loop_alloc)
     set(label alloc)
