@@ -21,6 +21,8 @@ monopod_cli_test(no_out 2 "run damped-oscillator: --out DIR is required" run dam
 monopod_cli_test(set_leaf 0 "\n\\[robot\\][^[]*\nK = 2500.0  # N/m: leg spring stiffness" run springy-leg --set K=2500 --print-config)
 monopod_cli_test(set_path 0 "\nmu = 0.6  #" run springy-leg --set ground.mu=0.6 --print-config)
 monopod_cli_test(set_choice 0 "\nintegrator = \"dormand_prince54\"" run springy-leg --set integrator=dormand_prince54 --print-config)
+monopod_cli_test(set_controller 0 "\ncontroller = \"sampled\"" run springy-leg --set controller=sampled --print-config)
+monopod_cli_test(bad_controller 2 "malformed value 'zoh' for controller, should be one of continuous, zero_order_hold, sampled" run springy-leg --set controller=zoh --print-config)
 monopod_cli_test(set_bool 0 "\nlanding_zeros_track = true" run springy-leg --set landing_zeros_track=true --print-config)
 monopod_cli_test(bad_choice 2 "malformed value 'rk4' for integrator, should be one of dormand_prince54, trapezoidal" run springy-leg --set integrator=rk4 --print-config)
 monopod_cli_test(bad_bool 2 "malformed value '1' for landing_zeros_track, should be true or false" run springy-leg --set landing_zeros_track=1 --print-config)
