@@ -1,14 +1,20 @@
 // The sampled-controller parts: laws::SampledTorque (the one-tick prediction of an unloaded
-// tick) and monopod::Decimated (a preview window at 1 kHz inside a faster loop).
+// tick) and monopod::Decimated (a preview window at 1 kHz inside a faster loop), and the
+// chain they make without allocation.
 #include <doctest/doctest.h>
 
 #include <cmath>
 
 #include <monopod/compose.hpp>
 #include <monopod/decimate.hpp>
+#include <monopod/laws/balance_law.hpp>
 #include <monopod/laws/command.hpp>
 #include <monopod/laws/preview_filter.hpp>
 #include <monopod/laws/sampled_torque.hpp>
+#include <monopod/laws/torque_map.hpp>
+#include <monopod/laws/zero_insertion.hpp>
+#include <monopod/rename.hpp>
+#include <monopod/robots/presets.hpp>
 
 #include "support/alloc_check.hpp"
 
@@ -104,4 +110,32 @@ TEST_CASE("Decimated: a 1 kHz preview filter in a 5 kHz loop gives the 1 kHz fil
   CHECK(worst <= 1e-12);
   CHECK_THROWS_WITH_AS((Decimated<laws::PreviewFilter<N>>{pf, 0}), doctest::Contains("factor = 0"),
                        std::invalid_argument);
+}
+
+TEST_CASE("the sampled chain (decimated preview, law, renamed torque map, SampledTorque) does not allocate") {
+  constexpr int N = 512;
+  const robots::SpringyDip<double> robot{robots::presets::icra2021()};
+  const laws::BalancePoles<double> poles{-20.0, -20.0, -20.0};
+  const int K = 5;
+  const double h = 1e-3;
+  const laws::PreviewFilter<N> pf{h, laws::balanced_tc_table<129>(robot, laws::Angle::relative, -1.5, 1.5)};
+  const auto chain = laws::Command<double, 16>{laws::icra2021_tracking(0.2), pf.preview_horizon()} |
+                     Decimated<laws::PreviewFilter<N>>{pf, K} | laws::ZeroInsertion<double>{poles} |
+                     laws::BalanceLaw<double, laws::Angle::relative>{robot, poles} |
+                     rename<sig::tau3, tag::tau3_demand>(laws::TorqueMap<double>{robot}) |
+                     laws::SampledTorque<double>{true, 9500.0, h / K};
+  auto s = chain.initial_state();
+  bus_of<double, typename detail::concat<signals<sig::q<3>, sig::dq<3>, sig::foot_force>,
+                                         typename decltype(chain)::outputs>::type>
+      b{};
+  chain.prime(s, b, 0.0, h / K);
+  get<sig::q<3>>(b) = robots::balance_point(robot, 0.0, laws::Angle::relative).q;
+  get<sig::dq<3>>(b).setZero();
+  for (int k = 0; k < 4 * K * N; ++k) {
+    const double t = k * h / K;
+    get<sig::foot_force>(b) = Eigen::Vector2d(0.0, k % 7 == 0 ? 0.0 : 25.0);  // some unloaded ticks
+    CHECK_NO_ALLOC(chain.evaluate(s, b, t); chain.update(s, b, t, h / K));
+  }
+  CHECK(get<sig::preview_status>(b) == Fault::none);
+  CHECK(std::isfinite(get<sig::tau3>(b)));
 }
