@@ -10,7 +10,7 @@
 // free foot, far more easily than the pinned model expects, and the same law becomes a very
 // fast loop: in the held-torque run the torque of tick k + 1 responded to that of tick k
 // with the factor G = d tau_{k+1} / d tau_k = -8.5 (measured, ratios -5.7 to -11 tick to
-// tick), a loop of about 9.5e3 rad/s. Continuous, that loop is a fast stable pole; sampled,
+// tick), a loop of rate lambda = (1 - G)/h = 9.5e3 1/s. Continuous, that loop is a fast stable pole; sampled,
 // |G| > 1 and the torque diverges within 5 ticks.
 //
 // What it does. Plain sampling applies tau_k = F(x_k), the controller's demand at the tick's
@@ -23,6 +23,9 @@
 // stable for any true rate in (0, 2 lambda), one-tick convergence at lambda_true = lambda.
 // Where lambda h <= 1 plain sampling is already stable (G >= 0) and the step is 1. While
 // the foot is loaded the fast loop does not exist: tau_k = F(x_k), plain zero-order hold.
+// Alone at 1 kHz this is not enough on the springy-leg scenario (the touchdown after an
+// unloading is sampled mid-impact); with the law and torque map at >= 5 kHz it is (see the
+// docs). lambda is a measured property of the robot on its ground, `unloaded_rate`.
 //
 // Equation:  tau_k = tau_{k-1} + a_k (tau3_demand_k - tau_{k-1}),
 //            a_k = 1 if fy > fy_min (loaded), a_k = min(1, 1 / (unloaded_rate h)) otherwise.
