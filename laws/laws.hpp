@@ -13,3 +13,4 @@
 #include <monopod/laws/icra_balance.hpp>
 #include <monopod/laws/lag_reference.hpp>
 #include <monopod/laws/hosm_observer.hpp>
+#include <monopod/laws/sampled_torque.hpp>
