@@ -38,7 +38,7 @@ void add_balance_point(CLI::App& app) {
   cmd->callback([args] {
     with_robot(args->robot.robot, [&](auto entry) {
       using Entry = decltype(entry);
-      const auto robot = Entry::make(robot_params(args->robot));
+      const auto robot = Entry::make(entry_params<Entry>(args->robot));
       const auto angle = args->absolute ? robots::Angle::absolute : robots::Angle::relative;
       if constexpr (requires { robots::balance_point(robot, args->qa, angle); }) {
         const auto bp = robots::balance_point(robot, args->qa, angle);

@@ -127,7 +127,7 @@ void add_inspect(CLI::App& app) {
   cmd->callback([args] {
     with_robot(args->robot.robot, [&](auto entry) {
       using Entry = decltype(entry);
-      const auto robot = Entry::make(robot_params(args->robot));
+      const auto robot = Entry::make(entry_params<Entry>(args->robot));
       using M = std::remove_cvref_t<decltype(robot)>;
       nlohmann::json out;
       if (args->base == "floating") {

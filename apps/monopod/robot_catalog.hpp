@@ -4,11 +4,13 @@
 // here and one type in the list.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <tuple>
 #include <vector>
 
+#include <monopod/robots/frank.hpp>
 #include <monopod/robots/presets.hpp>
 #include <monopod/robots/rigid_dip.hpp>
 #include <monopod/robots/springy_dip.hpp>
@@ -37,7 +39,21 @@ struct RigidDipEntry {
   }
 };
 
-using RobotCatalog = std::tuple<SpringyDipEntry, RigidDipEntry>;
+// FRANK, the series-elastic hopper (Terry, Piovan & Byl, Table I): q = (x, y, theta, phi, L, La).
+struct FrankEntry {
+  static constexpr std::string_view name = "frank";
+  static constexpr std::string_view description =
+      "FRANK, the series-elastic hopper (Terry, Piovan & Byl, Fig. 1, Table I); q = (x, y, theta, phi, L, La)";
+  using params = robots::FrankParams;
+  using model = robots::Frank<double>;
+  static params preset(std::string_view name) {
+    if (name.empty() || name == "table1") return params{};
+    throw std::invalid_argument("unknown preset '" + std::string(name) + "' for frank, accepted: table1");
+  }
+  static model make(const params& p) { return model{p}; }
+};
+
+using RobotCatalog = std::tuple<SpringyDipEntry, RigidDipEntry, FrankEntry>;
 
 inline std::vector<std::string> robot_names() {
   std::vector<std::string> names;

@@ -13,12 +13,13 @@ void add_robot_options(CLI::App* cmd, RobotOptions& options) {
   std::string names;
   for (const auto& n : robot_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("robot", options.robot, "Robot model: " + names)->required()->check(CLI::IsMember(robot_names()));
-  cmd->add_option("--preset", options.preset, "Parameter set: icra2021, hosm, hosm-failed")->capture_default_str();
+  cmd->add_option("--preset", options.preset,
+                  "Parameter set (default: the robot's own): icra2021, hosm, hosm-failed (DIP family); table1 (frank)");
   cmd->add_option("--set", options.sets, "Override a parameter, NAME=VALUE (repeatable)")->take_all();
 }
 
 robots::SpringyDipParams<double> robot_params(const RobotOptions& options) {
-  auto p = robots::presets::by_name(options.preset);
+  auto p = robots::presets::by_name(options.preset.empty() ? "icra2021" : options.preset);
   params::Spelling spelling;
   apply_assignments(p, options.sets, spelling);
   params::validate(p, &spelling);

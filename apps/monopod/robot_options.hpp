@@ -8,11 +8,13 @@
 
 #include <monopod/robots/springy_dip.hpp>
 
+#include "assignments.hpp"
+
 namespace monopod::cli {
 
 struct RobotOptions {
   std::string robot;
-  std::string preset = "icra2021";
+  std::string preset;  // empty: the robot's own default (icra2021 for the DIP family)
   std::vector<std::string> sets;
 };
 
@@ -22,5 +24,20 @@ void add_robot_options(CLI::App* cmd, RobotOptions& options);
 // The preset with every --set applied; a malformed assignment, an unknown preset or
 // parameter name -> std::invalid_argument naming it and what is accepted.
 robots::SpringyDipParams<double> robot_params(const RobotOptions& options);
+
+// The parameters of catalog entry E: its own presets (E::preset(name), "" for its default)
+// when it has them, else the DIP family's; every --set applied, then validated.
+template <class Entry>
+typename Entry::params entry_params(const RobotOptions& options) {
+  if constexpr (requires { Entry::preset(options.preset); }) {
+    auto p = Entry::preset(options.preset);
+    params::Spelling spelling;
+    apply_assignments(p, options.sets, spelling);
+    params::validate(p, &spelling);
+    return p;
+  } else {
+    return robot_params(options);
+  }
+}
 
 }  // namespace monopod::cli

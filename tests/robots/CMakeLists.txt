@@ -17,3 +17,8 @@ monopod_test(NAME robots_mujoco_closed_loop SOURCES test_mujoco_closed_loop.cpp
 # The model concept and the generic contact plant; dual numbers through the models.
 monopod_test(NAME robots_model SOURCES test_model.cpp LABEL unit)
 monopod_test(NAME robots_dual SOURCES test_dual.cpp LABEL unit)
+
+# FRANK (series-elastic hopper): model, energies, impact maps; H and C against MuJoCo.
+monopod_test(NAME robots_frank SOURCES test_frank.cpp LABEL unit)
+monopod_test(NAME robots_frank_mujoco SOURCES test_frank_mujoco.cpp
+             LABEL crosscheck LIBS mujoco::mujoco monopod_support)

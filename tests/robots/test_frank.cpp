@@ -1,0 +1,185 @@
+// FRANK's model (robots/frank.hpp): the model concept, H and C against the energy balance
+// (dual numbers), energy conservation without friction and input in stance and in flight,
+// and the impact maps' conservation laws.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <random>
+
+#include <Eigen/Eigenvalues>
+
+#include <monopod/integrators/embedded_rk.hpp>
+#include <monopod/robots/frank.hpp>
+
+#include "frank_fixtures.hpp"
+#include "support/dual.hpp"
+
+using namespace monopod;
+using robots::Frank;
+using namespace frank_test;
+
+static_assert(robots::RobotModel<Frank<double>>);
+static_assert(robots::check_robot_model<Frank<double>>());
+static_assert(robots::RobotModel<Frank<dual_test::Dual<12>>>);
+
+namespace {
+using X = Eigen::Matrix<double, 12, 1>;
+using Input = Eigen::Vector2d;
+
+double energy(const Frank<double>& r, const X& x) {
+  return robots::mechanical_energy(r, Vec6(x.head<6>()), Vec6(x.tail<6>()));
+}
+
+// Energy drift of a run in one mode, no input, DP5(4) at rtol 1e-11.
+double energy_drift(const Frank<double>& robot, X x, bool stance, double T, double& e0) {
+  auto f = [&](double, const X& s, X& ds) {
+    ds.head<6>() = s.tail<6>();
+    const Vec6 q = s.head<6>(), v = s.tail<6>();
+    ds.tail<6>() = stance ? robot.stance_acceleration(q, v, Input::Zero()) : robot.flight_acceleration(q, v, Input::Zero());
+  };
+  integrators::AdaptiveOptions o;
+  o.rtol = 1e-11;
+  o.atol = 1e-12;
+  integrators::DormandPrince54<12> dp{o};
+  e0 = energy(robot, x);
+  double t = 0.0, drift = 0.0;
+  while (t < T) {
+    REQUIRE(dp.step(f, t, x, T) == integrators::StepStatus::ok);
+    drift = std::max(drift, std::abs(energy(robot, x) - e0));
+  }
+  return drift;
+}
+}  // namespace
+
+TEST_CASE("Frank: H is symmetric positive definite and T = v'Hv/2 at random states") {
+  const Frank<double> robot;
+  std::mt19937 rng(7);
+  for (int k = 0; k < 200; ++k) {
+    const State s = random_state(rng, robot.params());
+    const auto H = robot.mass_matrix(s.q);
+    CHECK((H - H.transpose()).cwiseAbs().maxCoeff() == 0.0);
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(H);
+    CHECK(eig.eigenvalues().minCoeff() > 0.0);
+  }
+}
+
+// d(T + V)/dt = v . (B u + friction) along the dynamics, for any (q, v, u): with the total
+// energy's gradient from dual numbers, this ties C to H (the Christoffel terms) and the spring
+// and gravity terms to V, whatever the input and the friction.
+TEST_CASE("Frank: power balance d(T+V)/dt = v.(B u + friction) at random states (dual numbers)") {
+  const Frank<double> robot;
+  using D = dual_test::Dual<12>;
+  const Frank<D> dual_robot{robot.params()};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> cur(-10.0, 10.0);
+  double worst = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const State s = random_state(rng, robot.params());
+    const Input u{cur(rng), cur(rng)};
+    X x;
+    x << s.q, s.v;
+    const auto xd = dual_test::seeded<12>(x);
+    const Eigen::Matrix<D, 6, 1> qd = xd.head<6>(), vd = xd.tail<6>();
+    const D E = robots::mechanical_energy(dual_robot, qd, vd);
+    // Free floating (no locks): v' = H^-1 (B u + tau_p - C).
+    const Vec6 a = robots::generic_forward_dynamics(robot, s.q, s.v, u, Eigen::Matrix<double, 2, 1>::Zero());
+    X xdot;
+    xdot << s.v, a;
+    const double dEdt = E.derivatives().dot(xdot);
+    const double power = s.v.dot(robot.actuation() * u + robot.friction_forces(s.v, robot.params().v_friction));
+    // Round-off scale: the sum of the magnitudes of the terms that cancel.
+    const double scale = E.derivatives().cwiseAbs().dot(xdot.cwiseAbs()) + std::abs(power);
+    worst = std::max(worst, std::abs(dEdt - power) / scale);
+  }
+  MESSAGE("worst |dE/dt - power| / scale = " << worst);
+  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("Frank: energy is conserved without friction and input, in stance and in flight") {
+  const Frank<double> robot{frictionless()};
+  const auto& p = robot.params();
+  SUBCASE("stance: foot pinned, leg bouncing on its springs, body and leg swinging") {
+    X x = X::Zero();
+    x << 0.0, 0.0, 0.15, -0.2, p.l0 - 0.08, 0.01, 0, 0, 0.8, -1.5, -0.6, 0.4;
+    double e0 = 0;
+    const double drift = energy_drift(robot, x, true, 0.5, e0);
+    MESSAGE("stance 0.5 s: max |E - E0| = " << drift << " J of " << e0 << " J");
+    CHECK(drift < 1e-8 * std::abs(e0));
+  }
+  SUBCASE("flight: ballistic, leg on its stop, SEA ringing on the main spring") {
+    X x = X::Zero();
+    x << 0.0, 0.4, -0.1, 0.2, p.l0, 0.01, 0.5, 2.0, 3.0, -2.0, 0.0, 0.3;
+    double e0 = 0;
+    const double drift = energy_drift(robot, x, false, 0.5, e0);
+    MESSAGE("flight 0.5 s: max |E - E0| = " << drift << " J of " << e0 << " J");
+    CHECK(drift < 1e-8 * std::abs(e0));
+  }
+}
+
+TEST_CASE("Frank: touchdown conserves the angular momentum about the contact point") {
+  const Frank<double> robot;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    // In flight: the leg on its stop, falling.
+    State s = random_state(rng, robot.params());
+    s.q(Frank<double>::iy) = 0.0;
+    s.q(Frank<double>::iL) = robot.params().l0;
+    s.v(Frank<double>::iL) = 0.0;
+    s.v(Frank<double>::iy) = -1.0 - std::abs(u(rng));
+    const Vec6 vp = robot.touchdown_velocity(s.q, s.v);
+    const double h0 = robot.angular_momentum_about_foot(s.q, s.v);
+    const double h1 = robot.angular_momentum_about_foot(s.q, vp);
+    const double scale = std::abs(h0) + robot.params().mB * robot.params().l0 * s.v.head<2>().norm();
+    worst = std::max(worst, std::abs(h1 - h0) / scale);
+    CHECK(vp(Frank<double>::ix) == 0.0);
+    CHECK(vp(Frank<double>::iy) == 0.0);
+    CHECK(vp(Frank<double>::iL) <= 0.0);  // the leg compresses (or stays on its stop)
+    CHECK(robot.kinetic_energy(s.q, vp) <= robot.kinetic_energy(s.q, s.v));
+    CHECK(vp(Frank<double>::iLa) == doctest::Approx(s.v(Frank<double>::iLa)));  // the SEA is not hit
+  }
+  MESSAGE("worst relative change of the angular momentum about the foot: " << worst);
+  CHECK(worst < 1e-13);
+}
+
+TEST_CASE("Frank: take-off (leg hits its stop) conserves linear and angular momentum") {
+  const Frank<double> robot;
+  std::mt19937 rng(9);
+  double worst = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    State s = random_state(rng, robot.params());
+    s.q(Frank<double>::iy) = 0.0;
+    s.q(Frank<double>::iL) = robot.params().l0;
+    s.v(Frank<double>::ix) = s.v(Frank<double>::iy) = 0.0;
+    s.v(Frank<double>::iL) = std::abs(s.v(Frank<double>::iL)) + 0.2;
+    const Vec6 vp = robot.takeoff_velocity(s.q, s.v);
+    CHECK(vp(Frank<double>::iL) == 0.0);
+    const Eigen::Vector2d P{0.3, -0.7};  // any fixed point: an internal impulse has no net moment
+    const double h0 = robot.angular_momentum_about(s.q, s.v, P), h1 = robot.angular_momentum_about(s.q, vp, P);
+    const Eigen::Vector2d p0 = robot.linear_momentum(s.q, s.v), p1 = robot.linear_momentum(s.q, vp);
+    const double scale = robot.params().mB * s.v.norm();
+    worst = std::max({worst, std::abs(h1 - h0) / scale, (p1 - p0).norm() / scale});
+    CHECK(robot.kinetic_energy(s.q, vp) <= robot.kinetic_energy(s.q, s.v));
+    CHECK(vp(Frank<double>::iy) > 0.0);  // the foot is pulled off the ground
+  }
+  MESSAGE("worst relative change of momentum at the stop impact: " << worst);
+  CHECK(worst < 1e-13);
+}
+
+TEST_CASE("Frank: the stance constraint force is the ground force and the locks hold") {
+  const Frank<double> robot;
+  // At rest standing upright on the springs' equilibrium-ish length: the ground carries the
+  // weight (the SEA is massless against gravity, so m g = (mB + ml) g).
+  Vec6 q = Vec6::Zero(), v = Vec6::Zero();
+  q(Frank<double>::iL) = robot.params().l0 - 0.04;
+  const Vec6 a = robot.stance_acceleration(q, v, Input::Zero());
+  CHECK(a(0) == 0.0);
+  CHECK(a(1) == 0.0);
+  const Vec6 f = robot.constraint_forces(q, v, Input::Zero(), a);
+  const auto& p = robot.params();
+  // Vertical: fy = m g + mB L'' (only the body moves, along the vertical leg).
+  CHECK(f(1) == doctest::Approx((p.mB + p.ml) * p.g + p.mB * a(Frank<double>::iL)).epsilon(1e-12));
+  CHECK(std::abs(f(0)) < 1e-12);
+  CHECK(std::abs(f(Frank<double>::itheta)) < 1e-10);
+}
