@@ -22,3 +22,4 @@ monopod_test(NAME robots_dual SOURCES test_dual.cpp LABEL unit)
 monopod_test(NAME robots_frank SOURCES test_frank.cpp LABEL unit)
 monopod_test(NAME robots_frank_mujoco SOURCES test_frank_mujoco.cpp
              LABEL crosscheck LIBS mujoco::mujoco monopod_support)
+monopod_test(NAME robots_frank_plant SOURCES test_frank_plant.cpp LABEL unit)
