@@ -4,7 +4,11 @@
 //   sig::u_leg       1  A      SEA motor current (after the umax limit)
 //   sig::u_hip       1  A      hip motor current (after the umax limit)
 //   sig::stance      1  -      1 in stance (foot pinned), 0 in flight (leg on its stop)
-//   sig::hip_input   3  A, A/s, A/s^2   the hip law's current and its two time derivatives
+//   sig::hip_input   4  A, A/s, A/s^2, A/s^2 per A   the hip law's current u_hip, its rate,
+//                          and its second derivative as delta1 + delta2 u_leg (eq. 8)
+//   sig::hopfl_current 1 A     HOPFL's u_leg (eq. 9) before the current limit
+//   sig::mode_clock  2  s, m/s time since the last mode change; L' just after the last touchdown
+//   sig::saturated   2  -      1 where (u_leg, u_hip) was clipped to +-umax this evaluation
 //   sig::leg_ref     5  m, m/s, m/s^2, m/s^3, m/s^4   leg-length reference and derivatives
 //   sig::leg_state   4  m, m/s, m/s^2, m/s^3          L, L', L'', L''' of the model
 //   sig::v_leg       1  m/s^4  commanded leg-length jounce v_L (eq. 10)
@@ -18,25 +22,29 @@ namespace tag {
 MONOPOD_SIGNAL_TAG(u_leg, "A", "SEA motor current u_leg");
 MONOPOD_SIGNAL_TAG(u_hip, "A", "hip motor current u_hip");
 MONOPOD_SIGNAL_TAG(stance, "-", "1 in stance (foot pinned), 0 in flight");
-MONOPOD_SIGNAL_TAG(hip_input, "A, A/s, A/s^2", "hip law current and its first two time derivatives");
+MONOPOD_SIGNAL_TAG(hip_input, "A, A/s, A/s^2, A/s^2/A", "hip law current u, u', and u'' = delta1 + delta2 u_leg");
+MONOPOD_SIGNAL_TAG(hopfl_current, "A", "HOPFL SEA current before the current limit");
+MONOPOD_SIGNAL_TAG(mode_clock, "s, m/s", "time since the last mode change; L' just after the last touchdown");
+MONOPOD_SIGNAL_TAG(saturated, "-", "1 where (u_leg, u_hip) was clipped to +-umax");
 MONOPOD_SIGNAL_TAG(leg_ref, "m, m/s, m/s^2, m/s^3, m/s^4", "leg-length reference and its four derivatives");
 MONOPOD_SIGNAL_TAG(leg_state, "m, m/s, m/s^2, m/s^3", "leg length and its first three derivatives");
 MONOPOD_SIGNAL_TAG(v_leg, "m/s^4", "commanded leg-length jounce v_L");
 MONOPOD_SIGNAL_TAG(theta_td, "rad", "commanded touchdown leg angle");
 MONOPOD_SIGNAL_TAG(hopfl_status, "-", "HOPFL fault bits");
-MONOPOD_SIGNAL_TAG(leg_saturated, "-", "1 when u_leg was clipped to +-umax this evaluation");
 }  // namespace tag
 
 namespace sig {
 using u_leg = signal<tag::u_leg, 1>;
 using u_hip = signal<tag::u_hip, 1>;
 using stance = signal<tag::stance, 1>;
-using hip_input = signal<tag::hip_input, 3>;
+using hip_input = signal<tag::hip_input, 4>;
+using hopfl_current = signal<tag::hopfl_current, 1>;
+using mode_clock = signal<tag::mode_clock, 2>;
+using saturated = signal<tag::saturated, 2>;
 using leg_ref = signal<tag::leg_ref, 5>;
 using leg_state = signal<tag::leg_state, 4>;
 using v_leg = signal<tag::v_leg, 1>;
 using theta_td = signal<tag::theta_td, 1>;
 using hopfl_status = fault_signal<tag::hopfl_status>;
-using leg_saturated = signal<tag::leg_saturated, 1>;
 }  // namespace sig
 }  // namespace monopod

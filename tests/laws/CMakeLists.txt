@@ -8,3 +8,7 @@ foreach(t laws_pole_placement laws_preview_filter laws_linear_closed_loop laws_b
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 monopod_test(NAME laws_dual SOURCES test_dual.cpp LABEL unit)
+
+# FRANK's stance laws: HOPFL (eqs. 5-11) and the hip PFL (eq. 19), their jets, closed loop.
+monopod_test(NAME laws_hopfl SOURCES test_hopfl.cpp LABEL unit)
+target_include_directories(laws_hopfl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,136 @@
+// HipPfl: FRANK's stance hip law, eq. (19) of Terry, Piovan & Byl, with its first two time
+// derivatives for HOPFL's fold (eq. 8).
+//
+//     u_hip = (1 / Omega_theta(L)) (-xi(L) (phi - theta) + u~)                        (19)
+//     u~    = u~0 + k_phi phi + k_dphi phi'     (u~0 the paper's constant; the PD part is ours)
+// Omega_theta and xi come from our small-angle reduction of the stance dynamics (eqs. 17-18):
+// with the stance mass matrix's (theta, phi) block at theta = phi (cos -> 1, sin -> 0),
+//     J_th = ml d^2 + Jl + mB L^2,  J_ph = mB l1^2 + JB,  c = mB L l1,  det = J_th J_ph - c^2,
+//     theta'' ~ ... + Omega_theta u_hip + xi (phi - theta),  phi'' ~ Omega_phi u_hip + kappa (phi - theta)
+//     Omega_theta = -N Kt (J_ph + c) / det,  xi = -g mB l1 c / det,
+//     Omega_phi   =  N Kt (J_th + c) / det,  kappa = g mB l1 J_th / det
+// (kappa -> -(L/l1) xi as the leg's mass and inertia vanish, the paper's eq. 18). The law
+// cancels the body's pull on the leg (theta'' ~ theta''_SLIP + u~). With u~ constant the
+// body angle is unstable in stance (phi - theta grows at about 3.4 rad/s on FRANK); the paper
+// picks u~ per hop with its planner. Here u~ may also feed back the body angle: the law gives
+// phi'' ~ (Omega_phi/Omega_theta) u~ + (kappa - xi Omega_phi/Omega_theta)(phi - theta), and
+// Omega_phi/Omega_theta = -r < 0, so u~ = k_phi phi + k_dphi phi' holds the body when
+// r k_phi exceeds the destabilising term (docs/modeling.md "FRANK").
+//
+// Derivatives: u' and u'' = d/dt along the stance motion, from the same law evaluated on the
+// state's Taylor jets (laws/frank_stance_jets.hpp). u'' involves q'' and so, through the
+// SEA row, possibly u_leg: u'' = delta1 + delta2 u_leg (eq. 8), found exactly by evaluating
+// at u_leg = 0 and 1 (the dependence is affine). For this law delta2 = 0 (it reads neither La
+// nor La'); the fold is general.
+//
+// Ports
+//   inputs   sig::q<6>   [m, m, rad, rad, m, m]        FRANK's q (stance: foot pinned)
+//            sig::dq<6>  [m/s, m/s, rad/s, rad/s, m/s, m/s]
+//   outputs  sig::hip_input [A, A/s, A/s^2, A/s^2 per A]  (u_hip, u_hip', delta1, delta2)
+//   direct feedthrough: yes.  No state.  No allocation.
+#pragma once
+
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include <monopod/laws/frank_stance_jets.hpp>
+#include <monopod/params.hpp>
+#include <monopod/robots/frank_signals.hpp>
+
+namespace monopod::laws {
+
+struct HipPflParams {
+  MONOPOD_PARAMS(HipPflParams,
+    (double, u_tilde, 0.0, "rad/s^2", any, "constant input u~ of eq. (19)"),
+    (double, k_phi, 60.0, "1/s^2", non_negative, "body-angle feedback in u~ (0: eq. 19 as printed)"),
+    (double, k_dphi, 6.0, "1/s", non_negative, "body-rate feedback in u~"),
+    (double, mu, 0.05, "m/s", positive, "Coulomb smoothing width of the controller's model (atan)"))
+};
+
+class HipPfl {
+ public:
+  using scalar = double;
+  using inputs = signals<sig::q<6>, sig::dq<6>>;
+  using outputs = signals<sig::hip_input>;
+  static constexpr bool direct_feedthrough = true;
+  static constexpr std::string_view name = "hip_pfl";
+  struct state {};
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+  HipPfl(const robots::FrankParams& robot, const HipPflParams& p = {}) : p_{p}, jets_{robot, p.mu} {
+    params::validate(p_);
+  }
+  state initial_state() const { return {}; }
+  const HipPflParams& params() const noexcept { return p_; }
+  const FrankStanceJets& jets() const noexcept { return jets_; }
+
+  // The small-angle coefficients at leg length L (see the header).
+  template <class T>
+  void coefficients(const T& L, T& omega_theta, T& xi, T& omega_phi, T& kappa) const {
+    const auto& r = jets_.model().params();
+    const T mB(r.mB), l1(r.l1);
+    const T Jth = T(r.ml * r.d_leg * r.d_leg + r.Jl) + mB * L * L;
+    const T Jph = T(r.mB * r.l1 * r.l1 + r.JB);
+    const T c = mB * L * l1;
+    const T det = Jth * Jph - c * c;
+    const T nkt(r.N * r.Kt), g(r.g);
+    omega_theta = -nkt * (Jph + c) / det;
+    xi = -g * mB * l1 * c / det;
+    omega_phi = nkt * (Jth + c) / det;
+    kappa = g * mB * l1 * Jth / det;
+  }
+
+  // Eq. (19), scalar-generic so that it can be evaluated on dual-number jets.
+  template <class T>
+  T current(const Eigen::Matrix<T, 6, 1>& q, const Eigen::Matrix<T, 6, 1>& v) const {
+    using F = robots::Frank<double>;
+    T om, xi, omp, ka;
+    coefficients(q(F::iL), om, xi, omp, ka);
+    const T ut = T(p_.u_tilde) + T(p_.k_phi) * q(F::iphi) + T(p_.k_dphi) * v(F::iphi);
+    return (-xi * (q(F::iphi) - q(F::itheta)) + ut) / om;
+  }
+
+  struct Derivatives {
+    double u = 0, du = 0, delta1 = 0, delta2 = 0;
+  };
+  Derivatives derivatives(const Vec6& q, const Vec6& v) const {
+    Derivatives d;
+    d.u = current(q, v);
+    double dd[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const double u_leg = k;
+      const Vec6 a0 = jets_.accel(q, v, u_leg, d.u);
+      Eigen::Matrix<Dual1, 6, 1> q1, v1;
+      FrankStanceJets::state_jet1(q, v, a0, q1, v1);
+      const double du = detail::d1(current(q1, v1));
+      if (k == 0) d.du = du;
+      const Vec6 a1 = jets_.jerk(q, v, a0, u_leg, d.u, du);
+      Eigen::Matrix<Dual2, 6, 1> q2, v2;
+      FrankStanceJets::state_jet2(q, v, a0, a1, q2, v2);
+      dd[k] = detail::d2(current(q2, v2));
+    }
+    d.delta1 = dd[0];
+    d.delta2 = dd[1] - dd[0];
+    return d;
+  }
+
+  template <class In, class Out>
+  void output(const state&, const In& in, Out& out, double) const {
+    const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);
+    auto& h = get<sig::hip_input>(out);
+    if (!q.allFinite() || !v.allFinite()) {
+      h.setZero();
+      return;
+    }
+    const Derivatives d = derivatives(q, v);
+    h << d.u, d.du, d.delta1, d.delta2;
+    if (!h.allFinite()) h.setZero();
+  }
+
+ private:
+  HipPflParams p_;
+  FrankStanceJets jets_;
+};
+
+}  // namespace monopod::laws
