@@ -35,18 +35,11 @@
 #include <Eigen/Core>
 
 #include <monopod/laws/frank_stance_jets.hpp>
+#include <monopod/laws/frank_law_params.hpp>
 #include <monopod/params.hpp>
 #include <monopod/robots/frank_signals.hpp>
 
 namespace monopod::laws {
-
-struct HipPflParams {
-  MONOPOD_PARAMS(HipPflParams,
-    (double, u_tilde, 0.0, "rad/s^2", any, "constant input u~ of eq. (19)"),
-    (double, k_phi, 60.0, "1/s^2", non_negative, "body-angle feedback in u~ (0: eq. 19 as printed)"),
-    (double, k_dphi, 6.0, "1/s", non_negative, "body-rate feedback in u~"),
-    (double, mu, 0.05, "m/s", positive, "Coulomb smoothing width of the controller's model (atan)"))
-};
 
 class HipPfl {
  public:

@@ -45,19 +45,11 @@
 #include <Eigen/Core>
 
 #include <monopod/laws/frank_stance_jets.hpp>
+#include <monopod/laws/frank_law_params.hpp>
 #include <monopod/params.hpp>
 #include <monopod/robots/frank_signals.hpp>
 
 namespace monopod::laws {
-
-struct HopflParams {
-  MONOPOD_PARAMS(HopflParams,
-    (double, wn, 40.0, "rad/s", positive, "natural frequency of the dominant error pole pair"),
-    (double, zeta, 0.8, "-", positive, "damping ratio of the dominant pair"),
-    (double, p3, 80.0, "1/s", positive, "third error pole at -p3"),
-    (double, p4, 80.0, "1/s", positive, "fourth error pole at -p4"),
-    (double, mu, 0.05, "m/s", positive, "Coulomb smoothing width of the controller's model (atan)"))
-};
 
 // Eq. (11): (K_p, K_d, K_dd, K_ddd).
 struct HopflGains {

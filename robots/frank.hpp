@@ -244,11 +244,10 @@ class Frank {
     return locked_impact<S, 6>(mass_matrix(q), v_minus, flight_locks);
   }
 
-  // (2/pi) atan(v / w): the smoothed Coulomb sign, in (-1, 1). Written atan2(v, w) (w > 0):
-  // Eigen's AutoDiffScalar has atan2 but no atan.
+  // (2/pi) atan(v / w): the smoothed Coulomb sign, in (-1, 1) (monopod::atan_of: dual
+  // numbers included, without allocation).
   [[nodiscard]] static S smooth_sign(const S& v, double w) {
-    using std::atan2;
-    return S(2.0 / std::numbers::pi) * atan2(v, S(w));
+    return S(2.0 / std::numbers::pi) * atan_of(S(v / S(w)));
   }
 
  private:

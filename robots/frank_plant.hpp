@@ -1,8 +1,12 @@
 // FrankPlant: FRANK (robots/frank.hpp) as a hybrid plant of the closed-loop runner, with
 // rigid ground contact and impact maps instead of the compliant contact.
 //
-// State x = (q, v), 12 entries, q = (x, y, theta, phi, L, La); the mode says which
-// coordinates are locked (their rates are zero and stay zero):
+// State x = (q, v, tau, Ltd), 14 entries, q = (x, y, theta, phi, L, La); tau [s] is the time
+// since the last mode change (tau' = 1, zeroed by both resets) and Ltd [m/s] the leg's rate L'
+// just after the last touchdown (zero derivative, set by the touchdown reset): what a stance
+// reference timed from touchdown needs (hybrid.hpp: "parameters that jump are components of x
+// with zero derivative"). The mode says which coordinates are locked (their rates are zero
+// and stay zero):
 //   mode 0 flight: L = l0 (the leg on its hard stop), L' = 0; 5 free coordinates;
 //   mode 1 stance: the foot pinned at (x, y) (y = 0), x' = y' = 0; the paper's state X of
 //                  eq. (3) is (theta, phi, L, La) and their rates.
@@ -23,6 +27,7 @@
 // Ports (no direct feedthrough):
 //   in   sig::u_leg  1  A        SEA current;   sig::u_hip 1 A  hip current
 //   out  sig::q<6>   m, rad      q;  sig::dq<6> v;  sig::stance 1 (1 in stance, 0 in flight)
+//        sig::mode_clock 2 s, m/s  (tau, Ltd)
 #pragma once
 
 #include <algorithm>
@@ -43,11 +48,12 @@ template <class S = double>
 class FrankPlant {
  public:
   using scalar = S;
-  static constexpr int state_size = 12;
+  static constexpr int state_size = 14;
+  static constexpr int iclock = 12, iLtd = 13;
   using inputs = signals<sig::u_leg, sig::u_hip>;
-  using outputs = signals<sig::q<6>, sig::dq<6>, sig::stance>;
+  using outputs = signals<sig::q<6>, sig::dq<6>, sig::stance, sig::mode_clock>;
   using model_type = Frank<S>;
-  using vector = Eigen::Matrix<S, 12, 1>;
+  using vector = Eigen::Matrix<S, 14, 1>;
   using Vec6 = typename Frank<S>::Vec6;
   static constexpr int ix = model_type::ix, iy = model_type::iy, iL = model_type::iL;
 
@@ -57,7 +63,7 @@ class FrankPlant {
 
   static vector pack(const Vec6& q, const Vec6& v) {
     vector x;
-    x << q, v;
+    x << q, v, S(0), S(0);
     return x;
   }
 
@@ -74,14 +80,16 @@ class FrankPlant {
 
   // Generalised accelerations in a mode.
   Vec6 acceleration(const vector& x, int mode, const typename Frank<S>::Input& u) const {
-    const Vec6 q = x.template head<6>(), v = x.template tail<6>();
+    const Vec6 q = x.template head<6>(), v = x.template segment<6>(6);
     return mode == frank_stance ? model_.stance_acceleration(q, v, u) : model_.flight_acceleration(q, v, u);
   }
 
   template <class In>
   void derivative(double /*t*/, const vector& x, int mode, const In& u, vector& dx) const {
-    dx.template head<6>() = x.template tail<6>();
-    dx.template tail<6>() = acceleration(x, mode, currents(get<sig::u_leg>(u), get<sig::u_hip>(u)));
+    dx.template head<6>() = x.template segment<6>(6);
+    dx.template segment<6>(6) = acceleration(x, mode, currents(get<sig::u_leg>(u), get<sig::u_hip>(u)));
+    dx(iclock) = S(1);
+    dx(iLtd) = S(0);
   }
   template <class In>
   void derivative(double t, const vector& x, const In& u, vector& dx) const {
@@ -91,8 +99,9 @@ class FrankPlant {
   template <class Out>
   void output(double /*t*/, const vector& x, int mode, Out& y) const {
     get<sig::q<6>>(y) = x.template head<6>();
-    get<sig::dq<6>>(y) = x.template tail<6>();
+    get<sig::dq<6>>(y) = x.template segment<6>(6);
     get<sig::stance>(y) = S(mode == frank_stance ? 1.0 : 0.0);
+    get<sig::mode_clock>(y) = Eigen::Matrix<S, 2, 1>{x(iclock), x(iLtd)};
   }
   template <class Out>
   void output(double t, const vector& x, Out& y) const {
@@ -106,9 +115,11 @@ class FrankPlant {
     S value(double /*t*/, const vector& x, int /*mode*/) const { return x(iy); }
     bool active(int mode) const { return mode == frank_flight; }
     void reset(double /*t*/, vector& x, int& mode) const {
-      const Vec6 q = x.template head<6>(), v = x.template tail<6>();
-      x.template tail<6>() = model.touchdown_velocity(q, v);
+      const Vec6 q = x.template head<6>(), v = x.template segment<6>(6);
+      x.template segment<6>(6) = model.touchdown_velocity(q, v);
       x(iy) = S(0);
+      x(iclock) = S(0);
+      x(iLtd) = x(6 + iL);
       mode = frank_stance;
     }
   };
@@ -119,9 +130,10 @@ class FrankPlant {
     S value(double /*t*/, const vector& x, int /*mode*/) const { return x(iL) - S(model.params().l0); }
     bool active(int mode) const { return mode == frank_stance; }
     void reset(double /*t*/, vector& x, int& mode) const {
-      const Vec6 q = x.template head<6>(), v = x.template tail<6>();
-      x.template tail<6>() = model.takeoff_velocity(q, v);
+      const Vec6 q = x.template head<6>(), v = x.template segment<6>(6);
+      x.template segment<6>(6) = model.takeoff_velocity(q, v);
       x(iL) = S(model.params().l0);
+      x(iclock) = S(0);
       mode = frank_flight;
     }
   };

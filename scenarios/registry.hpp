@@ -15,11 +15,12 @@
 #pragma once
 
 #include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/scenarios/frank_hopping_params.hpp>
 #include <monopod/scenarios/scenario.hpp>
 #include <monopod/scenarios/springy_leg_params.hpp>
 
 namespace monopod::scenarios {
 
-using all = scenario_list<SpringyLeg, DampedOscillator>;
+using all = scenario_list<SpringyLeg, DampedOscillator, FrankHopping>;
 
 }  // namespace monopod::scenarios

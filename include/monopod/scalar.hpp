@@ -59,4 +59,28 @@ template <class S>
   }
 }
 
+// atan(x) for doubles and dual numbers alike: Eigen::AutoDiffScalar has no atan, and its
+// atan2 returns a dynamic-size derivative (a heap allocation per call). For a dual the value
+// is atan of the value part (recursively, so nested duals work) and the derivative the chain
+// rule's x' / (1 + x^2), in the dual's own fixed-size type.
+template <class S>
+[[nodiscard]] S atan_of(const S& x) {
+  if constexpr (std::is_arithmetic_v<S>) {
+    return std::atan(x);
+  } else if constexpr (requires(S y) {
+                         y.value() = x.value();
+                         y.derivatives() = x.derivatives();
+                       }) {
+    using V = std::remove_cvref_t<decltype(x.value())>;
+    S y = x;
+    y.value() = atan_of<V>(x.value());
+    const V one(1);
+    y.derivatives() = x.derivatives() * (one / (one + x.value() * x.value()));
+    return y;
+  } else {
+    using std::atan;
+    return atan(x);
+  }
+}
+
 }  // namespace monopod

@@ -12,3 +12,5 @@ monopod_test(NAME laws_dual SOURCES test_dual.cpp LABEL unit)
 # FRANK's stance laws: HOPFL (eqs. 5-11) and the hip PFL (eq. 19), their jets, closed loop.
 monopod_test(NAME laws_hopfl SOURCES test_hopfl.cpp LABEL unit)
 target_include_directories(laws_hopfl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+monopod_test(NAME laws_frank_alloc SOURCES test_frank_alloc.cpp LABEL alloc)
+target_include_directories(laws_frank_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

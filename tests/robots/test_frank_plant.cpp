@@ -41,7 +41,7 @@ struct SeaHold {
 };
 
 struct Recorder {
-  std::vector<sim::Event<Eigen::Matrix<double, 12, 1>>> events;
+  std::vector<sim::Event<Eigen::Matrix<double, 14, 1>>> events;
   template <class L>
   void on_tick(const L&) {}
   template <class L, class E>
@@ -64,7 +64,7 @@ TEST_CASE("FrankPlant: touchdown and take-off of a drop located to 1e-6 s") {
   integrators::AdaptiveOptions o;
   o.rtol = 1e-10;
   o.atol = 1e-12;
-  sim::ClosedLoop loop{plant, SeaHold{robot}, integrators::DormandPrince54<12>{o}, {1e-3, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{plant, SeaHold{robot}, integrators::DormandPrince54<14>{o}, {1e-3, sim::Mode::continuous, 1}};
   loop.reset(0.0, FrankPlant<double>::pack(q, v), robots::frank_flight);
   Recorder rec;
   const Fault f = loop.run_until(0.6, rec);
@@ -87,7 +87,7 @@ TEST_CASE("FrankPlant: touchdown and take-off of a drop located to 1e-6 s") {
     dx.tail<6>() = robot.stance_acceleration(x.head<6>(), x.tail<6>(), sea_hold(robot, x.head<6>(), x.tail<6>()));
   };
   integrators::Rk4<12> rk4;
-  X x = td.x_after;
+  X x = td.x_after.head<12>();
   double t = td.t, t_ref = NAN;
   const double h = 1e-6;
   for (int k = 0; k < 2'000'000 && std::isnan(t_ref); ++k) {
@@ -103,5 +103,7 @@ TEST_CASE("FrankPlant: touchdown and take-off of a drop located to 1e-6 s") {
   // After take-off the foot rises and the leg is on its stop.
   CHECK(to.x_after(6 + Frank<double>::iy) > 0.0);
   CHECK(to.x_after(Frank<double>::iL) == p.l0);
+  CHECK(td.x_after(FrankPlant<double>::iLtd) == td.x_after(6 + Frank<double>::iL));  // latched L' at touchdown
+  CHECK(to.x_before(FrankPlant<double>::iclock) == doctest::Approx(to.t - td.t).epsilon(1e-12));  // stance clock
   CHECK(to.x_after(6 + Frank<double>::iL) == 0.0);
 }

@@ -8,3 +8,6 @@ foreach(t test_springy_leg_scenario test_balance_hold test_balance_loop_alloc)
   endif()
   monopod_test(NAME ${t} SOURCES ${t}.cpp LABEL ${label})
 endforeach()
+
+# FRANK hopping (shortened): HOPFL, hip PFL, Raibert, the constant-angle runaway.
+monopod_test(NAME test_frank_hopping_scenario SOURCES test_frank_hopping_scenario.cpp LABEL scenario)
