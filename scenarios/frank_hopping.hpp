@@ -54,6 +54,7 @@ struct EventRow {
   double t = 0;
   bool touchdown = true;
   X x_before = X::Zero(), x_after = X::Zero();
+  bool seed = false;  // the previous run's last touchdown, copied to start this run's first hop
 };
 
 struct RunResult {
@@ -93,6 +94,7 @@ RunResult run(const FrankHoppingParams& o, const laws::RaibertParams& raibert, i
   if (seed) {
     r.events.push_back(*seed);
     r.events.back().run = run_id;
+    r.events.back().seed = true;
     ++touchdowns;
   }
   struct Observer {
@@ -344,7 +346,8 @@ inline FrankHoppingSummary summarize(const frank_hopping_detail::FrankHoppingRes
   const FrankRun ids[3] = {FrankRun::in_place, FrankRun::forward, FrankRun::constant_angle};
   for (int i = 0; i < 3; ++i) {
     for (const auto& e : runs[i]->events)
-      s.events.push_back(FrankEventRecord{ids[i], e.t, e.touchdown ? FrankEventName::touchdown : FrankEventName::takeoff});
+      if (!e.seed)
+        s.events.push_back(FrankEventRecord{ids[i], e.t, e.touchdown ? FrankEventName::touchdown : FrankEventName::takeoff});
     s.faults |= static_cast<unsigned>(runs[i]->faults);
   }
   return s;

@@ -31,7 +31,8 @@ void write_events(const scenarios::frank_hopping_detail::FrankHoppingResult& r, 
   f.precision(12);
   for (const auto* run : {&r.in_place, &r.forward, &r.constant_angle})
     for (const auto& e : run->events)
-      f << e.run << ',' << e.t << ',' << (e.touchdown ? "touchdown" : "takeoff") << ',' << e.x_after(0) << ','
+      if (!e.seed)
+        f << e.run << ',' << e.t << ',' << (e.touchdown ? "touchdown" : "takeoff") << ',' << e.x_after(0) << ','
         << e.x_after(2) << ',' << e.x_after(3) << ',' << e.x_after(4) << ',' << e.x_before(10) << ',' << e.x_after(10)
         << '\n';
 }
