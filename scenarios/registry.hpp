@@ -15,12 +15,13 @@
 #pragma once
 
 #include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/scenarios/frank_hopping_params.hpp>
 #include <monopod/scenarios/hosm_spring_failure_params.hpp>
 #include <monopod/scenarios/scenario.hpp>
 #include <monopod/scenarios/springy_leg_params.hpp>
 
 namespace monopod::scenarios {
 
-using all = scenario_list<SpringyLeg, DampedOscillator, HosmSpringFailure, HosmLandingMap>;
+using all = scenario_list<SpringyLeg, DampedOscillator, HosmSpringFailure, HosmLandingMap, FrankHopping>;
 
 }  // namespace monopod::scenarios

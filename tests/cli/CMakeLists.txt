@@ -96,3 +96,8 @@ set_tests_properties(cli:sweep PROPERTIES LABELS unit)
 monopod_cli_test(sweep_malformed_grid 2 "malformed --grid 'kp=1:2', should be NAME=LO:HI:N" sweep damped-oscillator --out ${out}/sw --grid kp=1:2)
 monopod_cli_test(sweep_unknown_parameter 2 "unknown parameter 'kq', accepted: kp, kd" sweep damped-oscillator --out ${out}/sw --grid kq=1:2:2)
 monopod_cli_test(sweep_nothing 2 "give at least one --grid" sweep damped-oscillator --out ${out}/sw)
+
+# FRANK in the robot catalog: inspect prints its H and bias; its own presets.
+monopod_cli_test(inspect_frank 0 "\"H\": \\[" inspect frank --q 0,0,0.1,0.05,0.5,0.01 --dq 0,0,1,0.5,-0.3,0.2)
+monopod_cli_test(inspect_frank_preset 2 "unknown preset 'nope' for frank, accepted: table1" inspect frank --preset nope --q 0,0,0,0,0.5,0)
+monopod_cli_test(inspect_frank_set 2 "monopod: K = -3 \\(N/m\\), should be > 0" inspect frank --set K=-3 --q 0,0,0,0,0.5,0)

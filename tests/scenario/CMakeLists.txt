@@ -11,3 +11,6 @@ endforeach()
 # The HOSM paper's scenario and its allocation check.
 monopod_test(NAME test_hosm_spring_failure_scenario SOURCES test_hosm_spring_failure_scenario.cpp LABEL scenario)
 monopod_test(NAME test_hosm_loop_alloc SOURCES test_hosm_loop_alloc.cpp LABEL alloc)
+
+# FRANK hopping (shortened): HOPFL, hip PFL, Raibert, the constant-angle runaway.
+monopod_test(NAME test_frank_hopping_scenario SOURCES test_frank_hopping_scenario.cpp LABEL scenario)
