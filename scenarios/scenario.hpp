@@ -43,7 +43,8 @@ struct Failure {
   std::string phase;
   // The one line the CLI prints.
   [[nodiscard]] std::string line() const {
-    return reason + ", at t = " + params::format_number(t_s) + " s in the " + phase + " phase";
+    return reason + (std::isfinite(t_s) ? ", at t = " + params::format_number(t_s) + " s" : std::string()) +
+           " in the " + phase + " phase";
   }
 };
 

@@ -5,6 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <monopod/logger.hpp>
 
 #include <monopod/scenarios/frank_hopping.hpp>
 
@@ -12,7 +17,7 @@ namespace monopod {
 
 namespace {
 void write_log(const scenarios::frank_hopping_detail::FrankHoppingResult& r, const std::filesystem::path& file) {
-  std::ofstream f(file);
+  sim::write_whole_file(file, [&](std::ostream& f) {
   f << "run,t,mode,x,y,theta,phi,L,La,dx,dy,dtheta,dphi,dL,dLa,L_ref,u_leg,u_hip,saturated,theta_td,fx,fy,stop_force,"
        "power\n";
   f.precision(10);
@@ -24,9 +29,10 @@ void write_log(const scenarios::frank_hopping_detail::FrankHoppingResult& r, con
       f << ',' << w.L_ref << ',' << w.u_leg << ',' << w.u_hip << ',' << (w.saturated ? 1 : 0) << ',' << w.theta_td
         << ',' << w.fx << ',' << w.fy << ',' << w.stop_force << ',' << w.power << '\n';
     }
+  });
 }
 void write_events(const scenarios::frank_hopping_detail::FrankHoppingResult& r, const std::filesystem::path& file) {
-  std::ofstream f(file);
+  sim::write_whole_file(file, [&](std::ostream& f) {
   f << "run,t,name,x_foot,theta,phi,L,dL_before,dL_after\n";
   f.precision(12);
   for (const auto* run : {&r.in_place, &r.forward, &r.constant_angle})
@@ -35,47 +41,59 @@ void write_events(const scenarios::frank_hopping_detail::FrankHoppingResult& r, 
         f << e.run << ',' << e.t << ',' << (e.touchdown ? "touchdown" : "takeoff") << ',' << e.x_after(0) << ','
         << e.x_after(2) << ',' << e.x_after(3) << ',' << e.x_after(4) << ',' << e.x_before(10) << ',' << e.x_after(10)
         << '\n';
+  });
 }
 }  // namespace
 
 scenarios::Outcome<scenarios::FrankHoppingSummary> scenarios::FrankHopping::run(const FrankHoppingParams& o,
                                                                                const std::filesystem::path& out) {
-  std::fprintf(stderr, "frank-hopping: in place, forward, constant touchdown angle...\n");
+  const bool files = !out.empty();  // empty: compute only (sweeps)
+  if (files) {
+    std::printf("frank-hopping: in place, forward, constant touchdown angle...\n");
+    std::fflush(stdout);
+  }
   const auto wall0 = std::chrono::steady_clock::now();
   const auto r = scenarios::simulate_frank_hopping(o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   auto s = scenarios::summarize(r, o);
   const double simulated = r.in_place.simulated_s + r.forward.simulated_s + r.constant_angle.simulated_s;
-  s.wall_time_s = wall;
-  s.real_time_factor = simulated / wall;
-  write_log(r, out / "log.csv");
-  write_events(r, out / "events.csv");
+  if (files) {
+    s.wall_time_s = wall;  // measured: left out of a sweep's rows, which are reproducible
+    s.real_time_factor = simulated / wall;
+    write_log(r, out / "log.csv");
+    write_events(r, out / "events.csv");
+  }
 
-  const auto show = [](const char* what, const HopRunSummary& h) {
-    const auto v = [](const std::optional<double>& x) { return x ? *x : NAN; };
-    std::printf("  %-15s hops %3d (fell: %s)  apex %.4f +- %.4f m  speed %.3f m/s  step %.3f m  stance %.3f s  "
-                "flight %.3f s  L rms %.2e m  |phi| max %.2f deg  saturated %.4f  work/hop %.3f J\n",
-                what, h.hops, h.fell ? "yes" : "no", v(h.apex_height_mean_m), v(h.apex_height_std_m),
-                v(h.forward_speed_mean_mps), v(h.step_length_mean_m), v(h.stance_time_mean_s), v(h.flight_time_mean_s),
-                v(h.leg_length_tracking_rms_m), v(h.body_angle_max_deg), v(h.current_saturated_fraction),
-                v(h.energy_per_hop_J));
+  // The paper reports no hopping figures of its own (its experiment is the step-length one);
+  // the rows hold our figures against what the run asks for.
+  using opt = std::optional<double>;
+  std::vector<FigureRow> rows = {
+      {"in place: hops", "(>= 20 asked)", opt(s.in_place.hops), "", "", true},
+      {"in place: apex height mean", "(target " + monopod::params::format_number(o.reference.apex_height) + " m)",
+       s.in_place.apex_height_mean_m, "m", "", true},
+      {"in place: apex height std", "(not reported)", s.in_place.apex_height_std_m, "m", "", false},
+      {"in place: leg-length tracking RMS", "(not reported)", s.in_place.leg_length_tracking_rms_m, "m", "", false},
+      {"forward: hops", "(>= 20 asked)", opt(s.forward.hops), "", "", false},
+      {"forward: speed mean", "xr' = " + monopod::params::format_number(o.xr_dot) + " m/s commanded", s.forward.forward_speed_mean_mps, "m/s",
+       "with a fixed theta0 = -3 deg, eq. (22) regulates to the speed whose neutral angle is theta0: not 0.4 m/s on "
+       "our model (it lies between -3.9 and -5 deg)",
+       true},
+      {"forward: step length mean", "(not reported)", s.forward.step_length_mean_m, "m", "", false},
+      {"forward: body angle max", "(not reported)", s.forward.body_angle_max_deg, "deg", "", false},
+      {"forward: current saturated fraction", "(not reported)", s.forward.current_saturated_fraction, "", "", false},
+      {"constant angle: ran away at hop", "runs away (SEED-NOTES)", s.constant_angle_runaway_hop, "",
+       "null: it did not run away", true},
   };
-  std::printf("frank-hopping: figures over the last %d hops of each run (Raibert K = %.3g rad/(m/s))\n",
-              o.measured_hops, o.K_raibert);
-  show("in place", s.in_place);
-  show("forward", s.forward);
-  show("constant angle", s.constant_angle);
-  if (s.constant_angle_runaway_hop)
-    std::printf("  constant touchdown angle (K = 0) from the %.3f m/s gait: ran away at hop %.0f (speed off by > %.2f m/s%s)\n",
-                s.constant_angle_start_speed_mps.value_or(NAN), *s.constant_angle_runaway_hop, o.runaway_margin,
-                s.constant_angle.fell ? ", then fell" : "");
-  else
-    std::printf("  constant touchdown angle: did not run away in %d hops\n", s.constant_angle.hops);
-  std::printf("  simulated %.3f s in %.3f s wall: %.2fx real time; faults %u\n", simulated, wall, simulated / wall,
-              s.faults);
-  const bool ok = s.faults == 0 && !s.in_place.fell && !s.forward.fell && s.in_place.hops >= o.hops_in_place &&
-                  s.forward.hops >= o.hops_forward;
-  return {s, ok ? Status::ok : Status::failed};
+  std::optional<Failure> failure;
+  if (any(static_cast<Fault>(s.faults)))
+    failure = Failure{fault_reason(static_cast<Fault>(s.faults)), NAN, "hopping"};
+  else if (s.in_place.fell || s.in_place.hops < o.hops_in_place)
+    failure = Failure{"the robot fell or stopped after " + std::to_string(s.in_place.hops) + " hops", NAN, "in place"};
+  else if (s.forward.fell || s.forward.hops < o.hops_forward)
+    failure = Failure{"the robot fell or stopped after " + std::to_string(s.forward.hops) + " hops", NAN, "forward"};
+  if (files)
+    std::printf("  simulated %.3f s in %.3f s wall: %.2fx real time\n", simulated, wall, simulated / wall);
+  return outcome(s, std::move(failure), std::move(rows));
 }
 
 }  // namespace monopod
