@@ -15,6 +15,7 @@
 // Allocation-free, const, scalar-templated like SpringyDip.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include <monopod/robots/springy_dip.hpp>
@@ -178,5 +179,28 @@ class RigidDip {
   Springy springy_;
   S q2_;
 };
+
+// The floating rigid robot's state (x, y, q1, q3, their rates, the contact's tangential
+// deformation u) from the floating springy robot's (x, y, q1, q2, q3, rates, u: the first 11
+// components of x) by an instantaneous lock of joint 2. The rates keep the momenta conjugate
+// to (x, y, q1, q3) -- the linear momentum and the angular momentum about the foot -- so a
+// spring still moving hands the rigid robot the same momentum: H_rr dq_r = (H dq)_r over
+// the rows r = (x, y, q1, q3).
+template <class S, class Vector>
+[[nodiscard]] Eigen::Matrix<S, 9, 1> lock_joint2(const SpringyDip<S>& robot, const Vector& x) {
+  const Eigen::Matrix<S, 5, 5> H = robot.mass_matrix(x.template head<5>());
+  const Eigen::Matrix<S, 5, 1> momentum = H * x.template segment<5>(5);
+  constexpr int keep[4] = {0, 1, 2, 4};
+  Eigen::Matrix<S, 4, 4> Hrr;
+  Eigen::Matrix<S, 4, 1> pr;
+  for (int i = 0; i < 4; ++i) {
+    pr(i) = momentum(keep[i]);
+    for (int j = 0; j < 4; ++j) Hrr(i, j) = H(keep[i], keep[j]);
+  }
+  const Eigen::Matrix<S, 4, 1> dqr = Hrr.ldlt().solve(pr);
+  Eigen::Matrix<S, 9, 1> xr;
+  xr << x(0), x(1), x(2), x(4), dqr, x(10);
+  return xr;
+}
 
 }  // namespace monopod::robots

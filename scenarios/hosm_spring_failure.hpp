@@ -313,18 +313,7 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
     const Rigid rigid{robot, *res.q2_locked};
     const robots::FloatingPlant rigid_plant{rigid, ground};
     const X& xs = res.hosm.x_at_track;
-    const Eigen::Matrix<double, 5, 5> H = robot.mass_matrix(xs.head<5>());
-    const Eigen::Matrix<double, 5, 1> momentum = H * xs.segment<5>(5);
-    constexpr int keep[4] = {0, 1, 2, 4};
-    Eigen::Matrix4d Hrr;
-    Eigen::Vector4d pr;
-    for (int i = 0; i < 4; ++i) {
-      pr(i) = momentum(keep[i]);
-      for (int j = 0; j < 4; ++j) Hrr(i, j) = H(keep[i], keep[j]);
-    }
-    const Eigen::Vector4d dqr = Hrr.ldlt().solve(pr);
-    Eigen::Matrix<double, 9, 1> xr;
-    xr << xs(0), xs(1), xs(2), xs(4), dqr, xs(10);
+    const Eigen::Matrix<double, 9, 1> xr = robots::lock_joint2(robot, xs);
     const auto rigid_ctrl = laws::icra_balance<window, robots::Angle::absolute>(rigid, plan, o.tick, lo) |
                             laws::LagReference{o.pole, xs(2) + xs(4)};
     integrators::AdaptiveOptions io;

@@ -203,25 +203,12 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
 
   // ---- tracking, rigid leg: joint 2 locked at the static balance of the springy robot
   // (qa = 0), started from the springy state at t0: the same foot position, q1 and q3,
-  // and the velocities of an instantaneous lock of joint 2, which keep the momenta
-  // conjugate to (x, y, q1, q3) -- the linear momentum and the angular momentum about the
-  // foot -- so a spring still moving at t0 does not hand the rigid robot a different
-  // momentum: H_rr dq_r = (H dq)_r over the rows r = (x, y, q1, q3).
+  // and the velocities of an instantaneous lock of joint 2 (robots::lock_joint2), which
+  // keep the linear momentum and the angular momentum about the foot.
   result.q2_locked = robots::balance_point(robot, 0.0, robots::Angle::relative).q(1);
   const Rigid rigid{robot, result.q2_locked};
   const robots::FloatingPlant rigid_plant{rigid, ground};
-  const Eigen::Matrix<double, 5, 5> H = robot.mass_matrix(xs.template head<5>());
-  const Eigen::Matrix<double, 5, 1> momentum = H * xs.template segment<5>(5);
-  constexpr int keep[4] = {0, 1, 2, 4};
-  Eigen::Matrix4d Hrr;
-  Eigen::Vector4d pr;
-  for (int i = 0; i < 4; ++i) {
-    pr(i) = momentum(keep[i]);
-    for (int j = 0; j < 4; ++j) Hrr(i, j) = H(keep[i], keep[j]);
-  }
-  const Eigen::Vector4d dqr = Hrr.ldlt().solve(pr);
-  Eigen::Matrix<double, 9, 1> xr;
-  xr << xs(0), xs(1), xs(2), xs(4), dqr, xs(10);
+  const Eigen::Matrix<double, 9, 1> xr = robots::lock_joint2(robot, xs);
   // The linear theory q_t' = l1 (q_t - qc) from the springy qa at t0 (= the rigid qa:
   // same q3) rides along as a block with continuous state, integrated with the plant.
   const auto rigid_ctrl =
