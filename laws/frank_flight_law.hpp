@@ -8,12 +8,15 @@
 // Ports
 //   inputs   sig::q<6>, sig::dq<6>;  sig::theta_td 1 [rad]
 //   outputs  sig::flight_current 2 [A]  (u_leg, u_hip) before the current limit
+//            sig::flight_status   nonfinite_input / implausible_input / nonfinite_output:
+//                                 the safe output (0, 0), both drives off
 //   direct feedthrough: yes.  No state.
 #pragma once
 
 #include <string_view>
 
 #include <monopod/laws/frank_law_params.hpp>
+#include <monopod/input_faults.hpp>
 #include <monopod/params.hpp>
 #include <monopod/robots/frank.hpp>
 #include <monopod/robots/frank_signals.hpp>
@@ -33,7 +36,7 @@ class FrankFlightLaw {
  public:
   using scalar = double;
   using inputs = signals<sig::q<6>, sig::dq<6>, sig::theta_td>;
-  using outputs = signals<sig::flight_current>;
+  using outputs = signals<sig::flight_current, sig::flight_status>;
   static constexpr bool direct_feedthrough = true;
   static constexpr std::string_view name = "flight_law";
   struct state {};
@@ -47,11 +50,20 @@ class FrankFlightLaw {
     const auto& q = get<sig::q<6>>(in);
     const auto& v = get<sig::dq<6>>(in);
     const auto& r = robot_.params();
+    auto& u = get<sig::flight_current>(out);
+    Fault& status = get<sig::flight_status>(out);
+    status = input_faults(q, v, get<sig::theta_td>(in));
+    if (any(status)) {
+      u.setZero();
+      return;
+    }
     const double torque = p_.k_theta * (get<sig::theta_td>(in) - q(F::itheta)) - p_.d_theta * v(F::itheta);
     const double force = r.K * robot_.main_compression(q) - p_.k_La * q(F::iLa) - p_.d_La * v(F::iLa);
-    auto& u = get<sig::flight_current>(out);
     u << force / r.nu, -torque / (r.N * r.Kt);
-    if (!u.allFinite()) u.setZero();
+    if (!u.allFinite()) {
+      u.setZero();
+      status = Fault::nonfinite_output;
+    }
   }
 
  private:

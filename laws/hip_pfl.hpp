@@ -27,15 +27,21 @@
 //   inputs   sig::q<6>   [m, m, rad, rad, m, m]        FRANK's q (stance: foot pinned)
 //            sig::dq<6>  [m/s, m/s, rad/s, rad/s, m/s, m/s]
 //   outputs  sig::hip_input [A, A/s, A/s^2, A/s^2 per A]  (u_hip, u_hip', delta1, delta2)
+//            sig::hip_status  nonfinite_input / implausible_input (an input beyond
+//                             monopod::sensor_limit), singular_configuration (Omega_theta = 0:
+//                             the hip cannot act on the leg, only at a leg length L < 0),
+//                             nonfinite_output; each gives the safe output 0 (no hip current)
 //   direct feedthrough: yes.  No state.  No allocation.
 #pragma once
 
+#include <cmath>
 #include <string_view>
 
 #include <Eigen/Core>
 
 #include <monopod/laws/frank_stance_jets.hpp>
 #include <monopod/laws/frank_law_params.hpp>
+#include <monopod/input_faults.hpp>
 #include <monopod/params.hpp>
 #include <monopod/robots/frank_signals.hpp>
 
@@ -45,7 +51,7 @@ class HipPfl {
  public:
   using scalar = double;
   using inputs = signals<sig::q<6>, sig::dq<6>>;
-  using outputs = signals<sig::hip_input>;
+  using outputs = signals<sig::hip_input, sig::hip_status>;
   static constexpr bool direct_feedthrough = true;
   static constexpr std::string_view name = "hip_pfl";
   struct state {};
@@ -112,13 +118,22 @@ class HipPfl {
   void output(const state&, const In& in, Out& out, double) const {
     const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);
     auto& h = get<sig::hip_input>(out);
-    if (!q.allFinite() || !v.allFinite()) {
-      h.setZero();
+    auto& status = get<sig::hip_status>(out);
+    h.setZero();
+    status = input_faults(q, v);
+    if (any(status)) return;
+    double om, xi, omp, ka;
+    coefficients(q(robots::Frank<double>::iL), om, xi, omp, ka);
+    if (!(std::abs(om) > 1e-9)) {  // checked before eq. (19) divides by it
+      status = Fault::singular_configuration;
       return;
     }
     const Derivatives d = derivatives(q, v);
     h << d.u, d.du, d.delta1, d.delta2;
-    if (!h.allFinite()) h.setZero();
+    if (!h.allFinite()) {
+      h.setZero();
+      status = Fault::nonfinite_output;
+    }
   }
 
  private:

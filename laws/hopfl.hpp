@@ -24,8 +24,10 @@
 // (The printed eq. 10 reads K_dd (L_ref - L) and K_ddd (L_ref'' - L''): dots lost.)
 // L'' and L''' are the model's (from q, q' and the hip input), as the paper says.
 //
-// Faults: a non-finite input, or |gamma~| below 1e-9 of |gamma_L| (the SEA lost its grip on
-// L), gives u_leg = 0 and Fault::nonfinite_input / singular_configuration on hopfl_status.
+// Faults: a non-finite input or one beyond monopod::sensor_limit, or |gamma~| below 1e-9 of
+// |gamma_L| (the SEA lost its grip on L), gives u_leg = 0 and Fault::nonfinite_input /
+// implausible_input / singular_configuration on hopfl_status, nothing computed with the
+// value.
 //
 // Ports
 //   inputs   sig::q<6>, sig::dq<6>  FRANK's state (stance: foot pinned)
@@ -46,6 +48,7 @@
 
 #include <monopod/laws/frank_stance_jets.hpp>
 #include <monopod/laws/frank_law_params.hpp>
+#include <monopod/input_faults.hpp>
 #include <monopod/params.hpp>
 #include <monopod/robots/frank_signals.hpp>
 
@@ -105,8 +108,8 @@ class Hopfl {
   };
   Result solve(const Vec6& q, const Vec6& v, const Eigen::Matrix<double, 5, 1>& ref, const Eigen::Vector4d& hip) const {
     Result r;
-    if (!q.allFinite() || !v.allFinite() || !ref.allFinite() || !hip.allFinite()) {
-      r.fault = Fault::nonfinite_input;
+    if (const Fault bad = input_faults(q, v, ref, hip); any(bad)) {
+      r.fault = bad;
       return r;
     }
     const double u = hip(0), du = hip(1), d1 = hip(2), d2 = hip(3);

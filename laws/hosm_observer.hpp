@@ -39,6 +39,12 @@
 //                   equivalent (filtered) injection.
 // The first update sets x = w (e = 0); theta starts at theta0 (default zero).
 // No division by e anywhere, sqrt of |e| only: no NaN at e = 0.
+// Divergence guard: an update whose estimate leaves the plausible box |Ks_hat| <= Ks_max,
+// |Ds_hat| <= Ds_max (HosmGains), or whose error |e| exceeds e_max, or that is not finite, is
+// refused: the last accepted estimate is held, the observer restarts its error at x = w at
+// that tick (the finite-time convergence starts again from the held theta), and the
+// update reports observer_divergence. A diverged observer never passes on an estimate outside
+// the box.
 //
 // Ports (n = 3: q = (q1, q2, q3))
 //   inputs   sig::q<3>         [rad, m, rad]     joint positions (q1 absolute, from an IMU)
@@ -47,8 +53,10 @@
 //            sig::foot_force   [N]   (fx, fy)    floating model only: ground force on the foot
 //   outputs  sig::spring_hat   [N/m, N s/m]  2   (Ks_hat, Ds_hat)
 //            sig::hosm_error   [rad/s]           e at the last update
-//            sig::hosm_status                    nonfinite_input (estimates held), or
-//                                                singular_configuration (model not solvable)
+//            sig::hosm_status                    nonfinite_input or implausible_input (an
+//                                                input beyond monopod::sensor_limit: estimates
+//                                                held), singular_configuration (model not
+//                                                solvable), observer_divergence (see below)
 //   direct feedthrough: no (outputs are the state), so it may sit after the torque map it
 //   feeds through laws::SpringForceEstimate; it reads the tick-start bus in update().
 // Discrete state only: (x = qa'_hat, theta_hat, G_k, f_k of the last tick, e, started).
@@ -92,6 +100,10 @@ struct HosmGains {
   double k2 = 9.9e3;   // adaptation gain of Ks_hat
   double k3 = 18.26;   // adaptation gain of Ds_hat
   Eigen::Vector2d theta0 = Eigen::Vector2d::Zero();  // (Ks_hat, Ds_hat) at the first update
+  // Divergence guard: the plausible box of the estimates and the largest plausible error.
+  double Ks_max = 1e6;  // N/m: three orders above any leg spring of the presets
+  double Ds_max = 1e4;  // N s/m
+  double e_max = 1e3;   // rad/s on the torso-rate channel
   void validate() const {
     const auto pos = [](const char* n, double v) {
       if (!(v > 0.0) || !std::isfinite(v))
@@ -100,9 +112,17 @@ struct HosmGains {
     pos("k1", k1);
     pos("k2", k2);
     pos("k3", k3);
-    if (!std::isfinite(theta0(0)) || !std::isfinite(theta0(1)))
+    pos("Ks_max", Ks_max);
+    pos("Ds_max", Ds_max);
+    pos("e_max", e_max);
+    if (!std::isfinite(theta0(0)) || !std::isfinite(theta0(1)) || !plausible(theta0))
       throw std::invalid_argument("theta0 = (" + detail::number(theta0(0)) + ", " + detail::number(theta0(1)) +
-                                  "), should be finite");
+                                  "), should be finite and within (Ks_max, Ds_max) = (" + detail::number(Ks_max) +
+                                  ", " + detail::number(Ds_max) + ")");
+  }
+  // Inside the plausible box (false for NaN).
+  [[nodiscard]] bool plausible(const Eigen::Vector2d& theta) const noexcept {
+    return std::abs(theta(0)) <= Ks_max && std::abs(theta(1)) <= Ds_max;
   }
 };
 
@@ -267,8 +287,8 @@ struct HosmObserver {
     const double tau3 = get<sig::tau3>(in);
     Eigen::Vector2d ff = Eigen::Vector2d::Zero();
     if constexpr (Model == RegressorModel::floating) ff = get<sig::foot_force>(in);
-    if (!q.allFinite() || !dq.allFinite() || !std::isfinite(tau3) || !ff.allFinite()) {
-      s.fault = Fault::nonfinite_input;  // estimates held
+    if (const Fault bad = detail::input_faults(q, dq, tau3, ff); any(bad)) {
+      s.fault = bad;  // estimates held; nothing computed with the value
       return;
     }
     const Regressor r = regressor(q, dq, tau3, ff);
@@ -279,8 +299,15 @@ struct HosmObserver {
     const double w = A == Angle::absolute ? dq(0) + dq(2) : dq(2);
     HosmEstimator::State next = s.est;
     est_.template step<Step>(next, w, r.G, r.f, dt);
-    if (!next.theta.allFinite() || !std::isfinite(next.x)) {
-      s.fault = Fault::nonfinite_output;  // never passed on: the last finite estimate is kept
+    if (!std::isfinite(next.x) || !std::isfinite(next.e) || !(std::abs(next.e) <= est_.gains.e_max) ||
+        !est_.gains.plausible(next.theta)) {
+      // Never passed on: the last accepted estimate is held and the error restarts at zero
+      // from this tick (x = w), as after the first update.
+      s.est.x = w;
+      s.est.e = 0.0;
+      s.est.G = r.G;
+      s.est.f = r.f;
+      s.fault = Fault::observer_divergence;
       return;
     }
     s.est = next;

@@ -17,6 +17,10 @@
 // Ports
 //   inputs   sig::mode_clock 2 [s, m/s]  (tau, Ltd) from FrankPlant;  sig::stance 1
 //   outputs  sig::leg_ref 5 [m, m/s, m/s^2, m/s^3, m/s^4]  (l0 and zeros in flight)
+//            sig::leg_ref_status  nonfinite_input / implausible_input of the clock or the mode
+//                                 flag, or a stance clock so long that e^(sigma tau) exceeds
+//                                 e^40 (no bounce lasts that long: implausible_input); each
+//                                 gives the rest-length reference (l0, 0, 0, 0, 0)
 //   direct feedthrough: yes.  No state.
 #pragma once
 
@@ -28,6 +32,7 @@
 #include <string_view>
 
 #include <monopod/laws/frank_law_params.hpp>
+#include <monopod/input_faults.hpp>
 #include <monopod/params.hpp>
 #include <monopod/robots/frank_params.hpp>
 #include <monopod/robots/frank_signals.hpp>
@@ -38,7 +43,7 @@ class LegLengthReference {
  public:
   using scalar = double;
   using inputs = signals<sig::mode_clock, sig::stance>;
-  using outputs = signals<sig::leg_ref>;
+  using outputs = signals<sig::leg_ref, sig::leg_ref_status>;
   static constexpr bool direct_feedthrough = true;
   static constexpr std::string_view name = "leg_reference";
   struct state {};
@@ -53,11 +58,16 @@ class LegLengthReference {
   state initial_state() const { return {}; }
   double takeoff_rate() const noexcept { return v_to_; }
 
+  // The growth rate sigma of the bounce after a touchdown at leg rate Ltd.
+  double growth(double Ltd) const {
+    const double vtd = std::min(Ltd, -1e-3);  // a touchdown always compresses; guard the log
+    return p_.omega / std::numbers::pi * std::log(v_to_ / -vtd);
+  }
   // (L_ref, L_ref', ..., L_ref'''') at time tau after a touchdown at leg rate Ltd.
   Eigen::Matrix<double, 5, 1> at(double tau, double Ltd) const {
-    const double vtd = std::min(Ltd, -1e-3);  // a touchdown always compresses; guard the log
+    const double vtd = std::min(Ltd, -1e-3);
     const double w = p_.omega;
-    const double sigma = w / std::numbers::pi * std::log(v_to_ / -vtd);
+    const double sigma = growth(Ltd);
     const std::complex<double> s{sigma, w};
     const double a = vtd / w;
     std::complex<double> z = std::exp(s * tau);
@@ -73,9 +83,13 @@ class LegLengthReference {
   template <class In, class Out>
   void output(const state&, const In& in, Out& out, double) const {
     auto& r = get<sig::leg_ref>(out);
+    Fault& status = get<sig::leg_ref_status>(out);
     const auto clock = get<sig::mode_clock>(in);
-    if (get<sig::stance>(in) == 0.0 || !clock.allFinite()) {
-      r << l0_, 0, 0, 0, 0;
+    r << l0_, 0, 0, 0, 0;
+    status = input_faults(clock, get<sig::stance>(in));
+    if (any(status) || get<sig::stance>(in) == 0.0) return;
+    if (growth(clock(1)) * clock(0) > 40.0) {
+      status = Fault::implausible_input;
       return;
     }
     r = at(clock(0), clock(1));

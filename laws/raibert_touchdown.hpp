@@ -10,12 +10,15 @@
 // Ports
 //   inputs   sig::q<6>, sig::dq<6>   FRANK's state
 //   outputs  sig::theta_td 1 [rad]   commanded touchdown leg angle
+//            sig::touchdown_status   nonfinite_input / implausible_input: theta_TD = theta0 of
+//                                    the command (no speed correction); nonfinite_output: the same
 //   direct feedthrough: yes.  No state.
 #pragma once
 
 #include <string_view>
 
 #include <monopod/laws/frank_law_params.hpp>
+#include <monopod/input_faults.hpp>
 #include <monopod/params.hpp>
 #include <monopod/robots/frank.hpp>
 #include <monopod/robots/frank_signals.hpp>
@@ -26,7 +29,7 @@ class RaibertTouchdown {
  public:
   using scalar = double;
   using inputs = signals<sig::q<6>, sig::dq<6>>;
-  using outputs = signals<sig::theta_td>;
+  using outputs = signals<sig::theta_td, sig::touchdown_status>;
   static constexpr bool direct_feedthrough = true;
   static constexpr std::string_view name = "raibert_touchdown";
   struct state {};
@@ -42,8 +45,18 @@ class RaibertTouchdown {
   }
   template <class In, class Out>
   void output(const state&, const In& in, Out& out, double t) const {
-    const double a = angle(get<sig::q<6>>(in), get<sig::dq<6>>(in), t);
-    get<sig::theta_td>(out) = std::isfinite(a) ? a : 0.0;
+    const auto& q = get<sig::q<6>>(in);
+    const auto& v = get<sig::dq<6>>(in);
+    const double safe = t >= p_.t_switch ? p_.theta0_2 : p_.theta0;
+    Fault& status = get<sig::touchdown_status>(out);
+    status = input_faults(q, v);
+    if (any(status)) {
+      get<sig::theta_td>(out) = safe;
+      return;
+    }
+    const double a = angle(q, v, t);
+    if (!std::isfinite(a)) status = Fault::nonfinite_output;
+    get<sig::theta_td>(out) = std::isfinite(a) ? a : safe;
   }
 
  private:

@@ -13,6 +13,7 @@
 // "duplicate output"), so blocks that sit in the same chain cannot all write sig::status.
 #pragma once
 
+#include <monopod/input_faults.hpp>
 #include <monopod/robots/dip_signals.hpp>
 #include <monopod/scalar.hpp>
 #include <monopod/signal.hpp>
@@ -46,26 +47,8 @@ inline bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
     if (!finite(m.derived().coeff(i))) return false;
   return true;
 }
-// The fault of one input value: none, nonfinite_input (NaN, Inf) or implausible_input
-// (finite, beyond monopod::sensor_limit). Computes nothing that could trap.
-template <class S>
-inline Fault input_fault(const S& x) noexcept
-  requires(!std::is_base_of_v<Eigen::EigenBase<S>, S>)
-{
-  const double v = monopod::value_of(x);
-  if (!std::isfinite(v)) return Fault::nonfinite_input;
-  return (v <= sensor_limit && v >= -sensor_limit) ? Fault::none : Fault::implausible_input;
-}
-template <class Derived>
-inline Fault input_fault(const Eigen::MatrixBase<Derived>& m) noexcept {
-  Fault f = Fault::none;
-  for (int i = 0; i < m.size(); ++i) f |= input_fault(m.derived().coeff(i));
-  return f;
-}
-// The faults of several inputs together (none: every value usable).
-template <class... V>
-inline Fault input_faults(const V&... v) noexcept {
-  return (Fault::none | ... | input_fault(v));
-}
+// The input checks of <monopod/input_faults.hpp>, as the laws have always called them.
+using monopod::input_fault;
+using monopod::input_faults;
 }  // namespace laws::detail
 }  // namespace monopod

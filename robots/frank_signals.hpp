@@ -13,6 +13,8 @@
 //   sig::leg_state   4  m, m/s, m/s^2, m/s^3          L, L', L'', L''' of the model
 //   sig::v_leg       1  m/s^4  commanded leg-length jounce v_L (eq. 10)
 //   sig::theta_td    1  rad    commanded touchdown leg angle (eq. 22)
+//   sig::hopfl_status, leg_ref_status, hip_status, touchdown_status, flight_status,
+//   currents_status     fault bits of each law of the hopping controller
 #pragma once
 
 #include <monopod/signal.hpp>
@@ -31,6 +33,11 @@ MONOPOD_SIGNAL_TAG(leg_state, "m, m/s, m/s^2, m/s^3", "leg length and its first 
 MONOPOD_SIGNAL_TAG(v_leg, "m/s^4", "commanded leg-length jounce v_L");
 MONOPOD_SIGNAL_TAG(theta_td, "rad", "commanded touchdown leg angle");
 MONOPOD_SIGNAL_TAG(hopfl_status, "-", "HOPFL fault bits");
+MONOPOD_SIGNAL_TAG(leg_ref_status, "-", "leg-length reference fault bits");
+MONOPOD_SIGNAL_TAG(hip_status, "-", "hip PFL fault bits");
+MONOPOD_SIGNAL_TAG(touchdown_status, "-", "touchdown-angle law fault bits");
+MONOPOD_SIGNAL_TAG(flight_status, "-", "flight law fault bits");
+MONOPOD_SIGNAL_TAG(currents_status, "-", "current selection and limit fault bits");
 }  // namespace tag
 
 namespace sig {
@@ -46,5 +53,10 @@ using leg_state = signal<tag::leg_state, 4>;
 using v_leg = signal<tag::v_leg, 1>;
 using theta_td = signal<tag::theta_td, 1>;
 using hopfl_status = fault_signal<tag::hopfl_status>;
+using leg_ref_status = fault_signal<tag::leg_ref_status>;
+using hip_status = fault_signal<tag::hip_status>;
+using touchdown_status = fault_signal<tag::touchdown_status>;
+using flight_status = fault_signal<tag::flight_status>;
+using currents_status = fault_signal<tag::currents_status>;
 }  // namespace sig
 }  // namespace monopod

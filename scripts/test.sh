@@ -2,7 +2,8 @@
 # The whole test suite, in three builds:
 #   1. BUILD_DIR (Release): everything, then every test ctest runs by default;
 #   2. BUILD_DIR-sanitize: the library's tests built with AddressSanitizer and
-#      UndefinedBehaviorSanitizer (MONOPOD_SANITIZE), then the unit, fault and alloc tests;
+#      UndefinedBehaviorSanitizer (MONOPOD_SANITIZE) at -O1 with assertions on (Eigen's
+#      included), then the unit, fault and alloc tests;
 #   3. BUILD_DIR-fuzz (clang 14): the libFuzzer targets, each run 10 s on its corpus.
 # Installs what is missing with apt-get (scripts/install-deps.sh) first.
 # Usage: bash scripts/test.sh [BUILD_DIR]   (default: build). MONOPOD_QUICK=1: build 1 only.
@@ -16,7 +17,7 @@ ctest --test-dir "$build" --output-on-failure -j"$jobs"
 [ "${MONOPOD_QUICK:-0}" = 1 ] && exit 0
 
 echo "test: sanitizers (ASan + UBSan)"
-cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Release -DMONOPOD_SANITIZE=ON -DMONOPOD_BUILD_APPS=OFF \
+cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DMONOPOD_SANITIZE=ON -DMONOPOD_BUILD_APPS=OFF \
       -DMONOPOD_BUILD_BENCHMARKS=OFF -DMONOPOD_BUILD_EXAMPLES=OFF
 cmake --build "$build-sanitize" -j"$jobs"
 ctest --test-dir "$build-sanitize" --output-on-failure -j"$jobs" -L "unit|fault|alloc"

@@ -133,10 +133,17 @@ RunReport run_into(const typename S::params& p, const std::filesystem::path& out
     j["failure"] = {{"reason", e.what()}, {"t_s", nullptr}, {"phase", nullptr}};
     report.failure = e.what();
   }
-  sim::write_whole_file(out / "summary.json", [&](std::ostream& f) { f << j.dump(2) << '\n'; });
+  std::string where = "logs up to the failure and summary.json in " + out.string();
+  try {
+    sim::write_whole_file(out / "summary.json", [&](std::ostream& f) { f << j.dump(2) << '\n'; });
+  } catch (const std::exception& e) {  // a disk that filled: the run failed, not the input
+    if (report.ok) report.failure = e.what();
+    report.ok = false;
+    where = std::string("and summary.json could not be written either: ") + e.what();
+  }
   if (!report.ok)
-    std::fprintf(stderr, "monopod: %s failed: %s (logs up to the failure and summary.json in %s)\n",
-                 std::string(S::name).c_str(), report.failure.c_str(), out.string().c_str());
+    std::fprintf(stderr, "monopod: %s failed: %s (%s)\n", std::string(S::name).c_str(), report.failure.c_str(),
+                 where.c_str());
   return report;
 }
 

@@ -27,6 +27,7 @@ enum class Fault : std::uint32_t {
   preview_underrun = 1u << 4,     // the preview window ran short of command samples
   event_overflow = 1u << 5,       // more guard crossings in one tick than the runner allows (Zeno)
   implausible_input = 1u << 6,    // a finite block input beyond sensor_limit (a sensor fault)
+  observer_divergence = 1u << 7,  // an observer's estimate or error left its plausible range
 };
 // A sensor value beyond this magnitude (in the signal's SI unit: rad, m, rad/s, m/s, N m) is
 // a fault, not a measurement: the laws refuse it before computing with it, so their products
@@ -51,6 +52,7 @@ constexpr Fault operator&(Fault a, Fault b) noexcept {
     case Fault::preview_underrun: return "the preview window ran short of command samples";
     case Fault::event_overflow: return "more events in one tick than the runner allows (Zeno)";
     case Fault::implausible_input: return "a block input exceeded the sensor limit (1e6)";
+    case Fault::observer_divergence: return "an observer's estimate left its plausible range";
   }
   return "an unknown fault";
 }

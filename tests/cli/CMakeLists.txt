@@ -101,3 +101,8 @@ monopod_cli_test(sweep_nothing 2 "give at least one --grid" sweep damped-oscilla
 monopod_cli_test(inspect_frank 0 "\"H\": \\[" inspect frank --q 0,0,0.1,0.05,0.5,0.01 --dq 0,0,1,0.5,-0.3,0.2)
 monopod_cli_test(inspect_frank_preset 2 "unknown preset 'nope' for frank, accepted: table1" inspect frank --preset nope --q 0,0,0,0,0.5,0)
 monopod_cli_test(inspect_frank_set 2 "monopod: K = -3 \\(N/m\\), should be > 0" inspect frank --set K=-3 --q 0,0,0,0,0.5,0)
+# A disk that fills during a run, on a real tmpfs of 16 kB (skipped where it cannot be
+# mounted: not root).
+add_test(NAME cli:disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:monopod_cli>
+                                    ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli:disk_full PROPERTIES LABELS unit SKIP_RETURN_CODE 77 RUN_SERIAL ON)

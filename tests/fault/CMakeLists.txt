@@ -3,6 +3,9 @@
 monopod_test(NAME fault_sensor SOURCES test_sensor_faults.cpp LABEL fault)
 monopod_test(NAME fault_integrator SOURCES test_integrator_divergence.cpp LABEL fault)
 target_include_directories(fault_integrator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+monopod_test(NAME fault_observer SOURCES test_observer_faults.cpp LABEL fault)
+target_include_directories(fault_observer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+monopod_test(NAME fault_frank SOURCES test_frank_faults.cpp LABEL fault)
 # Soak: 1e5 ticks (100 s simulated) in every run; 1e7 ticks (2.8 h simulated) only with
 # `ctest -C soak -L soak` (minutes of wall time: not in the default run).
 monopod_test(NAME fault_soak SOURCES test_soak.cpp LABEL soak)

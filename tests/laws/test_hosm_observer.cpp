@@ -10,6 +10,7 @@
 #include <monopod/laws/hosm_observer.hpp>
 #include <monopod/robots/presets.hpp>
 
+#include "hosm_robot_trajectory.hpp"
 #include "laws_test_support.hpp"
 
 using namespace monopod;
@@ -177,53 +178,24 @@ TEST_CASE("HOSM estimator: no NaN from sgn and fractional powers at e = 0") {
 namespace {
 using Robot = robots::SpringyDip<double>;
 
-// The pinned-foot robot (the foot held at the origin: stance without slip) with a hip torque
-// that keeps the torso swinging and the spring moving; the true spring is K = 1000, D = 8
-// (the failed spring). RK4 at 1e-4 s, the torque evaluated at every stage (a continuous
-// controller, as in the scenario), the observer updated every 1 ms. The floating regressor
-// is fed the exact ground force that holds the foot: f = (H5 ddq5 + C5) on the foot rows with
-// the foot's acceleration zero.
+// The observer on the pinned-foot robot's samples (hosm_robot_trajectory.hpp), updated
+// every h.
 template <RegressorModel Model, HosmStep Step>
 Convergence run_robot(double t_end, double tol, double& max_abs_e) {
-  const Robot truth{robots::presets::hosm_failed()};
   const Robot nominal{robots::presets::hosm()};  // the observer's model: its K, D are unused
   const laws::HosmObserver<Step, Model> obs{nominal};
   auto st = obs.initial_state();
   Convergence c;
   bool inside = false;
   max_abs_e = 0.0;
-  constexpr int sub = 10;
-  const auto torque = [](double t, const Eigen::Vector3d& q, const Eigen::Vector3d& dq) {
-    // PD on the relative hip angle toward a two-tone reference: torso swings, spring rings
-    const double ref = 0.3 * std::sin(2 * M_PI * 1.1 * t) + 0.15 * std::sin(2 * M_PI * 3.7 * t);
-    return -40.0 * (q(2) - ref) - 2.0 * dq(2);
-  };
-  Eigen::Matrix<double, 6, 1> x;
-  x << 0.1, -0.03, -0.2, 0, 0, 0;
-  for (int k = 0; k * h <= t_end; ++k) {
-    const double t = k * h;
-    const Eigen::Vector3d q = x.head<3>(), dq = x.tail<3>();
-    const double tau3 = torque(t, q, dq);
-    const Eigen::Vector3d ddq = truth.forward_dynamics_fixed(q, dq, tau3);
-    Eigen::Matrix<double, 5, 1> q5, v5, a5;
-    q5 << 0, 0, q;
-    v5 << 0, 0, dq;
-    a5 << 0, 0, ddq;
-    const Eigen::Matrix<double, 5, 1> hold = truth.mass_matrix(q5) * a5 + truth.bias(q5, v5);
+  for (const laws_test::HosmSample& x : laws_test::hosm_robot_trajectory(t_end, h)) {
+    const double t = x.t;
     bus<double, sig::q<3>, sig::dq<3>, sig::tau3, sig::foot_force> b{};
-    get<sig::q<3>>(b) = q;
-    get<sig::dq<3>>(b) = dq;
-    get<sig::tau3>(b) = tau3;
-    get<sig::foot_force>(b) = hold.head<2>();
+    get<sig::q<3>>(b) = x.q;
+    get<sig::dq<3>>(b) = x.dq;
+    get<sig::tau3>(b) = x.tau3;
+    get<sig::foot_force>(b) = x.foot_force;
     obs.update(st, b, t, h);
-    for (int i = 0; i < sub; ++i)
-      laws_test::rk4_step<6>(
-          [&](double ts, const Eigen::Matrix<double, 6, 1>& y, Eigen::Matrix<double, 6, 1>& dy) {
-            const Eigen::Vector3d qs = y.head<3>(), dqs = y.tail<3>();
-            dy.head<3>() = dqs;
-            dy.tail<3>() = truth.forward_dynamics_fixed(qs, dqs, torque(ts, qs, dqs));
-          },
-          t + i * h / sub, x, h / sub);
     const Eigen::Vector2d th = st.est.theta;
     const double err = std::max(std::abs(th(0) / 1000.0 - 1), std::abs(th(1) / 8.0 - 1));
     max_abs_e = std::max(max_abs_e, std::abs(st.est.e));
