@@ -8,6 +8,12 @@ option(MONOPOD_BUILD_EXAMPLES "Build the example programs" ON)
 option(MONOPOD_BUILD_APPS "Build the monopod CLI" ON)
 option(MONOPOD_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MONOPOD_FUZZ "Build the libFuzzer targets (needs clang: -DCMAKE_CXX_COMPILER=clang++-14)" OFF)
+# `monopod sweep --mpi` (sweeps across machines under mpirun): ON by default when an MPI
+# (OpenMPI: libopenmpi-dev) is found; OFF builds the CLI without MPI.
+if(MONOPOD_BUILD_APPS)
+  find_package(MPI QUIET COMPONENTS CXX)
+endif()
+option(MONOPOD_MPI "Build monopod sweep --mpi (needs MPI; default ON when MPI is found)" ${MPI_CXX_FOUND})
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

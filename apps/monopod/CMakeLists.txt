@@ -12,4 +12,13 @@ set_target_properties(monopod_cli PROPERTIES OUTPUT_NAME monopod)
 # toml11 (libtoml11-dev) is header-only, reached as <toml.hpp> from config_file.cpp only.
 target_link_libraries(monopod_cli PRIVATE monopod::monopod monopod_warnings CLI11::CLI11 nlohmann_json::nlohmann_json
                       Threads::Threads)
+# `monopod sweep --mpi`: compiled in with MONOPOD_MPI (sweep_mpi.cpp, linked to MPI); without
+# it, sweep_mpi_off.cpp says how to get it. The rest of the CLI never calls MPI.
+if(MONOPOD_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  target_sources(monopod_cli PRIVATE sweep_mpi.cpp)
+  target_link_libraries(monopod_cli PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(monopod_cli PRIVATE sweep_mpi_off.cpp)
+endif()
 install(TARGETS monopod_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

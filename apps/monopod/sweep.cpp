@@ -1,12 +1,12 @@
 // `monopod sweep SCENARIO --grid NAME=LO:HI:N ... [--random NAME=LO:HI ... --samples N
-// --seed S] [--set NAME=VALUE ...] [--threads T] --out DIR`: many closed-loop runs of one
-// scenario over its parameters, on every core.
+// --seed S] [--set NAME=VALUE ...] [--threads T | --mpi] --out DIR`: many closed-loop runs
+// of one scenario over its parameters, on every core, or across machines under mpirun.
 //
 // Runs: every combination of the --grid values (N points from LO to HI inclusive, the
 // first --grid varying slowest), each combined with --samples seeded uniform draws of the
 // --random parameters (all draws made up front in run order, so they do not depend on the
-// thread count); --set fixes other parameters for every run. Each run is the scenario's
-// run() without files (scenario.hpp), classified
+// thread or rank count); --set fixes other parameters for every run. Each run is the
+// scenario's run() without files (scenario.hpp), classified
 //     failed    the run failed, or its parameters were refused (with the reason)
 //     fell      it completed and its summary says fell = true
 //     survived  otherwise
@@ -14,9 +14,11 @@
 // every scalar figure of its summary (nested names dotted; lists left out; null empty).
 // Threads take runs one at a time from a shared counter (runs differ in cost); each has its
 // own parameter set and loop, nothing mutable is shared but the counter and the row file.
-// Rows are sorted by run index at the end, so runs.csv is byte-identical whatever the
-// thread count. Resumable: finished rows are appended to DIR/runs.partial.csv as they come;
-// a sweep restarted with the same arguments (DIR/sweep.json) skips them.
+// With --mpi, rank 0 hands run indices to the ranks that ask and gathers their rows
+// (sweep_mpi.cpp). Rows are sorted by run index at the end, so runs.csv is byte-identical
+// whatever the thread or rank count. Resumable: finished rows are appended to
+// DIR/runs.partial.csv as they come; a sweep restarted with the same arguments
+// (DIR/sweep.json) skips them.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -42,6 +44,7 @@
 
 #include "assignments.hpp"
 #include "commands.hpp"
+#include "sweep.hpp"
 
 namespace monopod::cli {
 
@@ -54,6 +57,7 @@ struct SweepArgs {
   unsigned long long seed = 1;
   unsigned threads = 0;
   bool quiet = false;
+  bool mpi = false;
 };
 
 struct Axis {
@@ -115,6 +119,36 @@ std::string csv_field(std::string s) {
   return q + "\"";
 }
 
+// Threads take runs one at a time from a shared counter (runs differ in cost); each has its
+// own parameter set and loop, nothing mutable is shared but the counter and the rows.
+void run_sweep_threads(const SweepJob& job, unsigned threads) {
+  SweepRows rows{job};
+  const auto& todo = rows.todo();
+  std::atomic<long> next{0}, done{0};
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < threads; ++t)
+    pool.emplace_back([&] {
+      for (long k; (k = next.fetch_add(1)) < static_cast<long>(todo.size());) {
+        const long idx = todo[static_cast<std::size_t>(k)];
+        rows.add(idx, job.run_line(idx));
+        ++done;
+      }
+    });
+  double last = 0;
+  while (done.load() < static_cast<long>(todo.size())) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (w - last >= 1.0) {
+      last = w;
+      print_sweep_progress(job, done.load(), rows.resumed(), static_cast<long>(todo.size()), w);
+    }
+  }
+  for (auto& th : pool) th.join();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  rows.finish(wall, std::to_string(threads) + (threads == 1 ? " thread" : " threads"));
+}
+
 template <class S>
 void sweep(const SweepArgs& a) {
   if (a.out.empty()) throw std::invalid_argument("sweep " + std::string(S::name) + ": --out DIR is required");
@@ -155,60 +189,23 @@ void sweep(const SweepArgs& a) {
     }
   }
 
-  const std::filesystem::path dir{a.out};
-  std::filesystem::create_directories(dir);
-  // The sweep's identity: a restart with other arguments must not mix rows.
-  nlohmann::ordered_json spec = {{"scenario", S::name}, {"grid", a.grid}, {"random", a.random},
-                                 {"samples", samples}, {"seed", a.seed}, {"set", a.sets}};
-  const auto spec_path = dir / "sweep.json";
-  if (std::filesystem::exists(spec_path)) {
-    std::ifstream in(spec_path);
-    nlohmann::ordered_json old;
-    try {
-      in >> old;
-    } catch (const std::exception&) {
-    }
-    if (old != spec)
-      throw std::invalid_argument("--out " + a.out + " holds a different sweep (sweep.json); use another folder");
-  } else {
-    sim::write_whole_file(spec_path, [&](std::ostream& f) { f << spec.dump(2) << '\n'; });
-  }
-
   // Columns: index, swept values, class, reason, every scalar summary figure.
   std::vector<std::pair<std::string, std::string>> figure_names;
   flatten(params::to_json(typename S::summary{}), "", figure_names);
-  std::string header = "run";
-  for (const auto& n : names) header += "," + n;
-  header += ",class,reason";
-  for (const auto& [n, v] : figure_names) header += "," + csv_field(n);
-
-  // Rows already done (a restarted sweep), by index.
-  std::map<long, std::string> rows;
-  const auto partial = dir / "runs.partial.csv";
-  for (const auto& file : {dir / "runs.csv", partial}) {
-    std::ifstream in(file);
-    std::string line;
-    if (!std::getline(in, line)) continue;
-    if (line != header) throw std::invalid_argument("--out " + a.out + ": " + file.filename().string() +
-                                                    " has other columns (another monopod version?); use another folder");
-    while (std::getline(in, line)) {
-      const long idx = std::strtol(line.c_str(), nullptr, 10);
-      if (!line.empty() && idx >= 0 && idx < static_cast<long>(runs.size())) rows[idx] = line;
-    }
-  }
-  const long resumed = static_cast<long>(rows.size());
-  std::ofstream partial_out(partial, std::ios::app);
-  if (!partial_out) throw std::invalid_argument("--out " + a.out + ": cannot write " + partial.string());
-  if (std::filesystem::file_size(partial) == 0) partial_out << header << '\n';
-
-  std::vector<long> todo;
-  for (long i = 0; i < static_cast<long>(runs.size()); ++i)
-    if (!rows.count(i)) todo.push_back(i);
-  const unsigned threads =
-      a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency());
-  std::atomic<long> next{0}, done{0};
-  std::mutex mu;
-  const auto run_one = [&](long idx) {
+  SweepJob job;
+  job.scenario = std::string(S::name);
+  job.dir = a.out;
+  // The sweep's identity: a restart with other arguments must not mix rows.
+  job.spec = {{"scenario", S::name}, {"grid", a.grid}, {"random", a.random},
+              {"samples", samples}, {"seed", a.seed}, {"set", a.sets}};
+  job.header = "run";
+  for (const auto& n : names) job.header += "," + n;
+  job.header += ",class,reason";
+  for (const auto& [n, v] : figure_names) job.header += "," + csv_field(n);
+  job.n_runs = runs.size();
+  job.class_column = names.size() + 1;
+  job.quiet = a.quiet;
+  job.run_line = [&](long idx) {
     const auto& v = runs[static_cast<std::size_t>(idx)];
     std::string cls = "failed", reason;
     std::vector<std::pair<std::string, std::string>> figures;
@@ -234,55 +231,93 @@ void sweep(const SweepArgs& a) {
     line += "," + cls + "," + csv_field(reason);
     std::map<std::string, std::string> by_name(figures.begin(), figures.end());
     for (const auto& [n, unused] : figure_names) line += "," + csv_field(by_name.count(n) ? by_name[n] : "");
-    std::lock_guard<std::mutex> lock(mu);
-    rows[idx] = line;
-    partial_out << line << '\n' << std::flush;
+    return line;
   };
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (long k; (k = next.fetch_add(1)) < static_cast<long>(todo.size());) {
-        run_one(todo[static_cast<std::size_t>(k)]);
-        ++done;
-      }
-    });
-  // Progress: runs done, runs per second, ETA (stderr, about once a second).
-  double last = 0;
-  while (done.load() < static_cast<long>(todo.size())) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (!a.quiet && w - last >= 1.0) {
-      last = w;
-      const double rate = done.load() / w;
-      std::fprintf(stderr, "  sweep %s: %ld / %zu runs, %.2f runs/s, ETA %.0f s\n", std::string(S::name).c_str(),
-                   done.load() + resumed, runs.size(), rate,
-                   rate > 0 ? (static_cast<double>(todo.size()) - done.load()) / rate : 0.0);
-    }
+  if (a.mpi) {
+    if (a.threads > 0)
+      throw std::invalid_argument("--threads " + std::to_string(a.threads) +
+                                  " with --mpi: an MPI sweep runs one run at a time per rank; start one rank per core "
+                                  "(mpirun -np N)");
+    run_sweep_mpi(job);
+  } else {
+    run_sweep_threads(job, a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency()));
   }
-  for (auto& th : pool) th.join();
-  partial_out.close();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-
-  std::map<std::string, long> classes;
-  sim::write_whole_file(dir / "runs.csv", [&](std::ostream& f) {
-    f << header << '\n';
-    for (const auto& [idx, line] : rows) {
-      f << line << '\n';
-      // class is the column after the swept values
-      std::size_t pos = 0;
-      for (std::size_t c = 0; c < names.size() + 1; ++c) pos = line.find(',', pos) + 1;
-      ++classes[line.substr(pos, line.find(',', pos) - pos)];
-    }
-  });
-  std::filesystem::remove(partial);
-  std::printf("sweep %s: %zu runs (%ld resumed) on %u threads in %.1f s (%.2f runs/s): ", std::string(S::name).c_str(),
-              runs.size(), resumed, threads, wall, wall > 0 ? static_cast<double>(todo.size()) / wall : 0.0);
-  for (const char* c : {"survived", "fell", "failed"}) std::printf("%s %ld  ", c, classes[c]);
-  std::printf("\n  rows: %s\n", (dir / "runs.csv").string().c_str());
 }
 
 }  // namespace
+
+SweepRows::SweepRows(const SweepJob& job) : job_(job) {
+  const std::filesystem::path& dir = job.dir;
+  const std::string out = dir.string();
+  std::filesystem::create_directories(dir);
+  const auto spec_path = dir / "sweep.json";
+  if (std::filesystem::exists(spec_path)) {
+    std::ifstream in(spec_path);
+    nlohmann::ordered_json old;
+    try {
+      in >> old;
+    } catch (const std::exception&) {
+    }
+    if (old != job.spec)
+      throw std::invalid_argument("--out " + out + " holds a different sweep (sweep.json); use another folder");
+  } else {
+    sim::write_whole_file(spec_path, [&](std::ostream& f) { f << job.spec.dump(2) << '\n'; });
+  }
+  // Rows already done (a restarted sweep), by index.
+  const auto partial = dir / "runs.partial.csv";
+  for (const auto& file : {dir / "runs.csv", partial}) {
+    std::ifstream in(file);
+    std::string line;
+    if (!std::getline(in, line)) continue;
+    if (line != job.header)
+      throw std::invalid_argument("--out " + out + ": " + file.filename().string() +
+                                  " has other columns (another monopod version?); use another folder");
+    while (std::getline(in, line)) {
+      const long idx = std::strtol(line.c_str(), nullptr, 10);
+      if (!line.empty() && idx >= 0 && idx < static_cast<long>(job.n_runs)) rows_[idx] = line;
+    }
+  }
+  resumed_ = static_cast<long>(rows_.size());
+  partial_.open(partial, std::ios::app);
+  if (!partial_) throw std::invalid_argument("--out " + out + ": cannot write " + partial.string());
+  if (std::filesystem::file_size(partial) == 0) partial_ << job.header << '\n' << std::flush;
+  for (long i = 0; i < static_cast<long>(job.n_runs); ++i)
+    if (!rows_.count(i)) todo_.push_back(i);
+}
+
+void SweepRows::add(long index, std::string line) {
+  std::lock_guard<std::mutex> lock(mu_);
+  partial_ << line << '\n' << std::flush;
+  rows_[index] = std::move(line);
+}
+
+void SweepRows::finish(double wall, const std::string& workers) {
+  partial_.close();
+  std::map<std::string, long> classes;
+  sim::write_whole_file(job_.dir / "runs.csv", [&](std::ostream& f) {
+    f << job_.header << '\n';
+    for (const auto& [idx, line] : rows_) {
+      f << line << '\n';
+      std::size_t pos = 0;
+      for (std::size_t c = 0; c < job_.class_column; ++c) pos = line.find(',', pos) + 1;
+      ++classes[line.substr(pos, line.find(',', pos) - pos)];
+    }
+  });
+  std::filesystem::remove(job_.dir / "runs.partial.csv");
+  const double computed = static_cast<double>(todo_.size());
+  std::printf("sweep %s: %zu runs (%ld resumed) on %s in %.1f s (%.2f runs/s): ", job_.scenario.c_str(), job_.n_runs,
+              resumed_, workers.c_str(), wall, wall > 0 ? computed / wall : 0.0);
+  for (const char* c : {"survived", "fell", "failed"}) std::printf("%s %ld  ", c, classes[c]);
+  std::printf("\n  rows: %s\n", (job_.dir / "runs.csv").string().c_str());
+  std::fflush(stdout);
+}
+
+void print_sweep_progress(const SweepJob& job, long done, long resumed, long todo, double wall) {
+  if (job.quiet) return;
+  const double rate = done / wall;
+  std::fprintf(stderr, "  sweep %s: %ld / %zu runs, %.2f runs/s, ETA %.0f s\n", job.scenario.c_str(), done + resumed,
+               job.n_runs, rate, rate > 0 ? static_cast<double>(todo - done) / rate : 0.0);
+}
 
 void add_sweep(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
@@ -297,6 +332,9 @@ void add_sweep(CLI::App& app) {
   cmd->add_option("--set", a->sets, "Fix a parameter for every run, NAME=VALUE (repeatable)")->take_all();
   cmd->add_option("--threads", a->threads, "Worker threads (default: every core)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->add_flag("--mpi", a->mpi,
+                "Across MPI ranks (mpirun -np N monopod sweep ... --mpi): rank 0 hands out runs and writes DIR; "
+                "needs a monopod built with MONOPOD_MPI");
   cmd->callback([a] {
     bool found = false;
     scenarios::all::for_each([&](auto s) {

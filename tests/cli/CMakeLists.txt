@@ -96,6 +96,21 @@ set_tests_properties(cli:sweep PROPERTIES LABELS unit)
 monopod_cli_test(sweep_malformed_grid 2 "malformed --grid 'kp=1:2', should be NAME=LO:HI:N" sweep damped-oscillator --out ${out}/sw --grid kp=1:2)
 monopod_cli_test(sweep_unknown_parameter 2 "unknown parameter 'kq', accepted: kp, kd" sweep damped-oscillator --out ${out}/sw --grid kq=1:2:2)
 monopod_cli_test(sweep_nothing 2 "give at least one --grid" sweep damped-oscillator --out ${out}/sw)
+monopod_cli_test(sweep_mpi_threads 2 "--threads 2 with --mpi: an MPI sweep runs one run at a time per rank" sweep damped-oscillator --out ${out}/sw --grid kp=1:2:2 --mpi --threads 2)
+# The same sweep under mpirun (MONOPOD_MPI): rows identical to the single-process sweep's.
+if(MONOPOD_MPI)
+  add_test(NAME cli:sweep_mpi COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+                                      -DOUT=${out}/sweep-mpi -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi.cmake)
+  # CI runs as root; OpenMPI refuses root unless both are set.
+  set_tests_properties(cli:sweep_mpi PROPERTIES LABELS unit
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+# The HOSM landing map by `monopod sweep` gives the same classes as hosm-landing-map's loop.
+add_test(NAME cli:sweep_hosm_landing_map
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DPYTHON=/usr/bin/python3
+                 -DCHECK=${PROJECT_SOURCE_DIR}/scripts/landing_map_check.py -DOUT=${out}/sweep-landing-map
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_landing_map.cmake)
+set_tests_properties(cli:sweep_hosm_landing_map PROPERTIES LABELS scenario)
 
 # FRANK in the robot catalog: inspect prints its H and bias; its own presets.
 monopod_cli_test(inspect_frank 0 "\"H\": \\[" inspect frank --q 0,0,0.1,0.05,0.5,0.01 --dq 0,0,1,0.5,-0.3,0.2)

@@ -1,0 +1,63 @@
+// What `monopod sweep` shares between its two ways of running the same runs: threads in one
+// process (sweep.cpp) and MPI ranks across machines (sweep_mpi.cpp, built with MONOPOD_MPI).
+// A SweepJob is the sweep reduced to what an executor needs: how many runs, the CSV header,
+// and a thread-safe function that computes run `i` and returns its row. Every rank of an MPI
+// sweep builds the same job from the same arguments (the random draws are made up front from
+// the seed), so only run indices and finished rows travel between ranks.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace monopod::cli {
+
+struct SweepJob {
+  std::string scenario;
+  std::filesystem::path dir;            // --out
+  nlohmann::ordered_json spec;          // the sweep's identity (DIR/sweep.json)
+  std::string header;                   // runs.csv's first line
+  std::size_t n_runs = 0;
+  std::size_t class_column = 0;         // index of the `class` column in a row
+  std::function<std::string(long)> run_line;  // computes run i, returns its row (thread-safe, never throws
+                                              // for a failed run: that is a `failed` row)
+  bool quiet = false;
+};
+
+// The rows of a sweep on the process that writes them (the only process, or rank 0):
+// checks or creates DIR/sweep.json, takes the rows already done from DIR/runs.csv and
+// DIR/runs.partial.csv (a restarted sweep), appends each new row to runs.partial.csv as it
+// comes, and at the end writes runs.csv sorted by run index and prints the summary line.
+class SweepRows {
+ public:
+  explicit SweepRows(const SweepJob& job);
+  [[nodiscard]] const std::vector<long>& todo() const { return todo_; }  // run indices still to do
+  [[nodiscard]] long resumed() const { return resumed_; }
+  void add(long index, std::string line);  // thread-safe
+  // `workers`: "2 threads", "2 ranks"; `wall` in s.
+  void finish(double wall, const std::string& workers);
+
+ private:
+  const SweepJob& job_;
+  std::map<long, std::string> rows_;
+  std::vector<long> todo_;
+  long resumed_ = 0;
+  std::ofstream partial_;
+  std::mutex mu_;
+};
+
+// Progress on stderr: runs done, runs per second, ETA.
+void print_sweep_progress(const SweepJob& job, long done, long resumed, long todo, double wall);
+
+// The sweep across MPI ranks (sweep_mpi.cpp), or a clear error when this monopod was built
+// without MPI (sweep_mpi_off.cpp).
+void run_sweep_mpi(const SweepJob& job);
+
+}  // namespace monopod::cli
