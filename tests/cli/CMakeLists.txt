@@ -104,6 +104,8 @@ if(MONOPOD_MPI)
   # CI runs as root; OpenMPI refuses root unless both are set.
   set_tests_properties(cli:sweep_mpi PROPERTIES LABELS unit
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+else()
+  monopod_cli_test(sweep_mpi_off 2 "sweep --mpi: this monopod was built without MPI.*-DMONOPOD_MPI=ON" sweep damped-oscillator --out ${out}/sw --grid kp=1:2:2 --mpi)
 endif()
 # The HOSM landing map by `monopod sweep` gives the same classes as hosm-landing-map's loop.
 add_test(NAME cli:sweep_hosm_landing_map
