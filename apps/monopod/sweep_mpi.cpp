@@ -174,7 +174,13 @@ void run_sweep_mpi(const SweepJob& job) {
   }
   broadcast_error(error);
   if (!error.empty()) throw std::invalid_argument(error);
-  coordinator(job, *rows, mpi.size);
+  try {
+    coordinator(job, *rows, mpi.size);
+  } catch (const std::exception& e) {  // e.g. runs.csv cannot be written: the workers may be waiting
+    std::fprintf(stderr, "monopod: sweep --mpi: %s\n", e.what());
+    std::fflush(stderr);
+    MPI_Abort(MPI_COMM_WORLD, 2);
+  }
 }
 
 }  // namespace monopod::cli
