@@ -36,6 +36,8 @@
 //            sig::Lddd   [N m/s^2]                 L''' commanded
 //            sig::law_status                       singular_configuration, nonfinite_input,
 //                                                  implausible_input, nonfinite_output
+//   optional sig::dip_model                    the model of FixedModelEvaluation, when it
+//                                              precedes this block (else evaluated here)
 //   direct feedthrough: yes.
 #pragma once
 
@@ -49,6 +51,7 @@
 
 #include <monopod/block.hpp>
 #include <monopod/robots/dip_fixed_model.hpp>
+#include <monopod/laws/fixed_model_evaluation.hpp>
 #include <monopod/laws/pole_placement.hpp>
 #include <monopod/laws/preview_filter.hpp>
 #include <monopod/laws/signals.hpp>
@@ -110,6 +113,7 @@ struct BalanceLaw {
   using scalar = S;
   using inputs = signals<sig::q<n>, sig::dq<n>, sig::u>;
   using outputs = signals<sig::L, sig::qa, sig::tc, sig::Lddd, sig::law_status>;
+  using optional_inputs = signals<sig::dip_model>;  // read when FixedModelEvaluation precedes
   static constexpr bool direct_feedthrough = true;
   static constexpr Angle angle = A;
   using robot_type = Robot;
@@ -141,6 +145,12 @@ struct BalanceLaw {
   };
 
   [[nodiscard]] Evaluation evaluate(const state& s, const Vec& q, const Vec& dq, const S& u) const {
+    return evaluate(s, q, dq, u, nullptr);
+  }
+  // The same with the model already evaluated at (q, dq) (shared: sig::dip_model), or
+  // nullptr to evaluate it here.
+  [[nodiscard]] Evaluation evaluate(const state& s, const Vec& q, const Vec& dq, const S& u,
+                                    const robots::dip::FixedModel<S>* shared) const {
     Evaluation e{};
     e.fault = Fault::none;
     if (const Fault bad = detail::input_faults(q, dq, u); any(bad)) {
@@ -151,7 +161,9 @@ struct BalanceLaw {
       e.fault = bad;
       return e;
     }
-    const auto m = robots::dip::fixed_model<S>(robot_, q, dq);
+    robots::dip::FixedModel<S> own;
+    if (shared == nullptr) own = robots::dip::fixed_model<S>(robot_, q, dq);
+    const robots::dip::FixedModel<S>& m = shared != nullptr ? *shared : own;
     const S g = robot_.params().g;
     const S mass = robot_.total_mass();
     e.L(0) = m.H.row(1).template tail<3>().dot(m.dq);
@@ -181,7 +193,9 @@ struct BalanceLaw {
 
   template <class In, class Out>
   void output(const state& s, const In& in, Out& out, double) const {
-    const Evaluation e = evaluate(s, get<sig::q<n>>(in), get<sig::dq<n>>(in), get<sig::u>(in));
+    const Vec& q = get<sig::q<n>>(in);
+    const Vec& dq = get<sig::dq<n>>(in);
+    const Evaluation e = evaluate(s, q, dq, get<sig::u>(in), shared_model(in, q, dq));
     get<sig::L>(out) = e.L;
     get<sig::qa>(out) = e.qa;
     get<sig::tc>(out) = e.Tc;
@@ -194,8 +208,14 @@ struct BalanceLaw {
   void update(state& s, const In& in, double, double) const {
     const Vec& q = get<sig::q<n>>(in);
     if (any(detail::input_faults(q))) return;
-    const auto m = robots::dip::fixed_model<S>(robot_, q, Vec::Zero().eval());
-    const auto ys = plant_ys<A>(m.H, robot_.params().g, opt_);
+    // H does not depend on dq: the tick-start model on the bus serves, whatever its dq.
+    const robots::dip::FixedModel<S>* shared = nullptr;
+    if constexpr (provides_v<sig::dip_model, In>) {
+      const auto& m = get<sig::dip_model>(in);
+      if (robots::dip::evaluated_at(m, q)) shared = &m;
+    }
+    const auto ys = plant_ys<A>(shared != nullptr ? shared->H : robots::dip::fixed_model<S>(robot_, q, Vec::Zero().eval()).H,
+                                robot_.params().g, opt_);
     if (ys.safe) s = state{ys.Y1, ys.Y2, ys.Tc};
   }
 
@@ -203,6 +223,16 @@ struct BalanceLaw {
   [[nodiscard]] const BalancePoles<S>& poles() const noexcept { return poles_; }
 
  private:
+  // The model on the bus when an earlier block (FixedModelEvaluation) evaluated it at (q, dq).
+  template <class In>
+  static const robots::dip::FixedModel<S>* shared_model(const In& in, const Vec& q, const Vec& dq) {
+    if constexpr (provides_v<sig::dip_model, In>) {
+      const auto& m = get<sig::dip_model>(in);
+      if (robots::dip::evaluated_at(m, q, dq)) return &m;
+    }
+    return nullptr;
+  }
+
   Robot robot_;
   BalancePoles<S> poles_;
   BalanceLawOptions<S> opt_;

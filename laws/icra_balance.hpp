@@ -1,5 +1,7 @@
 // The ICRA 2021 balance controller as one chain, built in one place:
-//     Command | PreviewFilter<N> | ZeroInsertion | BalanceLaw<A> | TorqueMap
+//     Command | PreviewFilter<N> | ZeroInsertion | FixedModelEvaluation | BalanceLaw<A> | TorqueMap
+// (FixedModelEvaluation: the eq. (7) model once per evaluation, read by the law and the torque
+// map; without it each would evaluate it, with the same result.)
 // Gamba & Featherstone, "Balancing on a Springy Leg", ICRA 2021, Sections IV-V: the
 // command qc (a Schedule), the acausal preview filter over an N-sample window of period
 // `tick` with Tc(qa) from the robot's static balance over [qa_min, qa_max], the two zeros,
@@ -14,6 +16,7 @@
 #include <monopod/switch.hpp>
 #include <monopod/laws/balance_law.hpp>
 #include <monopod/laws/command.hpp>
+#include <monopod/laws/fixed_model_evaluation.hpp>
 #include <monopod/laws/preview_filter.hpp>
 #include <monopod/laws/torque_map.hpp>
 #include <monopod/laws/zero_insertion.hpp>
@@ -40,7 +43,8 @@ template <int N, Angle A = Angle::relative, class Robot, int Cap = 16>
 [[nodiscard]] auto icra_balance(const Robot& robot, const Schedule<double, Cap>& schedule, double tick,
                                 const IcraBalanceOptions& o = {}) {
   return detail::command_and_preview<N, A>(robot, schedule, tick, o) | ZeroInsertion<double>{o.zero2, o.zero3} |
-         BalanceLaw<double, A, Robot>{robot, o.poles} | TorqueMap<double, Robot>{robot};
+         FixedModelEvaluation<double, Robot>{robot} | BalanceLaw<double, A, Robot>{robot, o.poles} |
+         TorqueMap<double, Robot>{robot};
 }
 
 // The same chain with the poles and zeros switched at t_switch (the paper's landing poles
@@ -52,7 +56,7 @@ template <int N, Angle A = Angle::relative, class Robot, int Cap = 16>
 [[nodiscard]] auto icra_balance_switched(const Robot& robot, const Schedule<double, Cap>& schedule, double tick,
                                          const IcraBalanceOptions& before, double t_switch,
                                          const IcraBalanceOptions& after) {
-  return detail::command_and_preview<N, A>(robot, schedule, tick, before) |
+  return detail::command_and_preview<N, A>(robot, schedule, tick, before) | FixedModelEvaluation<double, Robot>{robot} |
          switch_at(t_switch,
                    ZeroInsertion<double>{before.zero2, before.zero3} | BalanceLaw<double, A, Robot>{robot, before.poles},
                    ZeroInsertion<double>{after.zero2, after.zero3} | BalanceLaw<double, A, Robot>{robot, after.poles}) |

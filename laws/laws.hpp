@@ -8,6 +8,7 @@
 #include <monopod/laws/command.hpp>
 #include <monopod/laws/preview_filter.hpp>
 #include <monopod/laws/zero_insertion.hpp>
+#include <monopod/laws/fixed_model_evaluation.hpp>
 #include <monopod/laws/balance_law.hpp>
 #include <monopod/laws/torque_map.hpp>
 #include <monopod/laws/icra_balance.hpp>

@@ -31,6 +31,8 @@
 //            sig::ddq<n> [rad/s^2, m/s^2, rad/s^2]  predicted joint accelerations
 //                                    (an acceleration command, as the paper allows)
 //            sig::torque_status
+//   optional sig::dip_model          the model of FixedModelEvaluation, when it precedes
+//                                    this block (else evaluated here)
 //   direct feedthrough: yes. Stateless.
 #pragma once
 
@@ -43,6 +45,7 @@
 
 #include <monopod/block.hpp>
 #include <monopod/robots/dip_fixed_model.hpp>
+#include <monopod/laws/fixed_model_evaluation.hpp>
 #include <monopod/laws/signals.hpp>
 #include <monopod/robots/springy_dip.hpp>
 
@@ -71,6 +74,7 @@ struct TorqueMap {
   using scalar = S;
   using inputs = typename detail::torque_map_inputs<n, Src>::type;
   using outputs = signals<sig::tau3, sig::ddq<n>, sig::torque_status>;
+  using optional_inputs = signals<sig::dip_model>;  // read when FixedModelEvaluation precedes
   static constexpr bool direct_feedthrough = true;
   using Vec = Eigen::Matrix<S, n, 1>;
   struct state {};
@@ -87,13 +91,21 @@ struct TorqueMap {
   };
 
   [[nodiscard]] Solution solve(const Vec& q, const Vec& dq, const S& lddd, const S& tau_s_in) const {
+    return solve(q, dq, lddd, tau_s_in, nullptr);
+  }
+  // The same with the model already evaluated at (q, dq) (shared: sig::dip_model), or
+  // nullptr to evaluate it here.
+  [[nodiscard]] Solution solve(const Vec& q, const Vec& dq, const S& lddd, const S& tau_s_in,
+                               const robots::dip::FixedModel<S>* shared) const {
     using std::sqrt;
     Solution r{S(0), Eigen::Matrix<S, 3, 1>::Zero(), S(0), Fault::none};
     if (const Fault bad = detail::input_faults(q, dq, lddd, tau_s_in); any(bad)) {
       r.fault = bad;
       return r;
     }
-    const auto m = robots::dip::fixed_model<S>(robot_, q, dq);
+    robots::dip::FixedModel<S> own;
+    if (shared == nullptr) own = robots::dip::fixed_model<S>(robot_, q, dq);
+    const robots::dip::FixedModel<S>& m = shared != nullptr ? *shared : own;
     const S g = robot_.params().g;
     S tau_s = S(0);
     if constexpr (n == 3) tau_s = Src == SpringSource::model ? robot_.spring_force(q(1), dq(1)) : tau_s_in;
@@ -123,7 +135,14 @@ struct TorqueMap {
   void output(const state&, const In& in, Out& out, double) const {
     S tau_s = S(0);
     if constexpr (Src == SpringSource::signal) tau_s = get<sig::tau_s>(in);
-    const Solution r = solve(get<sig::q<n>>(in), get<sig::dq<n>>(in), get<sig::Lddd>(in), tau_s);
+    const Vec& q = get<sig::q<n>>(in);
+    const Vec& dq = get<sig::dq<n>>(in);
+    const robots::dip::FixedModel<S>* shared = nullptr;
+    if constexpr (provides_v<sig::dip_model, In>) {
+      const auto& m = get<sig::dip_model>(in);
+      if (robots::dip::evaluated_at(m, q, dq)) shared = &m;
+    }
+    const Solution r = solve(q, dq, get<sig::Lddd>(in), tau_s, shared);
     get<sig::tau3>(out) = r.tau3;
     auto& ddq = get<sig::ddq<n>>(out);
     if constexpr (n == 3) {

@@ -22,10 +22,38 @@ template <class S>
 struct FixedModel {
   Eigen::Matrix<S, 4, 4> H;  // eq. (7), joints (0, 1, 2, 3)
   Eigen::Matrix<S, 4, 1> C;  // velocity products and gravity, same order
+  Eigen::Matrix<S, 3, 1> q;   // (q1, q2, q3) it was evaluated at, q2 = 0 for the rigid leg
   Eigen::Matrix<S, 3, 1> dq;  // (q1', q2', q3'), q2' = 0 for the rigid leg
   S cx;                      // CoM x relative to the foot [m]
   S q1, q3;
+  bool valid;                // false: not evaluated (bad inputs); every number above is 0
+
+  static FixedModel Zero() {
+    return FixedModel{Eigen::Matrix<S, 4, 4>::Zero(), Eigen::Matrix<S, 4, 1>::Zero(), Eigen::Matrix<S, 3, 1>::Zero(),
+                      Eigen::Matrix<S, 3, 1>::Zero(), S(0), S(0), S(0), false};
+  }
 };
+
+// (q1, q2, q3) of a DIP-family joint vector, q2 = 0 for the rigid leg (2 joints).
+template <class S, class Q>
+Eigen::Matrix<S, 3, 1> padded_joints(const Q& q) {
+  if constexpr (Q::RowsAtCompileTime == 3) {
+    return q;
+  } else {
+    return {q(0), S(0), q(1)};
+  }
+}
+
+// Whether model m was evaluated at exactly (q, dq): a shared evaluation is used only then
+// (same numbers bit for bit, so the result cannot differ from evaluating anew).
+template <class S, class Q>
+bool evaluated_at(const FixedModel<S>& m, const Q& q, const Q& dq) {
+  return m.valid && m.q == padded_joints<S>(q) && m.dq == padded_joints<S>(dq);
+}
+template <class S, class Q>
+bool evaluated_at(const FixedModel<S>& m, const Q& q) {
+  return m.valid && m.q == padded_joints<S>(q);
+}
 
 // A member of the DIP family: a robot with the eq. (7) fixed-base form over 3 (springy leg)
 // or 2 (rigid leg) joints.
@@ -41,6 +69,7 @@ FixedModel<S> fixed_model(const Robot& robot, const Q& q, const Q& dq) {
     const auto fd = robot.fixed_dynamics(q, dq);
     m.H = fd.H;
     m.C = fd.C;
+    m.q = q;
     m.dq = dq;
     m.cx = fd.cx;
     m.q1 = q(0);
@@ -55,11 +84,13 @@ FixedModel<S> fixed_model(const Robot& robot, const Q& q, const Q& dq) {
       for (int j = 0; j < 3; ++j) m.H(map[i], map[j]) = fd.H(i, j);
     }
     m.H(2, 2) = S(1);
+    m.q << q(0), S(0), q(1);
     m.dq << dq(0), S(0), dq(1);
     m.cx = fd.cx;
     m.q1 = q(0);
     m.q3 = q(1);
   }
+  m.valid = true;
   return m;
 }
 

@@ -154,7 +154,7 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
            Decimated<laws::PreviewFilter<window>>{filter, inner};
   };
   const auto controller =
-      command_and_preview(robot, landing_law) |
+      command_and_preview(robot, landing_law) | laws::FixedModelEvaluation<double, Robot>{robot} |
       switch_at(o.t_track,
                 ZeroInsertion<double>{landing_law.zero2, landing_law.zero3} |
                     BalanceLaw<double, rel, Robot>{robot, landing_law.poles},
@@ -213,7 +213,7 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   // same q3) rides along as a block with continuous state, integrated with the plant.
   const auto rigid_ctrl =
       command_and_preview(rigid, tracking_law) |
-      ZeroInsertion<double>{tracking_law.zero2, tracking_law.zero3} |
+      ZeroInsertion<double>{tracking_law.zero2, tracking_law.zero3} | laws::FixedModelEvaluation<double, Rigid>{rigid} |
       BalanceLaw<double, rel, Rigid>{rigid, tracking_law.poles} |
       rename<sig::tau3, tag::tau3_demand>(laws::TorqueMap<double, Rigid>{rigid}) | hold |
       laws::LagReference{o.tracking_pole, xs(4)};

@@ -63,6 +63,23 @@ constexpr int continuous_size_of() {
   }
 }
 
+// Optional inputs (optional): `using optional_inputs = signals<...>;` lists signals a block
+// reads when an earlier block of its chain writes them, and computes for itself otherwise
+// (a shared model evaluation: the balance law and the torque map read sig::dip_model when
+// laws::FixedModelEvaluation precedes them). The chain checks them as inputs when some
+// block produces them (order, size, algebraic loop) and does not ask the plant for them
+// when none does. In output()/update() the block tests `if constexpr (provides_v<Sig, In>)`
+// before get<Sig>(in).
+template <class B>
+struct optional_inputs_of {
+  using type = signals<>;
+};
+template <class B>
+  requires requires { typename B::optional_inputs; }
+struct optional_inputs_of<B> {
+  using type = typename B::optional_inputs;
+};
+
 // Warm-up (optional): a block whose discrete state is a window of past inputs (a preview
 // buffer) declares `int preroll_ticks() const`; the chain's prime() then runs that many
 // ticks of the plant-independent blocks before t0, so the window is full at t0.

@@ -6,6 +6,7 @@
 // Each is one static_assert whose note names the bus lookup and the signal.
 #pragma once
 
+#include <concepts>
 #include <type_traits>
 
 #include <monopod/signal.hpp>
@@ -153,6 +154,10 @@ class port_view<Block, Bus, signals<Declared...>, Mutable> {
   // The whole bus, for combinators that evaluate a sub-chain in place (monopod::Switch);
   // a block reaches its ports through get<Sig>, never through this.
   constexpr bus_type& underlying_bus() const noexcept { return bus_; }
+  // Sig is declared here and carried by the bus (for a block's optional inputs, block.hpp).
+  template <class Sig>
+  static constexpr bool provides =
+      detail::index_of_tag<typename Sig::tag, Declared...>() >= 0 && std::remove_const_t<Bus>::template has<Sig>;
 
  private:
   bus_type& bus_;
@@ -162,5 +167,22 @@ template <class Sig, class Block, class Bus, class List, bool M>
 constexpr decltype(auto) get(const port_view<Block, Bus, List, M>& v) noexcept {
   return v.template get<Sig>();
 }
+
+// Whether get<Sig>(view) may be called on a block's input view: the view declares Sig and
+// its bus carries it (port_view, a renamed view), or it is a bus that carries Sig. A block
+// tests its optional inputs with it (`if constexpr (provides_v<Sig, In>)`, block.hpp).
+template <class Sig, class View>
+constexpr bool provides() {
+  using V = std::remove_cvref_t<View>;
+  if constexpr (requires { { V::template provides<Sig> } -> std::convertible_to<bool>; }) {
+    return V::template provides<Sig>;
+  } else if constexpr (requires { { V::template has<Sig> } -> std::convertible_to<bool>; }) {
+    return V::template has<Sig>;
+  } else {
+    return false;
+  }
+}
+template <class Sig, class View>
+inline constexpr bool provides_v = provides<Sig, View>();
 
 }  // namespace monopod

@@ -136,8 +136,13 @@ constexpr bool check_block_outputs(signals<Outs...>) {
 template <class... Bs, std::size_t... K>
 constexpr bool check_chain(std::index_sequence<K...>) {
   return ((check_block_inputs<static_cast<int>(K), Bs, Bs...>(typename Bs::inputs{}) &&
+           check_block_inputs<static_cast<int>(K), Bs, Bs...>(typename optional_inputs_of<Bs>::type{}) &&
            check_block_outputs<static_cast<int>(K), Bs, Bs...>(typename Bs::outputs{})) && ...);
 }
+
+// What a block's input view declares: its inputs, then its optional inputs.
+template <class B>
+using readable_t = typename concat<typename B::inputs, typename optional_inputs_of<B>::type>::type;
 
 template <class B>
 struct state_or_empty {
@@ -190,7 +195,7 @@ struct dependency_table {
   using all_outputs = typename concat<typename Bs::outputs...>::type;
   template <class Reader>
   static constexpr std::array<bool, sizeof...(Bs)> row() {
-    return {reads_any<typename Reader::inputs, typename Bs::outputs>::value...};
+    return {reads_any<readable_t<Reader>, typename Bs::outputs>::value...};
   }
   static constexpr std::array<std::array<bool, sizeof...(Bs)>, sizeof...(Bs)> reads{row<Bs>()...};
   static constexpr std::array<bool, sizeof...(Bs)> external{
@@ -279,6 +284,9 @@ class Chain {
   using outputs = typename detail::concat<typename Bs::outputs...>::type;
   using inputs = typename detail::subtract_unique<typename detail::concat<typename Bs::inputs...>::type,
                                                   outputs>::type;
+  // Optional inputs no block of the chain writes (an enclosing chain may provide them).
+  using optional_inputs = typename detail::subtract_unique<
+      typename detail::concat<typename optional_inputs_of<Bs>::type...>::type, outputs>::type;
   using blocks_type = std::tuple<Bs...>;
   static constexpr bool direct_feedthrough = (detail::feedthrough_of<Bs>() || ...);
   static constexpr std::size_t size = sizeof...(Bs);
@@ -462,7 +470,7 @@ class Chain {
   void evaluate_one(const state& s, const cvector& z, Bus& bus, double t) const {
     using B = std::tuple_element_t<K, blocks_type>;
     if constexpr (B::direct_feedthrough == Feedthrough && (!OnlyIndependent || plant_independent[K])) {
-      const port_view<B, Bus, typename B::inputs, false> in{bus};
+      const port_view<B, Bus, detail::readable_t<B>, false> in{bus};
       const port_view<B, Bus, typename B::outputs, true> out{bus};
       constexpr int nz = continuous_size_of<B>();
       if constexpr (nz > 0) {
@@ -481,7 +489,7 @@ class Chain {
           using B = std::tuple_element_t<K, blocks_type>;
           constexpr int nz = continuous_size_of<B>();
           if constexpr (nz > 0) {
-            const port_view<B, Bus, typename B::inputs, false> in{bus};
+            const port_view<B, Bus, detail::readable_t<B>, false> in{bus};
             const Eigen::Matrix<scalar, nz, 1> zk = z.template segment<nz>(z_offset[K]);
             Eigen::Matrix<scalar, nz, 1> dzk;
             std::get<K>(blocks_).derivative(std::get<K>(s.blocks), zk, in, dzk, t);
@@ -497,7 +505,7 @@ class Chain {
   template <bool OnlyIndependent, std::size_t K, class Bus>
   void update_one(state& s, const Bus& bus, double t, double dt) const {
     using B = std::tuple_element_t<K, blocks_type>;
-    using In = port_view<B, Bus, typename B::inputs, false>;
+    using In = port_view<B, Bus, detail::readable_t<B>, false>;
     if constexpr (HasUpdate<B, In> && (!OnlyIndependent || plant_independent[K])) {
       const In in{bus};
       std::get<K>(blocks_).update(std::get<K>(s.blocks), in, t, dt);

@@ -46,6 +46,10 @@ template <class FromTag, class ToTag>
 struct rename_one<fault_signal<FromTag>, FromTag, ToTag> {
   using type = fault_signal<ToTag>;
 };
+template <template <class> class V, class FromTag, class ToTag>
+struct rename_one<struct_signal<FromTag, V>, FromTag, ToTag> {
+  using type = struct_signal<ToTag, V>;
+};
 template <class List, class FromTag, class ToTag>
 struct rename_list;
 template <class... Sigs, class FromTag, class ToTag>
@@ -64,6 +68,8 @@ class renamed_view {
   constexpr decltype(auto) get() const noexcept {
     return view_.template get<typename rename_one<Sig, FromTag, ToTag>::type>();
   }
+  template <class Sig>
+  static constexpr bool provides = provides_v<typename rename_one<Sig, FromTag, ToTag>::type, View>;
 
  private:
   const View& view_;
@@ -81,6 +87,7 @@ struct Renamed {
   using scalar = typename detail::scalar_or_double<B>::type;
   using inputs = typename detail::rename_list<typename B::inputs, FromTag, ToTag>::type;
   using outputs = typename detail::rename_list<typename B::outputs, FromTag, ToTag>::type;
+  using optional_inputs = typename detail::rename_list<typename optional_inputs_of<B>::type, FromTag, ToTag>::type;
   static constexpr bool direct_feedthrough = detail::feedthrough_of<B>();
   static constexpr int continuous_size = continuous_size_of<B>();
   using state = typename detail::state_or_empty<B>::type;

@@ -73,6 +73,17 @@ struct fault_signal {
   using value_type = Fault;
 };
 
+// A signal whose value is a struct V<S> computed once and read by several blocks (a
+// model evaluation: laws::FixedModelEvaluation's sig::dip_model). Size 1: it is one value.
+// It is not logged or sanitised like numeric signals; blocks read it by reference.
+template <class Tag, template <class> class V>
+struct struct_signal {
+  using tag = Tag;
+  static constexpr int size = 1;
+  template <class S>
+  using value_type = V<S>;
+};
+
 template <class Sig>
 concept Signal = requires {
   typename Sig::tag;

@@ -69,6 +69,9 @@ struct Switch {
       typename detail::concat<typename first_type::inputs, typename second_type::inputs,
                               typename Selector::inputs>::type,
       outputs>::type;
+  using optional_inputs = typename detail::subtract_unique<
+      typename detail::concat<typename first_type::optional_inputs, typename second_type::optional_inputs>::type,
+      outputs>::type;
   static constexpr bool direct_feedthrough =
       first_type::direct_feedthrough || second_type::direct_feedthrough || Selector::inputs::count > 0;
   static_assert(detail::same_tag_set<typename first_type::outputs, typename second_type::outputs>::value ||

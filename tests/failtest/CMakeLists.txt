@@ -45,3 +45,5 @@ monopod_failtest(controller_continuous "static assertion failed: monopod: Contro
                  "sampled_controller_has_no_continuous_state<monopod::Chain<failtest::Integral> >")
 monopod_failtest(block_name_lookup "static assertion failed: monopod: block lookup: the chain must hold exactly one block of the name"
                  "chain_holds_block_named_once<monopod::Chain<failtest::NamedLaw>")
+monopod_failtest(optional_input_order "static assertion failed: monopod: algebraic loop: .*, close the loop through monopod::UnitDelay"
+                 "no_algebraic_loop<failtest::ReadsIfThere")

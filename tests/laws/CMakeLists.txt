@@ -6,6 +6,7 @@ monopod_test(NAME laws_sampled_torque SOURCES test_sampled_torque.cpp LABEL unit
 monopod_test(NAME laws_linear_closed_loop SOURCES test_linear_closed_loop.cpp LABEL unit)
 monopod_test(NAME laws_balance_torque SOURCES test_balance_torque.cpp LABEL unit)
 monopod_test(NAME laws_alloc SOURCES test_laws_alloc.cpp LABEL alloc)
+monopod_test(NAME laws_shared_model SOURCES test_shared_model.cpp LABEL unit)
 foreach(t laws_pole_placement laws_preview_filter laws_preview_window laws_sampled_torque laws_linear_closed_loop laws_balance_torque laws_alloc)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
