@@ -4,6 +4,7 @@
 // random states. mj_forward does more than H and C (it also factorises qM and solves for
 // qacc), so this ratio favours MuJoCo slightly less than a pure H, C comparison would
 // favour monopod; MuJoCo has no public call that stops after qfrc_bias.
+// BM_SpringyDipForwardDynamics: the same work as mj_forward (H, C, the solve for ddq).
 #include <benchmark/benchmark.h>
 
 #include <mujoco/mujoco.h>
@@ -38,6 +39,25 @@ static void BM_SpringyDipDynamics(benchmark::State& state) {
   allocs.report(state);
 }
 BENCHMARK(BM_SpringyDipDynamics);
+
+// The forward dynamics, as mj_forward computes it: H and C from one trigonometry, the
+// spring, and the solve for ddq (mj_forward: qM, qfrc_bias, the factorisation of qM and
+// qacc). Zero torque and ground force: the cost does not depend on them.
+static void BM_SpringyDipForwardDynamics(benchmark::State& state) {
+  const Robot& robot = icra_robot();
+  const auto& xs = states();
+  const Eigen::Vector2d no_force = Eigen::Vector2d::Zero();
+  std::size_t i = 0;
+  const LoopAllocations allocs;
+  for (auto _ : state) {
+    const auto& s = xs[i];
+    i = (i + 1) & (kStates - 1);
+    auto ddq = robot.forward_dynamics(s.q, s.dq, 0.0, no_force);
+    benchmark::DoNotOptimize(ddq);
+  }
+  allocs.report(state);
+}
+BENCHMARK(BM_SpringyDipForwardDynamics);
 
 static void BM_MuJoCoForward(benchmark::State& state) {
   std::string err;

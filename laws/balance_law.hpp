@@ -131,6 +131,15 @@ struct BalanceLaw {
     if (!bp.converged)
       throw std::invalid_argument("qa = 0: the static balance did not converge; no initial safe Tc");
     initial_ = state{bp.Y1, bp.Y2, bp.Tc};
+    // (s - lambda1)(s - lambda2)(s - lambda3), expanded as characteristic_coefficients expands
+    // its first three roots; with_fourth_root() multiplies by (s - lambda4) per evaluation.
+    S c[5] = {S(1), S(0), S(0), S(0), S(0)};
+    const S roots[3] = {poles_.lambda1, poles_.lambda2, poles_.lambda3};
+    for (int k = 0; k < 3; ++k) {
+      for (int j = k + 1; j >= 1; --j) c[j] = c[j - 1] - roots[k] * c[j];
+      c[0] = -roots[k] * c[0];
+    }
+    for (int j = 0; j < 4; ++j) cubic_[j] = c[j];
   }
 
   state initial_state() const { return initial_; }
@@ -180,7 +189,7 @@ struct BalanceLaw {
       e.fault |= Fault::singular_configuration;
     }
     e.Tc = Tc;
-    const auto a = characteristic_coefficients<S>(poles_.lambda1, poles_.lambda2, poles_.lambda3, S(-1) / Tc);
+    const auto a = with_fourth_root(S(-1) / Tc);
     e.gains = balance_gains(a, Y1, Y2);
     e.Lddd = balance_lddd(e.gains, e.L(0), e.L(1), e.L(2), e.qa, u);
     if (!detail::finite(e.Lddd) || !detail::all_finite(e.L)) {
@@ -233,10 +242,18 @@ struct BalanceLaw {
     return nullptr;
   }
 
+  // Eq. (18): the last step of characteristic_coefficients(lambda1, lambda2, lambda3, l4), the
+  // same operations in the same order, so the coefficients are identical bit for bit (the
+  // three fixed roots are multiplied out once, in the constructor).
+  [[nodiscard]] CharPoly<S> with_fourth_root(const S& l4) const noexcept {
+    return {-l4 * cubic_[0], cubic_[0] - l4 * cubic_[1], cubic_[1] - l4 * cubic_[2], cubic_[2] - l4 * cubic_[3]};
+  }
+
   Robot robot_;
   BalancePoles<S> poles_;
   BalanceLawOptions<S> opt_;
   state initial_{};
+  S cubic_[4]{};  // (s - lambda1)(s - lambda2)(s - lambda3), lowest power first (cubic_[3] = 1)
 };
 
 // Tc [s] of the static balance point against qa [rad], for PreviewFilter: M nodes over

@@ -68,7 +68,7 @@ struct FixedModelEvaluation {
       m = robots::dip::FixedModel<S>::Zero();
       return;
     }
-    m = robots::dip::fixed_model<S>(robot_, q, dq);
+    robots::dip::fixed_model_into<S>(robot_, q, dq, m);
   }
 
   [[nodiscard]] const Robot& robot() const noexcept { return robot_; }

@@ -97,7 +97,6 @@ struct TorqueMap {
   // nullptr to evaluate it here.
   [[nodiscard]] Solution solve(const Vec& q, const Vec& dq, const S& lddd, const S& tau_s_in,
                                const robots::dip::FixedModel<S>* shared) const {
-    using std::sqrt;
     Solution r{S(0), Eigen::Matrix<S, 3, 1>::Zero(), S(0), Fault::none};
     if (const Fault bad = detail::input_faults(q, dq, lddd, tau_s_in); any(bad)) {
       r.fault = bad;
@@ -117,8 +116,10 @@ struct TorqueMap {
                                  r2 = A.row(2).transpose();
     const Eigen::Matrix<S, 3, 1> c0 = cross(r1, r2), c1 = cross(r2, r0), c2 = cross(r0, r1);
     const S det = r0.dot(c0);
-    const S scale = sqrt(r0.squaredNorm() * r1.squaredNorm() * r2.squaredNorm());
-    if (!(std::abs(monopod::value_of(det)) > 1e-9 * monopod::value_of(scale))) {
+    // |det| > 1e-9 (|r0| |r1| |r2|), squared: no square root on the hot path.
+    const S scale2 = r0.squaredNorm() * r1.squaredNorm() * r2.squaredNorm();
+    const double det_v = monopod::value_of(det);
+    if (!(det_v * det_v > 1e-18 * monopod::value_of(scale2))) {
       r.fault = Fault::singular_configuration;
       return r;
     }

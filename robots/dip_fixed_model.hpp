@@ -60,11 +60,11 @@ bool evaluated_at(const FixedModel<S>& m, const Q& q) {
 template <class Robot>
 concept DipFamily = requires { Robot::fixed_dofs; } && (Robot::fixed_dofs == 3 || Robot::fixed_dofs == 2);
 
+// Writes the model of robot at (q, dq) into m (in place: a bus slot, no copy).
 template <class S, class Robot, class Q>
-FixedModel<S> fixed_model(const Robot& robot, const Q& q, const Q& dq) {
+void fixed_model_into(const Robot& robot, const Q& q, const Q& dq, FixedModel<S>& m) {
   static_assert(DipFamily<Robot>,
                 "monopod: the balance laws need a DIP-family robot (SpringyDip or RigidDip)");
-  FixedModel<S> m;
   if constexpr (Robot::fixed_dofs == 3) {
     const auto fd = robot.fixed_dynamics(q, dq);
     m.H = fd.H;
@@ -91,6 +91,12 @@ FixedModel<S> fixed_model(const Robot& robot, const Q& q, const Q& dq) {
     m.q3 = q(1);
   }
   m.valid = true;
+}
+
+template <class S, class Robot, class Q>
+FixedModel<S> fixed_model(const Robot& robot, const Q& q, const Q& dq) {
+  FixedModel<S> m;
+  fixed_model_into<S>(robot, q, dq, m);
   return m;
 }
 

@@ -242,3 +242,21 @@ TEST_CASE("FixedModelEvaluation: non-finite or implausible joints are not evalua
   c.evaluate(s, b, 0.0);
   CHECK_FALSE(get<sig::dip_model>(b).valid);
 }
+
+TEST_CASE("BalanceLaw: its gains equal eq. (17)-(18) from characteristic_coefficients, bit for bit") {
+  const auto& robot = icra_robot();
+  const laws::BalancePoles<double> poles{-20.0, -7.0, -9.5};
+  const laws::BalanceLaw<double, Angle::relative> law(robot, poles);
+  const auto s = law.initial_state();
+  const auto js = states(robot, Angle::relative, 49);  // finite states only
+  for (const auto& j : js) {
+    const auto e = law.evaluate(s, j.q, j.dq, 0.02);
+    REQUIRE(e.ys.safe);
+    const auto a = laws::characteristic_coefficients(poles.lambda1, poles.lambda2, poles.lambda3, -1.0 / e.Tc);
+    const auto k = laws::balance_gains(a, e.ys.Y1, e.ys.Y2);
+    CHECK(e.gains.kdd == k.kdd);
+    CHECK(e.gains.kd == k.kd);
+    CHECK(e.gains.kL == k.kL);
+    CHECK(e.gains.kq == k.kq);
+  }
+}
