@@ -2,7 +2,7 @@
 # One command for the benchmark figures of bench/README.md:
 #   bench/run_benchmarks.sh [extra Google Benchmark flags]
 # Builds monopod_bench in Release into build/ if needed (BUILD_DIR=... to choose another
-# directory), runs it with 10 repetitions in random interleaving (medians are reported;
+# directory; SKIP_BUILD=1 to run the binary as it is), runs it with 10 repetitions in random interleaving (medians are reported;
 # the program's own defaults), writes bench/results/latest.json and prints the ratios.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -17,7 +17,7 @@ if [ "$type" != "Release" ]; then
   echo "  use BUILD_DIR=<another dir>, or reconfigure with -DCMAKE_BUILD_TYPE=Release" >&2
   exit 1
 fi
-cmake --build "$build" --target monopod_bench -j2
+[ "${SKIP_BUILD:-0}" = 1 ] || cmake --build "$build" --target monopod_bench -j2
 mkdir -p "$here/results"
 out="$here/results/latest.json"
 "$build/bin/monopod_bench" --benchmark_repetitions=10 --benchmark_enable_random_interleaving=true \
