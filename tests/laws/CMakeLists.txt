@@ -20,3 +20,7 @@ monopod_test(NAME laws_hopfl SOURCES test_hopfl.cpp LABEL unit)
 target_include_directories(laws_hopfl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 monopod_test(NAME laws_frank_alloc SOURCES test_frank_alloc.cpp LABEL alloc)
 target_include_directories(laws_frank_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# FRANK's step-length control: the SLIP perturbation series (eq. 12), the body
+# approximations (eqs. 16-21) and the planner (Section V).
+monopod_test(NAME laws_slip_series SOURCES test_slip_series.cpp LABEL unit)

@@ -1,0 +1,123 @@
+// The SLIP stance perturbation series (laws/slip_series.hpp, eq. 12): against numerical
+// integration (RK4 at 2e-5 s, its own error below 1e-13) of the ODE it expands,
+//     u'' = ((g + L'') / L) u + u~ L,   L = r + eps (a cos(w t + beta) + v t),
+// the order-N truncation's error falls as eps^(N+1): halving eps divides it by about
+// 2^(N+1) (checked: ratio above 0.6 * 2^(N+1) on two halvings, N = 0..3). Against the full
+// nonlinear SLIP angle equation (sin theta kept), the error is what the small-angle step
+// adds: reported, and bounded for a FRANK-sized stance.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include <monopod/laws/slip_series.hpp>
+
+using namespace monopod;
+
+namespace {
+// RK4 of theta'' = (g sin theta - 2 L' theta') / L + u~ (nonlinear) or of (S) on u.
+struct Ode {
+  double r, a, w, beta, v, g, ut;
+  bool nonlinear;
+  double t0 = 0.0;  // where integrate() starts
+  double L(double t) const { return r + a * std::cos(w * t + beta) + v * t; }
+  double dL(double t) const { return -a * w * std::sin(w * t + beta) + v; }
+  double ddL(double t) const { return -a * w * w * std::cos(w * t + beta); }
+  void f(double t, const double y[2], double d[2]) const {
+    if (nonlinear) {
+      d[0] = y[1];
+      d[1] = (g * std::sin(y[0]) - 2.0 * dL(t) * y[1]) / L(t) + ut;
+    } else {
+      d[0] = y[1];
+      d[1] = (g + ddL(t)) / L(t) * y[0] + ut * L(t);
+    }
+  }
+  void integrate(double T, double y[2]) const {
+    const int n = static_cast<int>(std::ceil(T / 2e-5));
+    const double h = T / n;
+    double t = t0;
+    for (int i = 0; i < n; ++i, t += h) {
+      double k1[2], k2[2], k3[2], k4[2], z[2];
+      f(t, y, k1);
+      for (int j = 0; j < 2; ++j) z[j] = y[j] + 0.5 * h * k1[j];
+      f(t + 0.5 * h, z, k2);
+      for (int j = 0; j < 2; ++j) z[j] = y[j] + 0.5 * h * k2[j];
+      f(t + 0.5 * h, z, k3);
+      for (int j = 0; j < 2; ++j) z[j] = y[j] + h * k3[j];
+      f(t + h, z, k4);
+      for (int j = 0; j < 2; ++j) y[j] += h / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+    }
+  }
+};
+}  // namespace
+
+TEST_CASE("slip series: the order-N truncation's error falls as eps^(N+1)") {
+  const double r = 0.5, a0 = 0.12, v0 = 0.3, w = 17.7, beta = 0.4, g = 9.81, ut = 4.0, T = 0.18;
+  const double th0 = -0.1, dth0 = 1.2;
+  double err[3][4];
+  const double eps[3] = {0.4, 0.2, 0.1};
+  for (int e = 0; e < 3; ++e) {
+    laws::SlipSeries<3> s;
+    laws::SlipSeries<3>::Input in;
+    in.r = r;
+    in.a = eps[e] * a0;
+    in.w = w;
+    in.beta = beta;
+    in.v = eps[e] * v0;
+    in.g = g;
+    in.u_tilde = ut;
+    Ode ode{r, in.a, w, beta, in.v, g, ut, false};
+    in.u0 = ode.L(0) * th0;
+    in.du0 = ode.dL(0) * th0 + ode.L(0) * dth0;
+    REQUIRE(s.compute(in));
+    // the largest error over the stance, at 12 instants (one instant can sit on a zero of
+    // the error)
+    double y[2] = {in.u0, in.du0};
+    for (int N = 0; N <= 3; ++N) err[e][N] = 0.0;
+    for (int m = 1; m <= 12; ++m) {
+      ode.integrate(T / 12, y);
+      const double t = m * T / 12;
+      ode.t0 = t;
+      for (int N = 0; N <= 3; ++N) {
+        double u, du;
+        s.evaluate(t, u, du, N);
+        err[e][N] = std::max(err[e][N], std::abs(u - y[0]));
+      }
+    }
+  }
+  for (int N = 0; N <= 3; ++N) {
+    const double r1 = err[0][N] / err[1][N], r2 = err[1][N] / err[2][N];
+    MESSAGE("order " << N << ": error " << err[0][N] << ", " << err[1][N] << ", " << err[2][N] << " (ratios " << r1
+                     << ", " << r2 << ", expected " << std::pow(2.0, N + 1) << ")");
+    CHECK(r1 > 0.6 * std::pow(2.0, N + 1));
+    CHECK(r2 > 0.6 * std::pow(2.0, N + 1));
+  }
+  // and each order improves on the one before at the smallest eps
+  for (int N = 1; N <= 3; ++N) CHECK(err[2][N] < err[2][N - 1]);
+}
+
+TEST_CASE("slip series: against the nonlinear SLIP stance, errors of FRANK-sized stances") {
+  // A 0.18 s stance, leg 0.543 m compressing by 5 cm, touchdown at -8 deg and 1.5 rad/s.
+  double worst = 0;
+  for (double th0 : {-0.2, -0.1, 0.0}) {
+    laws::SlipSeries<2> s;
+    laws::SlipSeries<2>::Input in;
+    in.r = 0.50;
+    in.a = 0.043;
+    in.w = 17.7;
+    in.beta = 0.0;
+    in.v = 0.0;
+    in.u_tilde = 0.0;
+    Ode ode{in.r, in.a, in.w, in.beta, in.v, in.g, 0.0, true};
+    const double dth0 = 1.5;
+    in.u0 = ode.L(0) * th0;
+    in.du0 = ode.dL(0) * th0 + ode.L(0) * dth0;
+    REQUIRE(s.compute(in));
+    double y[2] = {th0, dth0};
+    ode.integrate(0.18, y);
+    double th, dth;
+    s.angle(0.18, th, dth);
+    worst = std::max(worst, std::abs(th - y[0]));
+    MESSAGE("theta0 " << th0 << ": series " << th << " rad, nonlinear " << y[0] << " rad");
+  }
+  CHECK(worst < 5e-3);
+}
