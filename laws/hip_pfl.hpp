@@ -74,34 +74,40 @@ class HipPfl {
     kappa = g * mB * l1 * Jth / det;
   }
 
-  // Eq. (19), scalar-generic so that it can be evaluated on dual-number jets.
+  // Eq. (19), scalar-generic so that it can be evaluated on dual-number jets. u_tilde0
+  // replaces the parameter u~0 (a planner's per-hop value; laws/frank_step_planner.hpp).
   template <class T>
   T current(const Eigen::Matrix<T, 6, 1>& q, const Eigen::Matrix<T, 6, 1>& v) const {
+    return current(q, v, p_.u_tilde);
+  }
+  template <class T>
+  T current(const Eigen::Matrix<T, 6, 1>& q, const Eigen::Matrix<T, 6, 1>& v, double u_tilde0) const {
     using F = robots::Frank<double>;
     T om, xi, omp, ka;
     coefficients(q(F::iL), om, xi, omp, ka);
-    const T ut = T(p_.u_tilde) + T(p_.k_phi) * q(F::iphi) + T(p_.k_dphi) * v(F::iphi);
+    const T ut = T(u_tilde0) + T(p_.k_phi) * q(F::iphi) + T(p_.k_dphi) * v(F::iphi);
     return (-xi * (q(F::iphi) - q(F::itheta)) + ut) / om;
   }
 
   struct Derivatives {
     double u = 0, du = 0, delta1 = 0, delta2 = 0;
   };
-  Derivatives derivatives(const Vec6& q, const Vec6& v) const {
+  Derivatives derivatives(const Vec6& q, const Vec6& v) const { return derivatives(q, v, p_.u_tilde); }
+  Derivatives derivatives(const Vec6& q, const Vec6& v, double u_tilde0) const {
     Derivatives d;
-    d.u = current(q, v);
+    d.u = current(q, v, u_tilde0);
     double dd[2] = {0, 0};
     for (int k = 0; k < 2; ++k) {
       const double u_leg = k;
       const Vec6 a0 = jets_.accel(q, v, u_leg, d.u);
       Eigen::Matrix<Dual1, 6, 1> q1, v1;
       FrankStanceJets::state_jet1(q, v, a0, q1, v1);
-      const double du = detail::d1(current(q1, v1));
+      const double du = detail::d1(current(q1, v1, u_tilde0));
       if (k == 0) d.du = du;
       const Vec6 a1 = jets_.jerk(q, v, a0, u_leg, d.u, du);
       Eigen::Matrix<Dual2, 6, 1> q2, v2;
       FrankStanceJets::state_jet2(q, v, a0, a1, q2, v2);
-      dd[k] = detail::d2(current(q2, v2));
+      dd[k] = detail::d2(current(q2, v2, u_tilde0));
     }
     d.delta1 = dd[0];
     d.delta2 = dd[1] - dd[0];

@@ -14,3 +14,6 @@ monopod_test(NAME test_hosm_loop_alloc SOURCES test_hosm_loop_alloc.cpp LABEL al
 
 # FRANK hopping (shortened): HOPFL, hip PFL, Raibert, the constant-angle runaway.
 monopod_test(NAME test_frank_hopping_scenario SOURCES test_frank_hopping_scenario.cpp LABEL scenario)
+
+# FRANK step-length control (shortened): the planner in the loop, beside Raibert's law alone.
+monopod_test(NAME test_frank_step_length_scenario SOURCES test_frank_step_length_scenario.cpp LABEL scenario)

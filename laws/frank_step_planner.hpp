@@ -1,0 +1,493 @@
+// FRANK's step-length planner (Terry, Piovan & Byl, Section V) and the blocks that put it in
+// the loop.
+//
+// FrankStepPredictor: from a flight state (any time after a take-off TO_i), the step length
+// S of the hop that the next stance starts, for a plan (La0, t_s, u~):
+//   1. flight to TD_(i+1): the CoM is ballistic; the touchdown angle theta_TD is eq. (22)
+//      evaluated at the planning state (step i; the flight law then holds it); the body angle
+//      at touchdown from eq. (16) integrated once (laws/frank_step_planner_body.hpp); the
+//      touchdown time where the CoM meets the height the configuration puts it at;
+//   2. the touchdown impact map of the model (Frank::touchdown_velocity), exact;
+//   3. stance: L(t) the SLIP profile of the plan (laws/slip_leg_profile.hpp), which HOPFL
+//      enforces; theta(t) the SLIP series (eq. 12) with u~ (eq. 20); phi(t) eq. (21); take-off
+//      where L returns to l0;
+//   4. the take-off impact map (Frank::takeoff_velocity), exact; eq. (22) for theta_TD of
+//      TD_(i+2) from the hip velocity after it; flight as in 1.
+//   S = x_foot(TD_(i+2)) - x_foot(TD_(i+1)); also phi at TD_(i+2) and the CoM's apex height.
+// FrankStepPlanner: steps ii-v: the coarse grid over (La0, t_s, u~), the body filter
+// |phi_TD| < phi_thresh, among the points within step_band of S_r the one whose apex is
+// closest to y_r, then a bounded Nelder-Mead on J = |S - S_r| (eq. 23) with the filter as a
+// penalty and the bounds by projection. Fixed grid, at most nm_iterations iterations (each
+// at most 4 predictions besides the shrink's 3): bounded, no allocation, no exceptions.
+//
+// Blocks (ports):
+//   StepPlannerBlock  in  sig::q<6>, sig::dq<6>, sig::stance, sig::mode_clock (FrankPlant)
+//                     out sig::leg_ref 5 [m, m/s, m/s^2, m/s^3, m/s^4] (the planned SLIP
+//                         profile from the actual touchdown rate; l0 in flight),
+//                         sig::u_tilde 1 [rad/s^2], sig::theta_td 1 [rad]
+//                     state: the plan, the frozen touchdown angle, the hop's reference step,
+//                         the last prediction and the planner's wall time (measured,
+//                         steady_clock; nothing depends on it). direct feedthrough: yes.
+//                     update (discrete): at the first tick of a flight (the tick-start bus in
+//                         flight, the previous in stance) it plans the next stance.
+//   PlannedHip        in  sig::q<6>, sig::dq<6>, sig::u_tilde;  out sig::hip_input 4
+//                     (eq. 19 with the planner's u~, and its derivatives for HOPFL, eq. 8).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdint>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include <monopod/laws/frank_step_planner_body.hpp>
+#include <monopod/laws/frank_step_planner_params.hpp>
+#include <monopod/laws/hip_pfl.hpp>
+#include <monopod/laws/slip_leg_profile.hpp>
+#include <monopod/robots/frank.hpp>
+#include <monopod/robots/frank_signals.hpp>
+
+namespace monopod {
+namespace tag {
+MONOPOD_SIGNAL_TAG(u_tilde, "rad/s^2", "the hip law's constant input u~ (eq. 19), chosen per hop");
+}
+namespace sig {
+using u_tilde = signal<tag::u_tilde, 1>;
+}
+}  // namespace monopod
+
+namespace monopod::laws {
+
+class FrankStepPredictor {
+ public:
+  using F = robots::Frank<double>;
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+  static constexpr int series_order = 1;
+  using Series = SlipSeries<series_order>;
+
+  FrankStepPredictor(const robots::FrankParams& r, const SlipProfileParams& prof, const StepPlannerParams& p,
+                     const HipPflParams& hip)
+      : robot_{r}, prof_{prof}, p_{p}, hip_{r, hip}, body_{r} {
+    params::validate(prof_);
+    params::validate(p_);
+  }
+  const F& robot() const noexcept { return robot_; }
+  const StepPlannerParams& params() const noexcept { return p_; }
+  const SlipProfileParams& profile_params() const noexcept { return prof_; }
+  const HipPfl& hip() const noexcept { return hip_; }
+  const FlightBodyConstants& flight_constants() const noexcept { return body_; }
+
+  // Eq. (22) from the hip's forward velocity.
+  double touchdown_angle(const Vec6& q, const Vec6& v) const {
+    return p_.theta0 + p_.K * (p_.xr_dot - robot_.hip_velocity(q, v)(0));
+  }
+
+  struct Touchdown {
+    bool ok = false;
+    double T = 0;                      // s, flight time from the planning state
+    double theta = 0, phi = 0, dphi = 0;
+    Vec6 q = Vec6::Zero(), v_minus = Vec6::Zero(), v = Vec6::Zero();  // v: after the impact
+  };
+  // From a flight state (q, v) to the touchdown at leg angle theta_td.
+  Touchdown flight(const Vec6& q, const Vec6& v, double theta_td) const {
+    const auto& r = robot_.params();
+    const double m = r.ml + r.mB;
+    Touchdown td;
+    const Eigen::Vector2d c = robot_.com(q), dc = robot_.linear_momentum(q, v) / m;
+    const double th0 = q(F::itheta), dth0 = v(F::itheta), ph0 = q(F::iphi), dph0 = v(F::iphi);
+    double T = 0.3, phi = ph0;
+    for (int it = 0; it < 4; ++it) {
+      const double hc = (r.ml * r.d_leg * std::cos(theta_td) + r.mB * (r.l0 * std::cos(theta_td) + r.l1 * std::cos(phi))) / m;
+      const double disc = dc(1) * dc(1) + 2.0 * r.g * (c(1) - hc);
+      if (!(disc >= 0)) return td;
+      T = (dc(1) + std::sqrt(disc)) / r.g;
+      phi = body_.phi_at(T, theta_td, th0, dth0, ph0, dph0);
+    }
+    td.T = T;
+    td.theta = theta_td;
+    td.phi = phi;
+    td.dphi = body_.dphi_at(0.0, dth0, dph0);
+    const double xc = c(0) + dc(0) * T;
+    const double ox = (r.ml * r.d_leg * std::sin(theta_td) + r.mB * (r.l0 * std::sin(theta_td) + r.l1 * std::sin(phi))) / m;
+    td.q << xc - ox, 0.0, theta_td, phi, r.l0, 0.0;
+    // foot velocity so that the CoM moves at the ballistic rate with theta' = L' = La' = 0
+    const Eigen::Vector2d dcT{dc(0), dc(1) - r.g * T};
+    const Eigen::Vector2d nphi{std::cos(phi), -std::sin(phi)};
+    const Eigen::Vector2d df = dcT - r.mB / m * r.l1 * td.dphi * nphi;
+    td.v_minus << df(0), df(1), 0.0, td.dphi, 0.0, 0.0;
+    td.v = robot_.touchdown_velocity(td.q, td.v_minus);
+    td.ok = std::isfinite(T) && td.v.allFinite();
+    return td;
+  }
+
+  struct Prediction {
+    bool ok = false;
+    double S = NAN, phi_td = NAN, apex = NAN;  // m, rad, m
+    double t_stance = NAN, theta_to = NAN, phi_to = NAN;
+    Touchdown next;  // TD_(i+2)
+  };
+
+  // The stance from a touchdown (after its impact) under a plan, then the flight to the next
+  // touchdown. `stance_body` (optional) receives eq. (21)'s phi(t).
+  Prediction predict(const Touchdown& td, const SlipPlan& plan, StanceBodyApprox<16>* stance_body = nullptr) const {
+    const auto& r = robot_.params();
+    Prediction out;
+    if (!td.ok) return out;
+    const SlipLegProfile prof{r.l0, prof_, td.v(F::iL), plan};
+    const double T = prof.takeoff_time();
+    if (!std::isfinite(T)) return out;
+    double th, dth, ph, dph;
+    if (p_.paper_stance || stance_body) {
+      std::array<Series, SlipLegProfile::max_pieces> series;
+      prof.angle_series(td.q(F::itheta), td.v(F::itheta), plan.u_tilde, r.g, prof.piece_at(T), series);
+      StanceBodyApprox<16> local;
+      StanceBodyApprox<16>& body = stance_body ? *stance_body : local;
+      body.solve(
+          hip_, T, td.q(F::iphi), td.v(F::iphi), plan.u_tilde,
+          [&](double tau, double& a, double& da) { prof.angle(series, tau, a, da); },
+          [&](double tau) { return prof.length(tau); });
+      prof.angle(series, T, th, dth);
+      ph = body.phi.back();
+      dph = body.dphi.back();
+    }
+    if (!p_.paper_stance) reduced_stance(td, prof, plan.u_tilde, T, th, dth, ph, dph);
+    const auto Lto = prof.at(T);
+    Vec6 q, vm;
+    q << td.q(F::ix), 0.0, th, ph, r.l0, 0.0;
+    vm << 0.0, 0.0, dth, dph, Lto(1), 0.0;
+    const Vec6 v = robot_.takeoff_velocity(q, vm);
+    out.t_stance = T;
+    out.theta_to = th;
+    out.phi_to = q(F::iphi);
+    const double m = r.ml + r.mB;
+    const Eigen::Vector2d dc = robot_.linear_momentum(q, v) / m;
+    out.apex = robot_.com(q)(1) + std::max(0.0, dc(1)) * dc(1) / (2.0 * r.g);
+    out.next = flight(q, v, touchdown_angle(q, v));
+    if (!out.next.ok) return out;
+    out.S = out.next.q(F::ix) - td.q(F::ix);
+    out.phi_td = out.next.phi;
+    out.ok = std::isfinite(out.S) && std::isfinite(out.phi_td);
+    return out;
+  }
+
+  // The leg and body rows of the stance dynamics (robots/frank.hpp, foot pinned) with L(t)
+  // prescribed by the profile (HOPFL enforces it) and u_hip the hip law (eq. 19) with u~:
+  //   [H_tt H_tp; H_pt H_pp] (theta'', phi'') = (tau - C)_(theta, phi) - H_(theta/phi, L) L''
+  // no small-angle step; RK4 with stance_steps steps from the touchdown to T.
+  void reduced_stance(const Touchdown& td, const SlipLegProfile& prof, double u_tilde, double T, double& th, double& dth,
+                      double& ph, double& dph) const {
+    const double nkt = robot_.params().N * robot_.params().Kt;
+    const auto acc = [&](double tau, const Eigen::Vector4d& y) {
+      const auto L = prof.at(tau);
+      Vec6 q, v;
+      q << 0.0, 0.0, y(0), y(1), L(0), 0.0;
+      v << 0.0, 0.0, y(2), y(3), L(1), 0.0;
+      const auto H = robot_.mass_matrix(q);
+      const auto C = robot_.bias(q, v);
+      const double u = hip_.current(q, v, u_tilde);
+      const double b0 = -nkt * u - C(F::itheta) - H(F::itheta, F::iL) * L(2);
+      const double b1 = nkt * u - C(F::iphi) - H(F::iphi, F::iL) * L(2);
+      const double a = H(F::itheta, F::itheta), b = H(F::itheta, F::iphi), d = H(F::iphi, F::iphi);
+      const double det = a * d - b * b;
+      return Eigen::Vector4d{y(2), y(3), (d * b0 - b * b1) / det, (a * b1 - b * b0) / det};
+    };
+    Eigen::Vector4d y{td.q(F::itheta), td.q(F::iphi), td.v(F::itheta), td.v(F::iphi)};
+    const int n = p_.stance_steps;
+    const double h = T / n;
+    double t = 0;
+    for (int i = 0; i < n; ++i, t += h) {
+      const Eigen::Vector4d k1 = acc(t, y);
+      const Eigen::Vector4d k2 = acc(t + 0.5 * h, y + 0.5 * h * k1);
+      const Eigen::Vector4d k3 = acc(t + 0.5 * h, y + 0.5 * h * k2);
+      const Eigen::Vector4d k4 = acc(t + h, y + h * k3);
+      y += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    }
+    th = y(0);
+    ph = y(1);
+    dth = y(2);
+    dph = y(3);
+  }
+
+ private:
+  F robot_;
+  SlipProfileParams prof_;
+  StepPlannerParams p_;
+  HipPfl hip_;
+  FlightBodyConstants body_;
+};
+
+class FrankStepPlanner {
+ public:
+  using Vec6 = FrankStepPredictor::Vec6;
+  explicit FrankStepPlanner(const FrankStepPredictor& pred) : pred_{pred} {}
+  const FrankStepPredictor& predictor() const noexcept { return pred_; }
+
+  struct Result {
+    SlipPlan plan;
+    double theta_td = 0;
+    FrankStepPredictor::Prediction prediction;
+    SlipPlan grid_plan;            // step iv's pick
+    double grid_S = NAN;
+    int evaluations = 0, iterations = 0;
+    bool filtered_empty = false;   // no grid point passed the body filter
+    bool ok = false;
+  };
+
+  // Steps i-v from a flight state (q, v) for the reference step length S_r.
+  Result plan(const Vec6& q, const Vec6& v, double S_r) const {
+    const auto& p = pred_.params();
+    Result res;
+    res.theta_td = pred_.touchdown_angle(q, v);
+    const auto td = pred_.flight(q, v, res.theta_td);
+    if (!td.ok) return res;
+    // ii-iv: the grid.
+    double best_curve = INFINITY, best_any = INFINITY;
+    SlipPlan pick_curve, pick_any;
+    bool have_curve = false, have_filtered = false;
+    double best_fallback = INFINITY;
+    SlipPlan pick_fallback;
+    for (int i = 0; i < p.grid_La0; ++i)
+      for (int j = 0; j < p.grid_ts; ++j)
+        for (int k = 0; k < p.grid_u; ++k) {
+          const SlipPlan s{lerp(p.La0_min, p.La0_max, i, p.grid_La0), lerp(p.ts_min, p.ts_max, j, p.grid_ts),
+                           lerp(-p.u_tilde_max, p.u_tilde_max, k, p.grid_u)};
+          const auto pr = pred_.predict(td, s);
+          ++res.evaluations;
+          if (!pr.ok) continue;
+          const double dS = std::abs(pr.S - S_r);
+          const double excess = std::max(0.0, std::abs(pr.phi_td) - p.phi_thresh);
+          if (excess + dS < best_fallback) {
+            best_fallback = excess + dS;
+            pick_fallback = s;
+          }
+          if (excess > 0) continue;  // iii
+          have_filtered = true;
+          if (dS <= p.step_band) {   // iv: on the curve S = S_r, closest apex to y_r
+            const double dy = std::abs(pr.apex - p.y_r);
+            if (dy < best_curve) {
+              best_curve = dy;
+              pick_curve = s;
+              have_curve = true;
+            }
+          }
+          if (dS < best_any) {
+            best_any = dS;
+            pick_any = s;
+          }
+        }
+    res.filtered_empty = !have_filtered;
+    res.grid_plan = have_curve ? pick_curve : have_filtered ? pick_any : pick_fallback;
+    if (!std::isfinite(best_fallback)) return res;  // nothing predicted
+    // v: Nelder-Mead on J in normalised coordinates.
+    const double lo[3] = {p.La0_min, p.ts_min, -p.u_tilde_max}, hi[3] = {p.La0_max, p.ts_max, p.u_tilde_max};
+    const double steps[3] = {0.5 / (p.grid_La0 - 1), 0.5 / (p.grid_ts - 1), 0.5 / (p.grid_u - 1)};
+    using P3 = std::array<double, 3>;
+    const auto to_plan = [&](const P3& x) {
+      SlipPlan s;
+      s.La0 = lo[0] + std::clamp(x[0], 0.0, 1.0) * (hi[0] - lo[0]);
+      s.ts = lo[1] + std::clamp(x[1], 0.0, 1.0) * (hi[1] - lo[1]);
+      s.u_tilde = lo[2] + std::clamp(x[2], 0.0, 1.0) * (hi[2] - lo[2]);
+      return s;
+    };
+    const auto cost = [&](const P3& x) {
+      ++res.evaluations;
+      const auto pr = pred_.predict(td, to_plan(x));
+      if (!pr.ok) return 1e3;
+      double out = 0;
+      for (int d = 0; d < 3; ++d) out += 10.0 * (std::max(0.0, -x[static_cast<std::size_t>(d)]) + std::max(0.0, x[static_cast<std::size_t>(d)] - 1.0));
+      return out + std::abs(pr.S - S_r) + 10.0 * std::max(0.0, std::abs(pr.phi_td) - p.phi_thresh);
+    };
+    std::array<P3, 4> x;
+    std::array<double, 4> f;
+    x[0] = {(res.grid_plan.La0 - lo[0]) / (hi[0] - lo[0]), (res.grid_plan.ts - lo[1]) / (hi[1] - lo[1]),
+            (res.grid_plan.u_tilde - lo[2]) / (hi[2] - lo[2])};
+    for (int d = 0; d < 3; ++d) {
+      x[static_cast<std::size_t>(d + 1)] = x[0];
+      auto& c = x[static_cast<std::size_t>(d + 1)][static_cast<std::size_t>(d)];
+      c += (c + steps[d] <= 1.0 ? steps[d] : -steps[d]);
+    }
+    for (std::size_t i = 0; i < 4; ++i) f[i] = cost(x[i]);
+    for (int it = 0; it < p.nm_iterations; ++it) {
+      ++res.iterations;
+      // order
+      std::array<int, 4> o{0, 1, 2, 3};
+      std::sort(o.begin(), o.end(), [&](int a, int b) { return f[static_cast<std::size_t>(a)] < f[static_cast<std::size_t>(b)]; });
+      std::array<P3, 4> xs;
+      std::array<double, 4> fs;
+      for (std::size_t i = 0; i < 4; ++i) {
+        xs[i] = x[static_cast<std::size_t>(o[i])];
+        fs[i] = f[static_cast<std::size_t>(o[i])];
+      }
+      x = xs;
+      f = fs;
+      if (f[3] - f[0] < 1e-5) break;  // 10 um spread in S: converged
+      P3 cen{0, 0, 0};
+      for (std::size_t i = 0; i < 3; ++i)
+        for (std::size_t d = 0; d < 3; ++d) cen[d] += x[i][d] / 3.0;
+      const auto along = [&](double a) {
+        P3 y;
+        for (std::size_t d = 0; d < 3; ++d) y[d] = cen[d] + a * (x[3][d] - cen[d]);
+        return y;
+      };
+      const P3 xr = along(-1.0);
+      const double fr = cost(xr);
+      if (fr < f[0]) {
+        const P3 xe = along(-2.0);
+        const double fe = cost(xe);
+        if (fe < fr) {
+          x[3] = xe;
+          f[3] = fe;
+        } else {
+          x[3] = xr;
+          f[3] = fr;
+        }
+      } else if (fr < f[2]) {
+        x[3] = xr;
+        f[3] = fr;
+      } else {
+        const P3 xc = fr < f[3] ? along(-0.5) : along(0.5);
+        const double fc = cost(xc);
+        if (fc < std::min(fr, f[3])) {
+          x[3] = xc;
+          f[3] = fc;
+        } else {
+          for (std::size_t i = 1; i < 4; ++i) {
+            for (std::size_t d = 0; d < 3; ++d) x[i][d] = x[0][d] + 0.5 * (x[i][d] - x[0][d]);
+            f[i] = cost(x[i]);
+          }
+        }
+      }
+    }
+    std::size_t b = 0;
+    for (std::size_t i = 1; i < 4; ++i)
+      if (f[i] < f[b]) b = i;
+    res.plan = to_plan(x[b]);
+    res.prediction = pred_.predict(td, res.plan);
+    ++res.evaluations;
+    res.ok = res.prediction.ok;
+    return res;
+  }
+
+ private:
+  static double lerp(double a, double b, int i, int n) { return a + (b - a) * i / (n - 1); }
+  FrankStepPredictor pred_;
+};
+
+// The reference step lengths, cycled, each held for hops_per_reference hops.
+struct StepSequence {
+  std::array<double, 6> steps{0.2, 0.2, 0.2, 0.2, 0.2, 0.2};
+  int count = 1, hops_per_reference = 3;
+  double at(int hop) const {
+    return steps[static_cast<std::size_t>((hop / std::max(1, hops_per_reference)) % std::max(1, count))];
+  }
+};
+
+class StepPlannerBlock {
+ public:
+  using scalar = double;
+  using inputs = signals<sig::q<6>, sig::dq<6>, sig::stance, sig::mode_clock>;
+  using outputs = signals<sig::leg_ref, sig::u_tilde, sig::theta_td>;
+  static constexpr bool direct_feedthrough = true;
+  static constexpr std::string_view name = "step_planner";
+  using Vec6 = FrankStepPredictor::Vec6;
+  struct state {
+    SlipPlan plan;
+    double theta_td = 0;
+    bool was_stance = false;
+    int plans = 0;              // take-offs planned so far
+    double S_ref = NAN;         // the reference of the last plan
+    FrankStepPlanner::Result last;
+    std::int64_t last_ns = 0;   // wall time of the last planner call (measured)
+  };
+
+  StepPlannerBlock(const FrankStepPredictor& pred, const StepSequence& seq, bool enabled = true)
+      : planner_{pred}, seq_{seq}, enabled_{enabled} {}
+  const FrankStepPlanner& planner() const noexcept { return planner_; }
+  const StepSequence& sequence() const noexcept { return seq_; }
+
+  state initial_state() const {
+    state s;
+    const auto& p = planner_.predictor().params();
+    s.plan = SlipPlan{p.La0_nominal, p.ts_nominal, 0.0};
+    s.theta_td = 0.0;
+    return s;
+  }
+
+  template <class In, class Out>
+  void output(const state& s, const In& in, Out& out, double) const {
+    const auto& r = planner_.predictor().robot().params();
+    auto& ref = get<sig::leg_ref>(out);
+    const auto clock = get<sig::mode_clock>(in);
+    if (get<sig::stance>(in) != 0.0 && clock.allFinite()) {
+      const SlipLegProfile prof{r.l0, planner_.predictor().profile_params(), clock(1), s.plan};
+      ref = prof.at(clock(0));
+      if (!ref.allFinite()) ref << r.l0, 0, 0, 0, 0;
+    } else {
+      ref << r.l0, 0, 0, 0, 0;
+    }
+    get<sig::u_tilde>(out) = s.plan.u_tilde;
+    get<sig::theta_td>(out) = s.theta_td;
+  }
+
+  template <class In>
+  void update(state& s, const In& in, double, double) const {
+    const bool stance = get<sig::stance>(in) != 0.0;
+    if (!stance && s.was_stance) {
+      const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);
+      s.S_ref = seq_.at(s.plans);
+      if (q.allFinite() && v.allFinite()) {
+        if (enabled_) {
+          const auto t0 = std::chrono::steady_clock::now();
+          s.last = planner_.plan(q, v, s.S_ref);
+          s.last_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+          if (s.last.ok) s.plan = s.last.plan;
+          s.theta_td = s.last.theta_td;
+        } else {
+          s.theta_td = planner_.predictor().touchdown_angle(q, v);
+        }
+      }
+      ++s.plans;
+    }
+    s.was_stance = stance;
+  }
+
+ private:
+  FrankStepPlanner planner_;
+  StepSequence seq_;
+  bool enabled_ = true;
+};
+
+class PlannedHip {
+ public:
+  using scalar = double;
+  using inputs = signals<sig::q<6>, sig::dq<6>, sig::u_tilde>;
+  using outputs = signals<sig::hip_input>;
+  static constexpr bool direct_feedthrough = true;
+  static constexpr std::string_view name = "planned_hip";
+  struct state {};
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+  PlannedHip(const robots::FrankParams& robot, const HipPflParams& p) : hip_{robot, p} {}
+  state initial_state() const { return {}; }
+  template <class In, class Out>
+  void output(const state&, const In& in, Out& out, double) const {
+    const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);
+    const double ut = get<sig::u_tilde>(in);
+    auto& h = get<sig::hip_input>(out);
+    if (!q.allFinite() || !v.allFinite() || !std::isfinite(ut)) {
+      h.setZero();
+      return;
+    }
+    const auto d = hip_.derivatives(q, v, ut);
+    h << d.u, d.du, d.delta1, d.delta2;
+    if (!h.allFinite()) h.setZero();
+  }
+
+ private:
+  HipPfl hip_;
+};
+
+}  // namespace monopod::laws

@@ -1,0 +1,405 @@
+// The frank-step-length scenario (Terry, Piovan & Byl, Section V, Fig. 5): FRANK
+// (robots/frank_plant.hpp) hops a sequence of reference step lengths under the step-length
+// planner (laws/frank_step_planner.hpp: at each take-off, the grid over (La0, t_s, u~), the
+// body filter, the closest apex to y_r and Nelder-Mead), HOPFL enforcing the planned SLIP leg
+// profile in stance (laws/hopfl.hpp), the hip PFL with the planned u~ (eq. 19), the touchdown
+// angle of eq. (22) frozen at take-off and held by the flight law. Then the same hops under
+// Raibert's touchdown law alone (scenarios/frank_hopping.hpp's controller).
+// Parameters and summary: scenarios/frank_step_length_params.hpp; docs/modeling.md
+// "FRANK: step-length control".
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string_view>
+#include <vector>
+
+#include <monopod/closed_loop.hpp>
+#include <monopod/integrators/embedded_rk.hpp>
+#include <monopod/laws/frank_currents.hpp>
+#include <monopod/laws/frank_flight_law.hpp>
+#include <monopod/laws/frank_step_planner.hpp>
+#include <monopod/laws/hopfl.hpp>
+#include <monopod/robots/frank_plant.hpp>
+#include <monopod/scenarios/frank_hopping.hpp>
+#include <monopod/scenarios/frank_step_length_params.hpp>
+
+namespace monopod::scenarios {
+
+namespace frank_step_detail {
+using Plant = robots::FrankPlant<double>;
+using X = Plant::vector;
+using F = robots::Frank<double>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+inline laws::StepSequence sequence(const FrankStepLengthParams& o) {
+  laws::StepSequence s;
+  s.steps = {o.step_1, o.step_2, o.step_3, o.step_4, o.step_1, o.step_1};
+  s.count = 4;
+  s.hops_per_reference = o.hops_per_reference;
+  return s;
+}
+inline laws::FrankStepPredictor predictor(const FrankStepLengthParams& o) {
+  return laws::FrankStepPredictor{o.robot, o.profile, o.planner, o.hip};
+}
+inline auto controller(const FrankStepLengthParams& o) {
+  return laws::StepPlannerBlock{predictor(o), sequence(o)} | laws::PlannedHip{o.robot, o.hip} |
+         laws::Hopfl{o.robot, o.hopfl} | laws::FrankFlightLaw{o.robot, o.flight} | laws::FrankCurrents{o.robot.umax};
+}
+
+struct Row {
+  double t = 0;
+  int mode = 0;
+  Vec6 q = Vec6::Zero(), v = Vec6::Zero();
+  double L_ref = 0, u_leg = 0, u_hip = 0;
+  bool saturated = false;
+};
+struct EventRow {
+  double t = 0;
+  bool touchdown = true;
+  X x_before = X::Zero(), x_after = X::Zero();
+};
+struct PlanRow {
+  double t = 0;               // the tick the planner ran at
+  Vec6 q = Vec6::Zero(), v = Vec6::Zero();  // the planning state
+  double S_ref = NAN;
+  laws::FrankStepPlanner::Result result;
+  std::int64_t ns = 0;        // wall time (measured)
+};
+struct RunResult {
+  std::vector<Row> rows;
+  std::vector<EventRow> events;
+  std::vector<PlanRow> plans;
+  bool fell = false;
+  Fault faults = Fault::none;
+  double t_end = 0;
+};
+
+inline X drop_state(const FrankStepLengthParams& o) {
+  Vec6 q = Vec6::Zero(), v = Vec6::Zero();
+  q(F::iy) = o.drop_height;
+  q(F::iL) = o.robot.l0;
+  return Plant::pack(q, v);
+}
+
+// The planner run: from the drop until hops + 1 touchdowns (the drop's landing starts hop 1).
+inline RunResult run_planned(const FrankStepLengthParams& o) {
+  const F robot{o.robot};
+  const Plant plant{robot};
+  integrators::AdaptiveOptions io;
+  io.rtol = o.rtol;
+  io.atol = o.atol;
+  io.h_max = o.tick;
+  sim::ClosedLoop loop{plant, controller(o), integrators::DormandPrince54<Plant::state_size>{io},
+                       {o.tick, sim::Mode::continuous, 1}};
+  using Loop = decltype(loop);
+  loop.reset(0.0, drop_state(o), robots::frank_flight);
+  RunResult r;
+  const int wanted = o.hops + 1;
+  const double t_max = 1.0 * wanted + 2.0;
+  r.rows.reserve(static_cast<std::size_t>(t_max / o.tick) + 16);
+  r.events.reserve(static_cast<std::size_t>(2 * wanted + 8));
+  r.plans.reserve(static_cast<std::size_t>(wanted + 8));
+  int touchdowns = 0, plans_seen = 0;
+  struct Observer {
+    RunResult& r;
+    int& touchdowns;
+    int& plans_seen;
+    void on_tick(const Loop& l) {
+      const auto& b = l.bus();
+      Row w;
+      w.t = l.state().t;
+      w.mode = l.state().mode;
+      w.q = get<sig::q<6>>(b);
+      w.v = get<sig::dq<6>>(b);
+      w.L_ref = get<sig::leg_ref>(b)(0);
+      w.u_leg = get<sig::u_leg>(b);
+      w.u_hip = get<sig::u_hip>(b);
+      w.saturated = get<sig::saturated>(b).maxCoeff() > 0.0;
+      r.rows.push_back(w);
+      const auto& ps = Loop::chain_type::template state_of<laws::StepPlannerBlock>(l.state().controller);
+      if (ps.plans > plans_seen) {
+        plans_seen = ps.plans;
+        // the planner ran on this tick's start state, which the previous row holds
+        PlanRow p;
+        const Row& prev = r.rows.size() >= 2 ? r.rows[r.rows.size() - 2] : w;
+        p.t = prev.t;
+        p.q = prev.q;
+        p.v = prev.v;
+        p.S_ref = ps.S_ref;
+        p.result = ps.last;
+        p.ns = ps.last_ns;
+        r.plans.push_back(p);
+      }
+    }
+    void on_event(const Loop&, const typename Loop::event_type& e) {
+      const bool td = std::string_view(e.name) == "touchdown";
+      r.events.push_back(EventRow{e.t, td, e.x_before, e.x_after});
+      if (td) ++touchdowns;
+    }
+  } obs{r, touchdowns, plans_seen};
+  progress().phase("step-length planner", 0.0, t_max);
+  while (touchdowns < wanted && loop.state().t < t_max) {
+    const Fault f = loop.run_until(loop.state().t + o.tick, obs);
+    r.faults |= f;
+    constexpr auto stop = static_cast<unsigned>(Fault::integrator_failure) | static_cast<unsigned>(Fault::event_overflow);
+    if ((static_cast<unsigned>(f) & stop) != 0u) break;
+    const X& x = loop.state().x;
+    if (std::abs(x(F::iphi)) > std::numbers::pi / 3 || robot.hip(x.head<6>())(1) < 0.25) {
+      r.fell = true;
+      break;
+    }
+    progress().at(loop.state().t);
+  }
+  r.t_end = loop.state().t;
+  return r;
+}
+
+// Step-length figures of a run: hop k from touchdown k to k+1 (touchdown 0 the drop's
+// landing); the plan for hop k (k >= 1) was made at the take-off of hop k-1, against the
+// reference seq.at(k - 1).
+inline StepRunSummary summarize_steps(const std::vector<EventRow>& events, const std::vector<Row>& rows,
+                                      const std::vector<PlanRow>* plans, bool fell, const FrankStepLengthParams& o) {
+  StepRunSummary s;
+  s.fell = fell;
+  const auto seq = sequence(o);
+  std::vector<const EventRow*> td;
+  for (const auto& e : events)
+    if (e.touchdown) td.push_back(&e);
+  for (std::size_t k = 1; k + 1 < td.size(); ++k) {
+    StepHopRecord h;
+    h.touchdown_s = td[k]->t;
+    h.step_ref_m = seq.at(static_cast<int>(k) - 1);
+    h.step_m = td[k + 1]->x_after(F::ix) - td[k]->x_after(F::ix);
+    h.error_pct = 100.0 * std::abs(h.step_m - h.step_ref_m) / h.step_ref_m;
+    h.speed_mps = h.step_m / (td[k + 1]->t - td[k]->t);
+    h.phi_td_deg = td[k + 1]->x_after(F::iphi) * 180.0 / std::numbers::pi;
+    if (plans && k - 1 < plans->size()) {
+      const auto& p = (*plans)[k - 1];
+      if (p.result.ok) {
+        h.step_predicted_m = p.result.prediction.S;
+        h.phi_td_predicted_deg = p.result.prediction.phi_td * 180.0 / std::numbers::pi;
+        h.La0_m = p.result.plan.La0;
+        h.ts_s = p.result.plan.ts;
+        h.u_tilde = p.result.plan.u_tilde;
+      }
+    }
+    s.hop_list.push_back(h);
+  }
+  s.hops = static_cast<int>(s.hop_list.size());
+  double sum = 0, mx = 0, sv = 0;
+  int m = 0;
+  for (int k = o.warmup_hops; k < s.hops; ++k, ++m) {
+    const auto& h = s.hop_list[static_cast<std::size_t>(k)];
+    sum += h.error_pct;
+    mx = std::max(mx, h.error_pct);
+    sv += h.speed_mps;
+  }
+  s.measured_hops = m;
+  if (m > 0) {
+    s.step_length_error_mean_pct = sum / m;
+    s.step_length_error_max_pct = mx;
+    s.speed_mean_mps = sv / m;
+    const double t_from = s.hop_list[static_cast<std::size_t>(o.warmup_hops)].touchdown_s;
+    double phimax = 0;
+    long n = 0, n_sat = 0;
+    for (const auto& w : rows) {
+      if (w.t < t_from) continue;
+      ++n;
+      if (w.saturated) ++n_sat;
+      phimax = std::max(phimax, std::abs(w.q(F::iphi)));
+    }
+    s.body_angle_max_deg = phimax * 180.0 / std::numbers::pi;
+    if (n > 0) s.current_saturated_fraction = static_cast<double>(n_sat) / n;
+  }
+  return s;
+}
+
+// Raibert's touchdown law alone: frank-hopping's controller (its leg reference and the hip
+// PFL with body feedback) with eq. (22)'s theta0, K, x_r' from the drop, as many hops.
+inline frank_hopping_detail::RunResult run_raibert(const FrankStepLengthParams& o) {
+  FrankHoppingParams h;
+  h.tick = o.tick;
+  h.rtol = o.rtol;
+  h.atol = o.atol;
+  h.robot = o.robot;
+  h.hopfl = o.hopfl;
+  laws::RaibertParams rp;
+  rp.K = o.planner.K;
+  rp.theta0 = o.planner.theta0;
+  rp.xr_dot = o.planner.xr_dot;
+  auto never = [](const frank_hopping_detail::RunResult&) { return false; };
+  return frank_hopping_detail::run(h, rp, 1, 0.0, drop_state(o), robots::frank_flight, o.hops + 1, never);
+}
+
+inline StepRunSummary summarize_raibert(const frank_hopping_detail::RunResult& r, const FrankStepLengthParams& o) {
+  std::vector<EventRow> ev;
+  for (const auto& e : r.events) ev.push_back(EventRow{e.t, e.touchdown, e.x_before, e.x_after});
+  std::vector<Row> rows;
+  rows.reserve(r.rows.size());
+  for (const auto& w : r.rows) {
+    Row x;
+    x.t = w.t;
+    x.mode = w.mode;
+    x.q = w.q;
+    x.v = w.v;
+    x.saturated = w.saturated;
+    rows.push_back(x);
+  }
+  return summarize_steps(ev, rows, nullptr, r.fell, o);
+}
+
+// Fig. 3: the SLIP series against numerical SLIP stance over a grid of touchdown states
+// (leg angle, angle rate, leg rate), the planner's order and profile (plan = mid-grid). The
+// error is the leg angle's at take-off; the worst and the grid size.
+struct SlipGridError {
+  double max_error_rad = 0;
+  int points = 0;
+};
+inline SlipGridError slip_series_grid_error(const FrankStepLengthParams& o) {
+  SlipGridError out;
+  const laws::SlipPlan plan{0.5 * (o.planner.La0_min + o.planner.La0_max), 0.5 * (o.planner.ts_min + o.planner.ts_max), 0.0};
+  for (double th0 : {-0.25, -0.15, -0.05, 0.05})
+    for (double dth0 : {0.5, 1.0, 1.5, 2.0})
+      for (double Ltd : {-0.6, -1.0, -1.4}) {
+        const laws::SlipLegProfile prof{o.robot.l0, o.profile, Ltd, plan};
+        const double T = prof.takeoff_time();
+        if (!std::isfinite(T)) continue;
+        std::array<laws::FrankStepPredictor::Series, laws::SlipLegProfile::max_pieces> series;
+        prof.angle_series(th0, dth0, 0.0, o.robot.g, prof.piece_at(T), series);
+        double th, dth;
+        prof.angle(series, T, th, dth);
+        // RK4 of theta'' = (g sin theta - 2 L' theta') / L along the same L(t), 1e-5 s steps
+        const int n = static_cast<int>(std::ceil(T / 1e-5));
+        const double h = T / n;
+        double y0 = th0, y1 = dth0, t = 0;
+        const auto f = [&](double tt, double a, double b, double& da, double& db) {
+          const auto L = prof.at(tt);
+          da = b;
+          db = (o.robot.g * std::sin(a) - 2.0 * L(1) * b) / L(0);
+        };
+        for (int i = 0; i < n; ++i, t += h) {
+          double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
+          f(t, y0, y1, k1a, k1b);
+          f(t + h / 2, y0 + h / 2 * k1a, y1 + h / 2 * k1b, k2a, k2b);
+          f(t + h / 2, y0 + h / 2 * k2a, y1 + h / 2 * k2b, k3a, k3b);
+          f(t + h, y0 + h * k3a, y1 + h * k3b, k4a, k4b);
+          y0 += h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
+          y1 += h / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
+        }
+        out.max_error_rad = std::max(out.max_error_rad, std::abs(th - y0));
+        ++out.points;
+      }
+  return out;
+}
+
+struct FrankStepLengthResult {
+  RunResult planned;
+  frank_hopping_detail::RunResult raibert;
+  bool raibert_ran = false;
+};
+
+inline FrankStepLengthResult simulate_frank_step_length(const FrankStepLengthParams& o) {
+  FrankStepLengthResult r;
+  r.planned = run_planned(o);
+  if (o.raibert_variant) {
+    r.raibert = run_raibert(o);
+    r.raibert_ran = true;
+  }
+  return r;
+}
+
+// The body approximations against the simulation, hop by hop: eq. (21) (stance) at the
+// take-off, eq. (16) (flight) at the touchdown, both predicted at the planning state. Angles
+// in rad: {stance max, flight max}.
+inline std::pair<double, double> body_errors(const RunResult& r, const FrankStepLengthParams& o) {
+  std::vector<const EventRow*> td, to;
+  for (const auto& e : r.events) (e.touchdown ? td : to).push_back(&e);
+  double es = 0, ef = 0;
+  const auto pred = predictor(o);
+  for (std::size_t k = static_cast<std::size_t>(o.warmup_hops); k < r.plans.size(); ++k) {
+    const auto& p = r.plans[k];
+    if (!p.result.ok) continue;
+    // the touchdown after the planning state and the take-off after that
+    const EventRow* a = nullptr;
+    for (const auto* e : td)
+      if (e->t > p.t) {
+        a = e;
+        break;
+      }
+    if (!a) continue;
+    const EventRow* b = nullptr;
+    for (const auto* e : to)
+      if (e->t > a->t) {
+        b = e;
+        break;
+      }
+    // flight: eq. (16) (integrated) from the planning state to the touchdown at the angle the
+    // robot actually touched down at
+    const auto fl = pred.flight(p.q, p.v, a->x_before(F::itheta));
+    if (fl.ok) ef = std::max(ef, std::abs(fl.phi - a->x_before(F::iphi)));
+    if (!b) continue;
+    // stance: eq. (21) from the actual touchdown state with the plan
+    laws::FrankStepPredictor::Touchdown s;
+    s.ok = true;
+    s.q = a->x_after.head<6>();
+    s.v = a->x_after.segment<6>(6);
+    const auto pr = pred.predict(s, p.result.plan);
+    if (pr.ok) es = std::max(es, std::abs(pr.phi_to - b->x_before(F::iphi)));
+  }
+  return {es, ef};
+}
+
+}  // namespace frank_step_detail
+
+using frank_step_detail::simulate_frank_step_length;
+
+inline FrankStepLengthSummary summarize(const frank_step_detail::FrankStepLengthResult& r, const FrankStepLengthParams& o) {
+  using namespace frank_step_detail;
+  FrankStepLengthSummary s;
+  s.planned = summarize_steps(r.planned.events, r.planned.rows, &r.planned.plans, r.planned.fell, o);
+  if (r.raibert_ran) s.raibert = summarize_raibert(r.raibert, o);
+  s.hops = s.planned.measured_hops;
+  s.step_length_error_mean_pct = s.planned.step_length_error_mean_pct;
+  s.step_length_error_max_pct = s.planned.step_length_error_max_pct;
+  s.body_angle_max_deg = s.planned.body_angle_max_deg;
+  s.current_saturated_fraction = s.planned.current_saturated_fraction;
+  double pe = -1;
+  for (int k = o.warmup_hops; k < s.planned.hops; ++k) {
+    const auto& h = s.planned.hop_list[static_cast<std::size_t>(k)];
+    if (std::isfinite(h.step_predicted_m)) pe = std::max(pe, 100.0 * std::abs(h.step_m - h.step_predicted_m) / h.step_ref_m);
+  }
+  if (pe >= 0) s.prediction_error_max_pct = pe;
+  const auto g = slip_series_grid_error(o);
+  if (g.points > 0) {
+    s.slip_approx_max_error = g.max_error_rad * 180.0 / std::numbers::pi;
+    s.slip_approx_grid_points = g.points;
+  }
+  const auto [es, ef] = body_errors(r.planned, o);
+  if (s.planned.measured_hops > 0) {
+    s.body_approx_stance_max_error = es * 180.0 / std::numbers::pi;
+    s.body_approx_flight_max_error = ef * 180.0 / std::numbers::pi;
+    s.body_approx_max_error = std::max(es, ef) * 180.0 / std::numbers::pi;
+  }
+  if (!r.planned.plans.empty()) {
+    s.planner_calls = static_cast<double>(r.planned.plans.size());
+    int ev = 0;
+    for (const auto& p : r.planned.plans) ev = std::max(ev, p.result.evaluations);
+    s.planner_evaluations_max = ev;
+  }
+  s.faults = static_cast<unsigned>(r.planned.faults) | static_cast<unsigned>(r.raibert.faults);
+  return s;
+}
+
+// Measured planner wall times [us] of a run: (median, max).
+inline std::pair<double, double> planner_times_us(const frank_step_detail::RunResult& r) {
+  std::vector<double> t;
+  for (const auto& p : r.plans) t.push_back(static_cast<double>(p.ns) * 1e-3);
+  if (t.empty()) return {NAN, NAN};
+  std::sort(t.begin(), t.end());
+  const double med = t.size() % 2 ? t[t.size() / 2] : 0.5 * (t[t.size() / 2 - 1] + t[t.size() / 2]);
+  return {med, t.back()};
+}
+
+}  // namespace monopod::scenarios

@@ -1,0 +1,129 @@
+// The frank-step-length scenario's parameters, summary and registry entry (the simulation is
+// scenarios/frank_step_length.hpp): light to include, for the registry and the CLI.
+#pragma once
+
+#include <cmath>
+#include <filesystem>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <monopod/laws/frank_law_params.hpp>
+#include <monopod/laws/frank_step_planner_params.hpp>
+#include <monopod/params.hpp>
+#include <monopod/robots/frank_params.hpp>
+#include <monopod/scenarios/scenario.hpp>
+
+namespace monopod::scenarios {
+
+// Eq. (19) as printed: u~ constant per hop (the planner's), no body feedback inside it.
+inline laws::HipPflParams step_length_hip_defaults() {
+  laws::HipPflParams p;
+  p.u_tilde = 0.0;
+  p.k_phi = 0.0;
+  p.k_dphi = 0.0;
+  return p;
+}
+// A stiffer leg-angle servo than frank-hopping's: the planner assumes the touchdown angle is
+// reached, at rest, by touchdown.
+inline laws::FlightLawParams step_length_flight_defaults() {
+  laws::FlightLawParams p;
+  p.k_theta = 60.0;
+  p.d_theta = 3.0;
+  return p;
+}
+
+// FRANK dropped from drop_height hops `hops` hops under the step-length planner (Section V):
+// the reference step length cycles through step_1..step_4, each held for hops_per_reference
+// hops; the first warmup_hops hops (speeding up from rest) are left out of the error
+// figures. Then the same robot, from the same drop, under Raibert's touchdown law alone
+// (frank-hopping's controller: its leg reference and hip PFL with body feedback), for the
+// same hops, its step lengths compared with the same references.
+struct FrankStepLengthParams {
+  MONOPOD_PARAMS(FrankStepLengthParams,
+    (int, hops, 36, "-", in(2, 1000), "hops under the planner (touchdown to touchdown), warm-up included"),
+    (int, warmup_hops, 3, "-", in(0, 100), "first hops left out of the error figures (speeding up from rest)"),
+    (int, hops_per_reference, 3, "-", in(1, 100), "hops each reference step length is held"),
+    (double, step_1, 0.20, "m", in(0.01, 1.0), "reference step length 1"),
+    (double, step_2, 0.24, "m", in(0.01, 1.0), "reference step length 2"),
+    (double, step_3, 0.17, "m", in(0.01, 1.0), "reference step length 3"),
+    (double, step_4, 0.22, "m", in(0.01, 1.0), "reference step length 4"),
+    (bool, raibert_variant, true, "", any, "also run Raibert's touchdown law alone over the same hops"),
+    (double, drop_height, 0.1, "m", positive, "foot height of the initial drop (at rest, leg vertical)"),
+    (double, tick, 1e-3, "s", positive, "controller period (continuous law, Dormand-Prince 5(4))"),
+    (double, rtol, 1e-8, "-", positive, "integrator relative tolerance"),
+    (double, atol, 1e-10, "-", positive, "integrator absolute tolerance"),
+    (robots::FrankParams, robot, {}, "", any, "FRANK (Table I)"),
+    (laws::StepPlannerParams, planner, {}, "", any, "step-length planner (Section V) and eq. (22)"),
+    (laws::SlipProfileParams, profile, {}, "", any, "SLIP stance leg profile (Section III.B)"),
+    (laws::HopflParams, hopfl, {}, "", any, "HOPFL (eqs. 5-11)"),
+    (laws::HipPflParams, hip, step_length_hip_defaults(), "", any, "hip PFL (eq. 19; u~ from the planner)"),
+    (laws::FlightLawParams, flight, step_length_flight_defaults(), "", any, "flight law (leg-angle servo, SEA hold)"))
+};
+
+// One planned hop: touchdown k to touchdown k+1 (its plan made at the take-off before it).
+struct StepHopRecord {
+  MONOPOD_PARAMS(StepHopRecord,
+    (double, touchdown_s, NAN, "s", any, "touchdown that starts the hop"),
+    (double, step_ref_m, NAN, "m", any, "reference step length S_r"),
+    (double, step_m, NAN, "m", any, "achieved step length (foot travel to the next touchdown)"),
+    (double, step_predicted_m, NAN, "m", any, "the planner's predicted step length (null: no plan)"),
+    (double, error_pct, NAN, "%", any, "100 |step - S_r| / S_r"),
+    (double, La0_m, NAN, "m", any, "planned La0"),
+    (double, ts_s, NAN, "s", any, "planned t_s"),
+    (double, u_tilde, NAN, "rad/s^2", any, "planned u~"),
+    (double, phi_td_deg, NAN, "deg", any, "body angle at the touchdown ending the hop"),
+    (double, phi_td_predicted_deg, NAN, "deg", any, "its prediction"),
+    (double, speed_mps, NAN, "m/s", any, "step length / hop period"))
+};
+
+struct StepRunSummary {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(StepRunSummary,
+    (int, hops, 0, "-", any, "complete hops"),
+    (int, measured_hops, 0, "-", any, "hops in the error figures (after the warm-up)"),
+    (bool, fell, false, "", any, "the run stopped: body past 60 deg or hip below 0.25 m"),
+    (opt, step_length_error_mean_pct, {}, "%", any, "mean 100 |S - S_r| / S_r over the measured hops"),
+    (opt, step_length_error_max_pct, {}, "%", any, "largest 100 |S - S_r| / S_r"),
+    (opt, body_angle_max_deg, {}, "deg", any, "largest |phi| over the measured hops"),
+    (opt, current_saturated_fraction, {}, "-", any, "fraction of ticks with a current clipped to umax"),
+    (opt, speed_mean_mps, {}, "m/s", any, "mean step length / hop period"),
+    (std::vector<StepHopRecord>, hop_list, {}, "", any, "every hop"))
+};
+
+struct FrankStepLengthSummary {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(FrankStepLengthSummary,
+    (int, hops, 0, "-", any, "measured hops of the planner run"),
+    (opt, step_length_error_mean_pct, {}, "%", any, "planner run: mean step-length error"),
+    (opt, step_length_error_max_pct, {}, "%", any, "planner run: largest step-length error"),
+    (opt, body_angle_max_deg, {}, "deg", any, "planner run: largest |phi|"),
+    (opt, current_saturated_fraction, {}, "-", any, "planner run: ticks with a clipped current"),
+    (opt, prediction_error_max_pct, {}, "%", any, "largest 100 |S - S_predicted| / S_r: the approximations' share"),
+    (opt, slip_approx_max_error, {}, "deg", any,
+     "SLIP series (order 1) vs numerical SLIP stance: largest leg-angle error at take-off over the touchdown grid"),
+    (opt, slip_approx_grid_points, {}, "-", any, "touchdown states in that grid"),
+    (opt, body_approx_max_error, {}, "deg", any,
+     "largest |phi predicted - phi simulated| at take-off (eq. 21) and at touchdown (eq. 16) over the measured hops"),
+    (opt, body_approx_stance_max_error, {}, "deg", any, "eq. (21) alone: at take-off"),
+    (opt, body_approx_flight_max_error, {}, "deg", any, "eq. (16) alone: at touchdown"),
+    (opt, planner_calls, {}, "-", any, "planner calls (one per take-off)"),
+    (opt, planner_evaluations_max, {}, "-", any, "most predictions in one call (grid + Nelder-Mead)"),
+    (opt, planner_time_max_us, {}, "us", any, "worst planner wall time over the take-offs (measured)"),
+    (opt, planner_time_median_us, {}, "us", any, "median planner wall time (measured)"),
+    (StepRunSummary, planned, {}, "", any, "under the step-length planner"),
+    (StepRunSummary, raibert, {}, "", any, "under Raibert's touchdown law alone"),
+    (unsigned, faults, 0u, "-", any, "monopod::Fault bits raised"),
+    (opt, wall_time_s, {}, "s", any, "wall time of the runs"))
+};
+
+struct FrankStepLength {
+  static constexpr std::string_view name = "frank-step-length";
+  static constexpr std::string_view description =
+      "FRANK: step-length control by the SLIP-based planner (Section V), beside Raibert's touchdown law alone";
+  using params = FrankStepLengthParams;
+  using summary = FrankStepLengthSummary;
+  static Outcome<summary> run(const params& p, const std::filesystem::path& out);
+};
+
+}  // namespace monopod::scenarios
