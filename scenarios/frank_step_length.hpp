@@ -96,7 +96,7 @@ inline RunResult run_planned(const FrankStepLengthParams& o) {
   using Loop = decltype(loop);
   loop.reset(0.0, drop_state(o), robots::frank_flight);
   RunResult r;
-  const int wanted = o.hops + 1;
+  const int wanted = o.hops + 2;  // the drop's landing, then hops + 1 touchdowns
   const double t_max = 1.0 * wanted + 2.0;
   r.rows.reserve(static_cast<std::size_t>(t_max / o.tick) + 16);
   r.events.reserve(static_cast<std::size_t>(2 * wanted + 8));
@@ -230,7 +230,7 @@ inline frank_hopping_detail::RunResult run_raibert(const FrankStepLengthParams& 
   rp.theta0 = o.planner.theta0;
   rp.xr_dot = o.planner.xr_dot;
   auto never = [](const frank_hopping_detail::RunResult&) { return false; };
-  return frank_hopping_detail::run(h, rp, 1, 0.0, drop_state(o), robots::frank_flight, o.hops + 1, never);
+  return frank_hopping_detail::run(h, rp, 1, 0.0, drop_state(o), robots::frank_flight, o.hops + 2, never);
 }
 
 inline StepRunSummary summarize_raibert(const frank_hopping_detail::RunResult& r, const FrankStepLengthParams& o) {

@@ -16,12 +16,14 @@
 
 #include <monopod/scenarios/damped_oscillator.hpp>
 #include <monopod/scenarios/frank_hopping_params.hpp>
+#include <monopod/scenarios/frank_step_length_params.hpp>
 #include <monopod/scenarios/hosm_spring_failure_params.hpp>
 #include <monopod/scenarios/scenario.hpp>
 #include <monopod/scenarios/springy_leg_params.hpp>
 
 namespace monopod::scenarios {
 
-using all = scenario_list<SpringyLeg, DampedOscillator, HosmSpringFailure, HosmLandingMap, FrankHopping>;
+using all = scenario_list<SpringyLeg, DampedOscillator, HosmSpringFailure, HosmLandingMap, FrankHopping,
+                         FrankStepLength>;
 
 }  // namespace monopod::scenarios

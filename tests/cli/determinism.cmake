@@ -1,7 +1,7 @@
 # Determinism: every scenario `monopod list` shows, run twice, writes byte-identical files
 # (every CSV log, events, summary.json). The only figures allowed to differ are the wall
-# clock's: summary fields named wall_time_s and real_time_factor (measured, not computed),
-# removed before comparing. -DCLI=<monopod> -DOUT=<scratch dir>
+# clock's: summary fields named wall_time_s and real_time_factor, and frank-step-length's
+# planner_time_*_us (measured, not computed), removed before comparing. -DCLI=<monopod> -DOUT=<scratch dir>
 execute_process(COMMAND ${CLI} list RESULT_VARIABLE rc OUTPUT_VARIABLE listing)
 string(REPLACE "\n" ";" lines "${listing}")
 set(scenarios "")
@@ -30,8 +30,8 @@ foreach(s IN LISTS scenarios)
     file(READ ${OUT}/${s}/a/${f} ta)
     file(READ ${OUT}/${s}/b/${f} tb)
     if(f MATCHES "\\.json$")
-      string(REGEX REPLACE "\"(wall_time_s|real_time_factor)\": [^,\n]*" "" ta "${ta}")
-      string(REGEX REPLACE "\"(wall_time_s|real_time_factor)\": [^,\n]*" "" tb "${tb}")
+      string(REGEX REPLACE "\"(wall_time_s|real_time_factor|planner_time_[a-z]+_us)\": [^,\n]*" "" ta "${ta}")
+      string(REGEX REPLACE "\"(wall_time_s|real_time_factor|planner_time_[a-z]+_us)\": [^,\n]*" "" tb "${tb}")
     endif()
     if(NOT ta STREQUAL tb)
       message(FATAL_ERROR "determinism: ${s}/${f} differs between two runs")

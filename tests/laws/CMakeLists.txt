@@ -24,3 +24,6 @@ target_include_directories(laws_frank_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # FRANK's step-length control: the SLIP perturbation series (eq. 12), the body
 # approximations (eqs. 16-21) and the planner (Section V).
 monopod_test(NAME laws_slip_series SOURCES test_slip_series.cpp LABEL unit)
+monopod_test(NAME laws_frank_step_planner SOURCES test_frank_step_planner.cpp LABEL unit)
+monopod_test(NAME laws_frank_step_planner_alloc SOURCES test_frank_step_planner_alloc.cpp LABEL alloc)
+target_include_directories(laws_frank_step_planner_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,35 +1,50 @@
-// The frank-step-length scenario, shortened for CI.
+// The frank-step-length scenario, shortened for CI (10 hops, 2 of warm-up; Raibert's law
+// alone over the same hops). What must hold, and why these bounds:
+//   - no fall, no fault, every hop completed;
+//   - the planner's predictions: each measured hop's achieved step within 5 % of S_r of the
+//     step the planner predicted (measured below 2 % on the default run: the prediction uses
+//     the exact impact maps and the model's leg and body rows along the planned L(t); the
+//     rest is HOPFL's tracking and the flight servo);
+//   - the body approximations: eq. (16) at touchdown within 0.1 deg (measured 0.004 deg),
+//     eq. (21) at take-off within 3 deg (measured up to 0.2 deg; it neglects the L'' coupling);
+//   - the planner's bounds: every call within its prediction bound;
+//   - the SLIP series against numerical SLIP stance over the touchdown grid within 2 deg of
+//     leg angle at take-off (measured 0.74 deg, order 1: the small-angle step at -14 deg);
+//   - Raibert's law alone runs the same hops; its step-length error is reported.
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <cstdio>
 
 #include <monopod/scenarios/frank_step_length.hpp>
 
 using namespace monopod;
 
-TEST_CASE("frank-step-length: dev run") {
+TEST_CASE("frank-step-length: the planner in the loop, shortened") {
   scenarios::FrankStepLengthParams o;
-  o.hops = 36;
-  o.raibert_variant = false;
+  o.hops = 10;
+  o.warmup_hops = 2;
   const auto r = scenarios::simulate_frank_step_length(o);
   const auto s = scenarios::summarize(r, o);
-  for (const auto& h : s.planned.hop_list)
-    std::printf("td %.3f ref %.3f step %.4f pred %.4f err %.2f%% La0 %.4f ts %.3f u %.2f phi_td %.2f pred %.2f v %.3f\n",
-                h.touchdown_s, h.step_ref_m, h.step_m, h.step_predicted_m, h.error_pct, h.La0_m, h.ts_s, h.u_tilde,
-                h.phi_td_deg, h.phi_td_predicted_deg, h.speed_mps);
-  for (const auto& p : r.planned.plans)
-    std::printf("plan t %.3f ev %d it %d ok %d ns %lld empty %d gridS %.4f\n", p.t, p.result.evaluations, p.result.iterations,
-                p.result.ok, static_cast<long long>(p.ns), p.result.filtered_empty, p.result.grid_S);
-  for (const auto& e : r.planned.events)
-    std::printf("%s t %.3f x %.4f th %.4f phi %.4f L %.4f dth %.3f dphi %.3f dL %.3f dx %.3f dy %.3f\n", e.touchdown ? "TD" : "TO", e.t,
-                e.x_after(0), e.x_after(2), e.x_after(3), e.x_after(4), e.x_after(8), e.x_after(9), e.x_after(10), e.x_after(6), e.x_after(7));
-  for (const auto& p : r.planned.plans) {
-    const auto& pr = p.result.prediction;
-    std::printf("plan t %.3f S_ref %.3f plan %.4f %.3f %.2f thtd %.4f pred S %.4f phitd %.4f apex %.3f Tst %.3f thto %.4f phito %.4f | td1 T %.3f th %.4f phi %.4f dL %.3f\n",
-                p.t, p.S_ref, p.result.plan.La0, p.result.plan.ts, p.result.plan.u_tilde, p.result.theta_td, pr.S, pr.phi_td, pr.apex, pr.t_stance, pr.theta_to, pr.phi_to,
-                pr.next.T, pr.next.theta, pr.next.phi, pr.next.v(4));
-  }
-  std::printf("fell %d faults %u slip %.4f deg body %.3f/%.3f\n", s.planned.fell, s.faults, s.slip_approx_max_error.value_or(NAN),
-              s.body_approx_stance_max_error.value_or(NAN), s.body_approx_flight_max_error.value_or(NAN));
+  MESSAGE("step error mean " << s.step_length_error_mean_pct.value_or(NAN) << " %, max "
+                             << s.step_length_error_max_pct.value_or(NAN) << " %, prediction max "
+                             << s.prediction_error_max_pct.value_or(NAN) << " %; body approx stance "
+                             << s.body_approx_stance_max_error.value_or(NAN) << " deg, flight "
+                             << s.body_approx_flight_max_error.value_or(NAN) << " deg; Raibert mean "
+                             << s.raibert.step_length_error_mean_pct.value_or(NAN) << " %");
+  CHECK(s.faults == 0u);
+  CHECK_FALSE(s.planned.fell);
+  REQUIRE(s.planned.hops == o.hops);
+  REQUIRE(s.prediction_error_max_pct);
+  CHECK(*s.prediction_error_max_pct < 5.0);
+  REQUIRE(s.body_approx_flight_max_error);
+  CHECK(*s.body_approx_flight_max_error < 0.1);
+  CHECK(*s.body_approx_stance_max_error < 3.0);
+  REQUIRE(s.slip_approx_max_error);
+  CHECK(*s.slip_approx_max_error < 2.0);
+  const auto& p = o.planner;
+  const int bound = p.grid_La0 * p.grid_ts * p.grid_u + 4 + 5 * p.nm_iterations + 1;
+  for (const auto& pl : r.planned.plans) CHECK(pl.result.evaluations <= bound);
+  CHECK(r.raibert_ran);
+  CHECK(s.raibert.hops == o.hops);
+  CHECK(s.raibert.step_length_error_mean_pct);
 }

@@ -1,0 +1,199 @@
+// `monopod run frank-step-length`: FRANK's step-length control (scenarios/frank_step_length.hpp).
+// Writes log.csv (every tick of the planner run), hops.csv (each hop: reference, achieved,
+// predicted, plan), raibert_hops.csv (Raibert's law alone), slip_series.csv (Fig. 3: the
+// series against numerical SLIP stance for one touchdown state), approx.csv (Fig. 4: eq. 21
+// in stance and eq. 16 in flight beside the simulation, for the first measured hop) and the
+// summary. Planner wall times go to summary.json's planner_time_* fields only (measured; not
+// in the paper table, whose rows the determinism test compares).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <monopod/logger.hpp>
+
+#include <monopod/scenarios/frank_step_length.hpp>
+
+namespace monopod {
+
+namespace {
+using namespace scenarios::frank_step_detail;
+
+void write_log(const RunResult& r, const std::filesystem::path& file) {
+  sim::write_whole_file(file, [&](std::ostream& f) {
+    f << "t,mode,x,y,theta,phi,L,La,dx,dy,dtheta,dphi,dL,dLa,L_ref,u_leg,u_hip,saturated\n";
+    f.precision(10);
+    for (const auto& w : r.rows) {
+      f << w.t << ',' << w.mode;
+      for (int i = 0; i < 6; ++i) f << ',' << w.q(i);
+      for (int i = 0; i < 6; ++i) f << ',' << w.v(i);
+      f << ',' << w.L_ref << ',' << w.u_leg << ',' << w.u_hip << ',' << (w.saturated ? 1 : 0) << '\n';
+    }
+  });
+}
+
+void write_hops(const scenarios::StepRunSummary& s, const std::filesystem::path& file) {
+  sim::write_whole_file(file, [&](std::ostream& f) {
+    f << "hop,touchdown_s,step_ref_m,step_m,step_predicted_m,error_pct,La0_m,ts_s,u_tilde,phi_td_deg,phi_td_predicted_deg,"
+         "speed_mps\n";
+    f.precision(10);
+    int k = 0;
+    for (const auto& h : s.hop_list)
+      f << k++ << ',' << h.touchdown_s << ',' << h.step_ref_m << ',' << h.step_m << ',' << h.step_predicted_m << ','
+        << h.error_pct << ',' << h.La0_m << ',' << h.ts_s << ',' << h.u_tilde << ',' << h.phi_td_deg << ','
+        << h.phi_td_predicted_deg << ',' << h.speed_mps << '\n';
+  });
+}
+
+// Fig. 3: one touchdown state (leg at -8 deg, 1.2 rad/s, leg rate -1.6 m/s), the mid-grid plan:
+// the series of orders 0 and 1 and RK4 of the nonlinear SLIP angle along the same L(t).
+void write_slip_series(const scenarios::FrankStepLengthParams& o, const std::filesystem::path& file) {
+  const laws::SlipPlan plan{0.5 * (o.planner.La0_min + o.planner.La0_max), 0.5 * (o.planner.ts_min + o.planner.ts_max), 0.0};
+  const laws::SlipLegProfile prof{o.robot.l0, o.profile, -1.6, plan};
+  const double T = prof.takeoff_time();
+  if (!std::isfinite(T)) return;
+  const double th0 = -8.0 * std::numbers::pi / 180.0, dth0 = 1.2;
+  std::array<laws::SlipSeries<2>, laws::SlipLegProfile::max_pieces> series;
+  prof.angle_series(th0, dth0, 0.0, o.robot.g, prof.piece_at(T), series);
+  sim::write_whole_file(file, [&](std::ostream& f) {
+    f << "t,L,theta_numerical,theta_series0,theta_series1,theta_series2\n";
+    f.precision(10);
+    const int n = 2000;
+    const double h = T / n;
+    double y0 = th0, y1 = dth0, t = 0;
+    const auto rhs = [&](double tt, double a, double b, double& da, double& db) {
+      const auto L = prof.at(tt);
+      da = b;
+      db = (o.robot.g * std::sin(a) - 2.0 * L(1) * b) / L(0);
+    };
+    for (int i = 0; i <= n; ++i, t = i * h) {
+      if (i % 20 == 0) {
+        const int p = prof.piece_at(t);
+        const double s = t - prof.piece(p).t0;
+        double th[3];
+        for (int N = 0; N <= 2; ++N) {
+          double dth;
+          const auto& ser = series[static_cast<std::size_t>(p)];
+          double u, du;
+          ser.evaluate(s, u, du, N);
+          th[N] = u / ser.leg(s);
+          (void)dth;
+        }
+        f << t << ',' << prof.length(t) << ',' << y0 << ',' << th[0] << ',' << th[1] << ',' << th[2] << '\n';
+      }
+      if (i == n) break;
+      double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
+      rhs(t, y0, y1, k1a, k1b);
+      rhs(t + h / 2, y0 + h / 2 * k1a, y1 + h / 2 * k1b, k2a, k2b);
+      rhs(t + h / 2, y0 + h / 2 * k2a, y1 + h / 2 * k2b, k3a, k3b);
+      rhs(t + h, y0 + h * k3a, y1 + h * k3b, k4a, k4b);
+      y0 += h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
+      y1 += h / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
+    }
+  });
+}
+
+// Fig. 4: for the first measured hop, from its actual touchdown: the paper's stance prediction
+// (theta: series + eq. 20, phi: eq. 21) on its grid, and in the flight after its take-off eq.
+// (16) integrated once along the simulated theta(t); the simulated values are in log.csv.
+void write_approx(const RunResult& r, const scenarios::FrankStepLengthParams& o, const std::filesystem::path& file) {
+  std::vector<const EventRow*> td, to;
+  for (const auto& e : r.events) (e.touchdown ? td : to).push_back(&e);
+  const std::size_t k = static_cast<std::size_t>(o.warmup_hops);
+  if (k >= r.plans.size()) return;
+  const auto& p = r.plans[k];
+  const EventRow *a = nullptr, *b = nullptr, *c = nullptr;
+  for (const auto* e : td)
+    if (!a && e->t > p.t) a = e;
+  if (!a) return;
+  for (const auto* e : to)
+    if (!b && e->t > a->t) b = e;
+  if (!b) return;
+  for (const auto* e : td)
+    if (!c && e->t > b->t) c = e;
+  laws::StepPlannerParams pp = o.planner;
+  pp.paper_stance = true;
+  const laws::FrankStepPredictor pred{o.robot, o.profile, pp, o.hip};
+  laws::FrankStepPredictor::Touchdown s;
+  s.ok = true;
+  s.q = a->x_after.head<6>();
+  s.v = a->x_after.segment<6>(6);
+  laws::StanceBodyApprox<16> body;
+  pred.predict(s, p.result.plan, &body);
+  const laws::SlipLegProfile prof{o.robot.l0, o.profile, s.v(F::iL), p.result.plan};
+  std::array<laws::FrankStepPredictor::Series, laws::SlipLegProfile::max_pieces> series;
+  prof.angle_series(s.q(F::itheta), s.v(F::itheta), p.result.plan.u_tilde, o.robot.g, laws::SlipLegProfile::max_pieces - 1, series);
+  const laws::FlightBodyConstants fb{o.robot};
+  sim::write_whole_file(file, [&](std::ostream& f) {
+    f << "t,phase,theta_approx,phi_approx\n";
+    f.precision(10);
+    for (std::size_t i = 0; i < body.t.size(); ++i) {
+      double th, dth;
+      prof.angle(series, body.t[i], th, dth);
+      f << a->t + body.t[i] << ",stance," << th << ',' << body.phi[i] << '\n';
+    }
+    const double t_end = c ? c->t : b->t + 0.3;
+    const Vec6 q0 = b->x_after.head<6>(), v0 = b->x_after.segment<6>(6);
+    for (const auto& w : r.rows)
+      if (w.t > b->t && w.t < t_end)
+        f << w.t << ",flight," << w.q(F::itheta) << ','
+          << fb.phi_at(w.t - b->t, w.q(F::itheta), q0(F::itheta), v0(F::itheta), q0(F::iphi), v0(F::iphi)) << '\n';
+  });
+}
+}  // namespace
+
+scenarios::Outcome<scenarios::FrankStepLengthSummary> scenarios::FrankStepLength::run(const FrankStepLengthParams& o,
+                                                                                     const std::filesystem::path& out) {
+  const bool files = !out.empty();
+  if (files) {
+    std::printf("frank-step-length: %d hops under the step-length planner%s...\n", o.hops,
+                o.raibert_variant ? ", then under Raibert's law alone" : "");
+    std::fflush(stdout);
+  }
+  const auto wall0 = std::chrono::steady_clock::now();
+  const auto r = scenarios::simulate_frank_step_length(o);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  auto s = scenarios::summarize(r, o);
+  if (files) {
+    // measured, not computed: left out of sweeps' rows and of the determinism comparison
+    s.wall_time_s = wall;
+    const auto [med, mx] = scenarios::planner_times_us(r.planned);
+    if (std::isfinite(mx)) {
+      s.planner_time_median_us = med;
+      s.planner_time_max_us = mx;
+    }
+    write_log(r.planned, out / "log.csv");
+    write_hops(s.planned, out / "hops.csv");
+    if (r.raibert_ran) write_hops(s.raibert, out / "raibert_hops.csv");
+    write_slip_series(o, out / "slip_series.csv");
+    write_approx(r.planned, o, out / "approx.csv");
+  }
+  using opt = std::optional<double>;
+  std::vector<FigureRow> rows = {
+      {"planner: measured hops", "30 (Fig. 5)", opt(s.hops), "", "", false},
+      {"planner: step-length error mean", "1.4 %", s.step_length_error_mean_pct, "%",
+       "the predictions are within prediction_error_max_pct of what happens; the rest is references outside the "
+       "reachable set under eq. (22) and the 1.5 deg body filter (docs/modeling.md)",
+       true},
+      {"planner: step-length error max", "3.5 %", s.step_length_error_max_pct, "%", "", true},
+      {"planner: prediction error max (approximations)", "(not reported)", s.prediction_error_max_pct, "%", "", true},
+      {"planner: body angle max", "small, well behaved (Fig. 5)", s.body_angle_max_deg, "deg", "", false},
+      {"planner: current saturated fraction", "(not reported)", s.current_saturated_fraction, "", "", false},
+      {"SLIP series vs numerical SLIP (theta at take-off)", "\"quite well\" (Fig. 3)", s.slip_approx_max_error, "deg", "", false},
+      {"body approximations (phi, eqs. 16 and 21)", "\"quite accurate\" (Fig. 4)", s.body_approx_max_error, "deg", "", false},
+      {"Raibert alone: step-length error mean", "(not reported)", s.raibert.step_length_error_mean_pct, "%", "", true},
+      {"Raibert alone: step-length error max", "(not reported)", s.raibert.step_length_error_max_pct, "%", "", false},
+  };
+  std::optional<Failure> failure;
+  if (any(static_cast<Fault>(s.faults)))
+    failure = Failure{fault_reason(static_cast<Fault>(s.faults)), NAN, "hopping"};
+  else if (s.planned.fell || s.planned.hops < o.hops)
+    failure = Failure{"the robot fell or stopped after " + std::to_string(s.planned.hops) + " hops", r.planned.t_end,
+                      "step-length planner"};
+  if (files) std::printf("  %.3f s wall\n", wall);
+  return outcome(s, std::move(failure), std::move(rows));
+}
+
+}  // namespace monopod
