@@ -133,12 +133,17 @@ class FrankStepPredictor {
   // The stance from a touchdown (after its impact) under a plan, then the flight to the next
   // touchdown. `stance_body` (optional) receives eq. (21)'s phi(t).
   Prediction predict(const Touchdown& td, const SlipPlan& plan, StanceBodyApprox<16>* stance_body = nullptr) const {
+    if (!td.ok) return {};
+    const SlipLegProfile prof{robot_.params().l0, prof_, td.v(F::iL), plan};
+    return predict(td, plan, prof, prof.takeoff_time(), stance_body);
+  }
+  // The same with the plan's profile and take-off time already computed (they do not depend
+  // on u~: the grid computes them once per (La0, t_s)).
+  Prediction predict(const Touchdown& td, const SlipPlan& plan, const SlipLegProfile& prof, double T,
+                     StanceBodyApprox<16>* stance_body = nullptr) const {
     const auto& r = robot_.params();
     Prediction out;
-    if (!td.ok) return out;
-    const SlipLegProfile prof{r.l0, prof_, td.v(F::iL), plan};
-    const double T = prof.takeoff_time();
-    if (!std::isfinite(T)) return out;
+    if (!td.ok || !std::isfinite(T)) return out;
     double th, dth, ph, dph;
     if (p_.paper_stance || stance_body) {
       std::array<Series, SlipLegProfile::max_pieces> series;
@@ -250,11 +255,13 @@ class FrankStepPlanner {
     double best_fallback = INFINITY;
     SlipPlan pick_fallback;
     for (int i = 0; i < p.grid_La0; ++i)
-      for (int j = 0; j < p.grid_ts; ++j)
+      for (int j = 0; j < p.grid_ts; ++j) {
+        SlipPlan s{lerp(p.La0_min, p.La0_max, i, p.grid_La0), lerp(p.ts_min, p.ts_max, j, p.grid_ts), 0.0};
+        const SlipLegProfile prof{pred_.robot().params().l0, pred_.profile_params(), td.v(robots::Frank<double>::iL), s};
+        const double T = prof.takeoff_time();
         for (int k = 0; k < p.grid_u; ++k) {
-          const SlipPlan s{lerp(p.La0_min, p.La0_max, i, p.grid_La0), lerp(p.ts_min, p.ts_max, j, p.grid_ts),
-                           lerp(-p.u_tilde_max, p.u_tilde_max, k, p.grid_u)};
-          const auto pr = pred_.predict(td, s);
+          s.u_tilde = lerp(-p.u_tilde_max, p.u_tilde_max, k, p.grid_u);
+          const auto pr = pred_.predict(td, s, prof, T);
           ++res.evaluations;
           if (!pr.ok) continue;
           const double dS = std::abs(pr.S - S_r);
@@ -278,6 +285,7 @@ class FrankStepPlanner {
             pick_any = s;
           }
         }
+      }
     res.filtered_empty = !have_filtered;
     res.grid_plan = have_curve ? pick_curve : have_filtered ? pick_any : pick_fallback;
     if (!std::isfinite(best_fallback)) return res;  // nothing predicted

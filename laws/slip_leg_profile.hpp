@@ -95,14 +95,14 @@ class SlipLegProfile {
   double length(double tau) const { return at(tau)(0); }
 
   // The take-off time: the first tau in (0, t_max] where L rises through l0 (NaN: none).
-  // Scan at 4 ms, then bisection (40 halvings).
+  // Scan at 8 ms, then bisection (36 halvings: 1e-13 s).
   double takeoff_time(double t_max = 0.5) const {
-    constexpr double dt = 0.004;
+    constexpr double dt = 0.008;
     double ta = 1e-4, ga = length(ta) - l0_;
     for (double tb = ta + dt; tb <= t_max + 1e-12; tb += dt) {
       const double gb = length(tb) - l0_;
       if (ga < 0 && gb >= 0) {
-        for (int k = 0; k < 40; ++k) {
+        for (int k = 0; k < 36; ++k) {
           const double tm = 0.5 * (ta + tb);
           (length(tm) - l0_ < 0 ? ta : tb) = tm;
         }

@@ -28,6 +28,8 @@ monopod_cli_test(bad_choice 2 "malformed value 'rk4' for integrator, should be o
 monopod_cli_test(bad_bool 2 "malformed value '1' for landing_zeros_track, should be true or false" run springy-leg --set landing_zeros_track=1 --print-config)
 monopod_cli_test(bad_value_as_written 2 "monopod: K = -1 \\(N/m\\), should be > 0" run springy-leg --set K=-1 --print-config)
 monopod_cli_test(bad_relation 2 "robot.c2 = 0.4 \\(m\\), should be in \\[0, robot.l2 = 0.3\\]" run springy-leg --set robot.c2=0.4 --print-config)
+monopod_cli_test(step_length_bad_value 2 "planner.phi_thresh = -1 \\(rad\\), should be in \\[0.001, 0.5\\]" run frank-step-length --set planner.phi_thresh=-1 --print-config)
+monopod_cli_test(step_length_bad_relation 2 "planner.ts_max = 0.01 \\(s\\), should be > planner.ts_min = 0.03" run frank-step-length --set planner.ts_max=0.01 --print-config)
 monopod_cli_test(config_extension 2 "config file 'a.yaml' should end in .toml or .json" run springy-leg --config a.yaml --print-config)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_line.toml "tick = 0.001\n[robot]\nK = 2x00\n")
 monopod_cli_test(config_bad_toml_line 2 "bad_line.toml:3: " run springy-leg --config ${CMAKE_CURRENT_BINARY_DIR}/bad_line.toml --print-config)

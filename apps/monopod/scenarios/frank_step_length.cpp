@@ -55,8 +55,13 @@ void write_slip_series(const scenarios::FrankStepLengthParams& o, const std::fil
   const double T = prof.takeoff_time();
   if (!std::isfinite(T)) return;
   const double th0 = -8.0 * std::numbers::pi / 180.0, dth0 = 1.2;
-  std::array<laws::SlipSeries<2>, laws::SlipLegProfile::max_pieces> series;
-  prof.angle_series(th0, dth0, 0.0, o.robot.g, prof.piece_at(T), series);
+  // one series per order, each piece restarted from its own order's state
+  std::array<laws::SlipSeries<0>, laws::SlipLegProfile::max_pieces> s0;
+  std::array<laws::SlipSeries<1>, laws::SlipLegProfile::max_pieces> s1;
+  std::array<laws::SlipSeries<2>, laws::SlipLegProfile::max_pieces> s2;
+  prof.angle_series(th0, dth0, 0.0, o.robot.g, prof.piece_at(T), s0);
+  prof.angle_series(th0, dth0, 0.0, o.robot.g, prof.piece_at(T), s1);
+  prof.angle_series(th0, dth0, 0.0, o.robot.g, prof.piece_at(T), s2);
   sim::write_whole_file(file, [&](std::ostream& f) {
     f << "t,L,theta_numerical,theta_series0,theta_series1,theta_series2\n";
     f.precision(10);
@@ -70,17 +75,10 @@ void write_slip_series(const scenarios::FrankStepLengthParams& o, const std::fil
     };
     for (int i = 0; i <= n; ++i, t = i * h) {
       if (i % 20 == 0) {
-        const int p = prof.piece_at(t);
-        const double s = t - prof.piece(p).t0;
-        double th[3];
-        for (int N = 0; N <= 2; ++N) {
-          double dth;
-          const auto& ser = series[static_cast<std::size_t>(p)];
-          double u, du;
-          ser.evaluate(s, u, du, N);
-          th[N] = u / ser.leg(s);
-          (void)dth;
-        }
+        double th[3], dth;
+        prof.angle(s0, t, th[0], dth);
+        prof.angle(s1, t, th[1], dth);
+        prof.angle(s2, t, th[2], dth);
         f << t << ',' << prof.length(t) << ',' << y0 << ',' << th[0] << ',' << th[1] << ',' << th[2] << '\n';
       }
       if (i == n) break;
