@@ -310,13 +310,17 @@ inline FrankStepLengthResult simulate_frank_step_length(const FrankStepLengthPar
   return r;
 }
 
-// The body approximations against the simulation, hop by hop: eq. (21) (stance) at the
-// take-off, eq. (16) (flight) at the touchdown, both predicted at the planning state. Angles
-// in rad: {stance max, flight max}.
-inline std::pair<double, double> body_errors(const RunResult& r, const FrankStepLengthParams& o) {
+// The approximations against the simulation, hop by hop, in rad: eq. (21) (phi) and eqs.
+// (12) + (20) (theta) at the take-off from the actual touchdown state with the hop's plan;
+// eq. (16) (phi) at the touchdown, from the planning state to the angle the robot touched down
+// at; and the planner's own stance model (theta and phi at the take-off).
+struct ApproxErrors {
+  double eq21 = 0, eq16 = 0, theta_series = 0, planner_stance = 0;
+};
+inline ApproxErrors body_errors(const RunResult& r, const FrankStepLengthParams& o) {
+  ApproxErrors out;
   std::vector<const EventRow*> td, to;
   for (const auto& e : r.events) (e.touchdown ? td : to).push_back(&e);
-  double es = 0, ef = 0;
   const auto pred = predictor(o);
   for (std::size_t k = static_cast<std::size_t>(o.warmup_hops); k < r.plans.size(); ++k) {
     const auto& p = r.plans[k];
@@ -338,17 +342,29 @@ inline std::pair<double, double> body_errors(const RunResult& r, const FrankStep
     // flight: eq. (16) (integrated) from the planning state to the touchdown at the angle the
     // robot actually touched down at
     const auto fl = pred.flight(p.q, p.v, a->x_before(F::itheta));
-    if (fl.ok) ef = std::max(ef, std::abs(fl.phi - a->x_before(F::iphi)));
+    if (fl.ok) out.eq16 = std::max(out.eq16, std::abs(fl.phi - a->x_before(F::iphi)));
     if (!b) continue;
-    // stance: eq. (21) from the actual touchdown state with the plan
+    // stance from the actual touchdown state with the plan: the planner's model, eq. (21)
+    // (the StanceBodyApprox grid), and the series' theta at the profile's take-off
     laws::FrankStepPredictor::Touchdown s;
     s.ok = true;
     s.q = a->x_after.head<6>();
     s.v = a->x_after.segment<6>(6);
-    const auto pr = pred.predict(s, p.result.plan);
-    if (pr.ok) es = std::max(es, std::abs(pr.phi_to - b->x_before(F::iphi)));
+    laws::StanceBodyApprox<16> body;
+    const auto pr = pred.predict(s, p.result.plan, &body);
+    if (!pr.ok) continue;
+    const double th_sim = b->x_before(F::itheta), ph_sim = b->x_before(F::iphi);
+    out.planner_stance = std::max({out.planner_stance, std::abs(pr.phi_to - ph_sim), std::abs(pr.theta_to - th_sim)});
+    out.eq21 = std::max(out.eq21, std::abs(body.phi.back() - ph_sim));
+    const laws::SlipLegProfile prof{o.robot.l0, o.profile, s.v(F::iL), p.result.plan};
+    const double T = prof.takeoff_time();
+    std::array<laws::FrankStepPredictor::Series, laws::SlipLegProfile::max_pieces> series;
+    prof.angle_series(s.q(F::itheta), s.v(F::itheta), p.result.plan.u_tilde, o.robot.g, prof.piece_at(T), series);
+    double th, dth;
+    prof.angle(series, T, th, dth);
+    out.theta_series = std::max(out.theta_series, std::abs(th - th_sim));
   }
-  return {es, ef};
+  return out;
 }
 
 }  // namespace frank_step_detail
@@ -376,11 +392,14 @@ inline FrankStepLengthSummary summarize(const frank_step_detail::FrankStepLength
     s.slip_approx_max_error = g.max_error_rad * 180.0 / std::numbers::pi;
     s.slip_approx_grid_points = g.points;
   }
-  const auto [es, ef] = body_errors(r.planned, o);
+  const auto e = body_errors(r.planned, o);
   if (s.planned.measured_hops > 0) {
-    s.body_approx_stance_max_error = es * 180.0 / std::numbers::pi;
-    s.body_approx_flight_max_error = ef * 180.0 / std::numbers::pi;
-    s.body_approx_max_error = std::max(es, ef) * 180.0 / std::numbers::pi;
+    constexpr double deg = 180.0 / std::numbers::pi;
+    s.body_approx_stance_max_error = e.eq21 * deg;
+    s.body_approx_flight_max_error = e.eq16 * deg;
+    s.body_approx_max_error = std::max(e.eq21, e.eq16) * deg;
+    s.stance_theta_approx_max_error = e.theta_series * deg;
+    s.planner_stance_max_error = e.planner_stance * deg;
   }
   if (!r.planned.plans.empty()) {
     s.planner_calls = static_cast<double>(r.planned.plans.size());

@@ -5,8 +5,10 @@
 //     step the planner predicted (measured below 2 % on the default run: the prediction uses
 //     the exact impact maps and the model's leg and body rows along the planned L(t); the
 //     rest is HOPFL's tracking and the flight servo);
-//   - the body approximations: eq. (16) at touchdown within 0.1 deg (measured 0.004 deg),
-//     eq. (21) at take-off within 3 deg (measured up to 0.2 deg; it neglects the L'' coupling);
+//   - the approximations: eq. (16) at touchdown within 0.1 deg (measured 0.004 deg); the
+//     planner's stance model at take-off within 1 deg (measured 0.12 deg); eq. (21) and the
+//     series' theta are reported, not bounded (several degrees: they neglect the L''
+//     coupling, docs/modeling.md);
 //   - the planner's bounds: every call within its prediction bound;
 //   - the SLIP series against numerical SLIP stance over the touchdown grid within 2 deg of
 //     leg angle at take-off (measured 0.74 deg, order 1: the small-angle step at -14 deg);
@@ -38,7 +40,10 @@ TEST_CASE("frank-step-length: the planner in the loop, shortened") {
   CHECK(*s.prediction_error_max_pct < 5.0);
   REQUIRE(s.body_approx_flight_max_error);
   CHECK(*s.body_approx_flight_max_error < 0.1);
-  CHECK(*s.body_approx_stance_max_error < 3.0);
+  REQUIRE(s.planner_stance_max_error);
+  CHECK(*s.planner_stance_max_error < 1.0);
+  MESSAGE("eq. (21) " << s.body_approx_stance_max_error.value_or(NAN) << " deg, eqs. (12)+(20) theta "
+                      << s.stance_theta_approx_max_error.value_or(NAN) << " deg");
   REQUIRE(s.slip_approx_max_error);
   CHECK(*s.slip_approx_max_error < 2.0);
   const auto& p = o.planner;

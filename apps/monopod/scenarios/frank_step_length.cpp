@@ -180,7 +180,12 @@ scenarios::Outcome<scenarios::FrankStepLengthSummary> scenarios::FrankStepLength
       {"planner: body angle max", "small, well behaved (Fig. 5)", s.body_angle_max_deg, "deg", "", false},
       {"planner: current saturated fraction", "(not reported)", s.current_saturated_fraction, "", "", false},
       {"SLIP series vs numerical SLIP (theta at take-off)", "\"quite well\" (Fig. 3)", s.slip_approx_max_error, "deg", "", false},
-      {"body approximations (phi, eqs. 16 and 21)", "\"quite accurate\" (Fig. 4)", s.body_approx_max_error, "deg", "", false},
+      {"flight body approximation (phi at touchdown, eq. 16)", "\"quite accurate\" (Fig. 3)", s.body_approx_flight_max_error,
+       "deg", "", false},
+      {"stance body approximation (phi at take-off, eq. 21)", "\"quite accurate\" (Fig. 4)", s.body_approx_stance_max_error,
+       "deg", "HipPfl's reduction drops the mB l1 sin(theta - phi) L'' coupling (docs/modeling.md)", false},
+      {"stance leg angle (theta at take-off, eqs. 12 + 20)", "(figure only)", s.stance_theta_approx_max_error, "deg", "", false},
+      {"planner's stance model (theta, phi at take-off)", "(not in the paper)", s.planner_stance_max_error, "deg", "", false},
       {"Raibert alone: step-length error mean", "(not reported)", s.raibert.step_length_error_mean_pct, "%", "", true},
       {"Raibert alone: step-length error max", "(not reported)", s.raibert.step_length_error_max_pct, "%", "", false},
   };
