@@ -1,0 +1,55 @@
+// The frank-step-length scenario, shortened for CI (10 hops, 2 of warm-up; Raibert's law
+// alone over the same hops). What must hold, and why these bounds:
+//   - no fall, no fault, every hop completed;
+//   - the planner's predictions: each measured hop's achieved step within 5 % of S_r of the
+//     step the planner predicted (measured below 2 % on the default run: the prediction uses
+//     the exact impact maps and the model's leg and body rows along the planned L(t); the
+//     rest is HOPFL's tracking and the flight servo);
+//   - the approximations: eq. (16) at touchdown within 0.1 deg (measured 0.004 deg); the
+//     planner's stance model at take-off within 1 deg (measured 0.12 deg); eq. (21) and the
+//     series' theta are reported, not bounded (several degrees: they neglect the L''
+//     coupling, docs/modeling.md);
+//   - the planner's bounds: every call within its prediction bound;
+//   - the SLIP series against numerical SLIP stance over the touchdown grid within 2 deg of
+//     leg angle at take-off (measured 0.74 deg, order 1: the small-angle step at -14 deg);
+//   - Raibert's law alone runs the same hops; its step-length error is reported.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include <monopod/scenarios/frank_step_length.hpp>
+
+using namespace monopod;
+
+TEST_CASE("frank-step-length: the planner in the loop, shortened") {
+  scenarios::FrankStepLengthParams o;
+  o.hops = 10;
+  o.warmup_hops = 2;
+  const auto r = scenarios::simulate_frank_step_length(o);
+  const auto s = scenarios::summarize(r, o);
+  MESSAGE("step error mean " << s.step_length_error_mean_pct.value_or(NAN) << " %, max "
+                             << s.step_length_error_max_pct.value_or(NAN) << " %, prediction max "
+                             << s.prediction_error_max_pct.value_or(NAN) << " %; body approx stance "
+                             << s.body_approx_stance_max_error.value_or(NAN) << " deg, flight "
+                             << s.body_approx_flight_max_error.value_or(NAN) << " deg; Raibert mean "
+                             << s.raibert.step_length_error_mean_pct.value_or(NAN) << " %");
+  CHECK(s.faults == 0u);
+  CHECK_FALSE(s.planned.fell);
+  REQUIRE(s.planned.hops == o.hops);
+  REQUIRE(s.prediction_error_max_pct);
+  CHECK(*s.prediction_error_max_pct < 5.0);
+  REQUIRE(s.body_approx_flight_max_error);
+  CHECK(*s.body_approx_flight_max_error < 0.1);
+  REQUIRE(s.planner_stance_max_error);
+  CHECK(*s.planner_stance_max_error < 1.0);
+  MESSAGE("eq. (21) " << s.body_approx_stance_max_error.value_or(NAN) << " deg, eqs. (12)+(20) theta "
+                      << s.stance_theta_approx_max_error.value_or(NAN) << " deg");
+  REQUIRE(s.slip_approx_max_error);
+  CHECK(*s.slip_approx_max_error < 2.0);
+  const auto& p = o.planner;
+  const int bound = p.grid_La0 * p.grid_ts * p.grid_u + 4 + 5 * p.nm_iterations + 1;
+  for (const auto& pl : r.planned.plans) CHECK(pl.result.evaluations <= bound);
+  CHECK(r.raibert_ran);
+  CHECK(s.raibert.hops == o.hops);
+  CHECK(s.raibert.step_length_error_mean_pct);
+}
