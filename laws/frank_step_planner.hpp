@@ -24,14 +24,18 @@
 //   StepPlannerBlock  in  sig::q<6>, sig::dq<6>, sig::stance, sig::mode_clock (FrankPlant)
 //                     out sig::leg_ref 5 [m, m/s, m/s^2, m/s^3, m/s^4] (the planned SLIP
 //                         profile from the actual touchdown rate; l0 in flight),
-//                         sig::u_tilde 1 [rad/s^2], sig::theta_td 1 [rad]
+//                         sig::u_tilde 1 [rad/s^2], sig::theta_td 1 [rad],
+//                         sig::planner_status: nonfinite_input / implausible_input of q, q'
+//                         (a take-off then keeps the last plan and touchdown angle), of the
+//                         clock or the mode flag (the rest-length reference l0)
 //                     state: the plan, the frozen touchdown angle, the hop's reference step,
 //                         the last prediction and the planner's wall time (measured,
 //                         steady_clock; nothing depends on it). direct feedthrough: yes.
 //                     update (discrete): at the first tick of a flight (the tick-start bus in
 //                         flight, the previous in stance) it plans the next stance.
 //   PlannedHip        in  sig::q<6>, sig::dq<6>, sig::u_tilde;  out sig::hip_input 4
-//                     (eq. 19 with the planner's u~, and its derivatives for HOPFL, eq. 8).
+//                     (eq. 19 with the planner's u~, and its derivatives for HOPFL, eq. 8),
+//                     sig::hip_status (as laws::HipPfl's: HipPfl::hip_input).
 #pragma once
 
 #include <algorithm>
@@ -43,6 +47,7 @@
 
 #include <Eigen/Core>
 
+#include <monopod/input_faults.hpp>
 #include <monopod/laws/frank_step_planner_body.hpp>
 #include <monopod/laws/frank_step_planner_params.hpp>
 #include <monopod/laws/hip_pfl.hpp>
@@ -53,9 +58,11 @@
 namespace monopod {
 namespace tag {
 MONOPOD_SIGNAL_TAG(u_tilde, "rad/s^2", "the hip law's constant input u~ (eq. 19), chosen per hop");
+MONOPOD_SIGNAL_TAG(planner_status, "-", "step planner fault bits");
 }
 namespace sig {
 using u_tilde = signal<tag::u_tilde, 1>;
+using planner_status = fault_signal<tag::planner_status>;
 }
 }  // namespace monopod
 
@@ -397,7 +404,7 @@ class StepPlannerBlock {
  public:
   using scalar = double;
   using inputs = signals<sig::q<6>, sig::dq<6>, sig::stance, sig::mode_clock>;
-  using outputs = signals<sig::leg_ref, sig::u_tilde, sig::theta_td>;
+  using outputs = signals<sig::leg_ref, sig::u_tilde, sig::theta_td, sig::planner_status>;
   static constexpr bool direct_feedthrough = true;
   static constexpr std::string_view name = "step_planner";
   using Vec6 = FrankStepPredictor::Vec6;
@@ -429,7 +436,10 @@ class StepPlannerBlock {
     const auto& r = planner_.predictor().robot().params();
     auto& ref = get<sig::leg_ref>(out);
     const auto clock = get<sig::mode_clock>(in);
-    if (get<sig::stance>(in) != 0.0 && clock.allFinite()) {
+    // The values update() plans from at a take-off, and the clock and flag read here.
+    const Fault bad = input_faults(get<sig::q<6>>(in), get<sig::dq<6>>(in), clock, get<sig::stance>(in));
+    get<sig::planner_status>(out) = bad;
+    if (get<sig::stance>(in) != 0.0 && !any(input_faults(clock, get<sig::stance>(in)))) {
       const SlipLegProfile prof{r.l0, planner_.predictor().profile_params(), clock(1), s.plan};
       ref = prof.at(clock(0));
       if (!ref.allFinite()) ref << r.l0, 0, 0, 0, 0;
@@ -446,7 +456,7 @@ class StepPlannerBlock {
     if (!stance && s.was_stance) {
       const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);
       s.S_ref = seq_.at(s.plans);
-      if (q.allFinite() && v.allFinite()) {
+      if (!any(input_faults(q, v))) {  // else: no new plan, the last one kept
         if (enabled_) {
           const auto t0 = std::chrono::steady_clock::now();
           s.last = planner_.plan(q, v, s.S_ref);
@@ -472,7 +482,7 @@ class PlannedHip {
  public:
   using scalar = double;
   using inputs = signals<sig::q<6>, sig::dq<6>, sig::u_tilde>;
-  using outputs = signals<sig::hip_input>;
+  using outputs = signals<sig::hip_input, sig::hip_status>;
   static constexpr bool direct_feedthrough = true;
   static constexpr std::string_view name = "planned_hip";
   struct state {};
@@ -482,16 +492,8 @@ class PlannedHip {
   state initial_state() const { return {}; }
   template <class In, class Out>
   void output(const state&, const In& in, Out& out, double) const {
-    const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);
-    const double ut = get<sig::u_tilde>(in);
-    auto& h = get<sig::hip_input>(out);
-    if (!q.allFinite() || !v.allFinite() || !std::isfinite(ut)) {
-      h.setZero();
-      return;
-    }
-    const auto d = hip_.derivatives(q, v, ut);
-    h << d.u, d.du, d.delta1, d.delta2;
-    if (!h.allFinite()) h.setZero();
+    get<sig::hip_status>(out) =
+        hip_.hip_input(get<sig::q<6>>(in), get<sig::dq<6>>(in), get<sig::u_tilde>(in), get<sig::hip_input>(out));
   }
 
  private:

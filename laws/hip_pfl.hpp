@@ -120,26 +120,24 @@ class HipPfl {
     return d;
   }
 
-  template <class In, class Out>
-  void output(const state&, const In& in, Out& out, double) const {
-    const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);
-    auto& h = get<sig::hip_input>(out);
-    auto& status = get<sig::hip_status>(out);
+  // The hip_input port's value (u, u', delta1, delta2) with u~0 = u_tilde0, into h, and its
+  // fault bits (see the header's ports): the inputs checked before use, the safe output 0.
+  Fault hip_input(const Vec6& q, const Vec6& v, double u_tilde0, Eigen::Vector4d& h) const {
     h.setZero();
-    status = input_faults(q, v);
-    if (any(status)) return;
+    if (const Fault bad = input_faults(q, v, u_tilde0); any(bad)) return bad;
     double om, xi, omp, ka;
     coefficients(q(robots::Frank<double>::iL), om, xi, omp, ka);
-    if (!(std::abs(om) > 1e-9)) {  // checked before eq. (19) divides by it
-      status = Fault::singular_configuration;
-      return;
-    }
-    const Derivatives d = derivatives(q, v);
+    if (!(std::abs(om) > 1e-9)) return Fault::singular_configuration;  // before eq. (19) divides
+    const Derivatives d = derivatives(q, v, u_tilde0);
     h << d.u, d.du, d.delta1, d.delta2;
-    if (!h.allFinite()) {
-      h.setZero();
-      status = Fault::nonfinite_output;
-    }
+    if (h.allFinite()) return Fault::none;
+    h.setZero();
+    return Fault::nonfinite_output;
+  }
+
+  template <class In, class Out>
+  void output(const state&, const In& in, Out& out, double) const {
+    get<sig::hip_status>(out) = hip_input(get<sig::q<6>>(in), get<sig::dq<6>>(in), p_.u_tilde, get<sig::hip_input>(out));
   }
 
  private:
