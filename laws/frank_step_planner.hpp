@@ -452,6 +452,7 @@ class StepPlannerBlock {
 
   template <class In>
   void update(state& s, const In& in, double, double) const {
+    if (any(input_fault(get<sig::stance>(in)))) return;  // a bad mode flag is no mode change
     const bool stance = get<sig::stance>(in) != 0.0;
     if (!stance && s.was_stance) {
       const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);

@@ -1,5 +1,7 @@
-// Sensor faults in FRANK's hopping controller (leg-length reference | hip PFL | HOPFL |
-// Raibert touchdown | flight law | current limit, as the frank-hopping scenario composes it),
+// Sensor faults in FRANK's controllers, with the hopping one (leg-length reference | hip PFL |
+// HOPFL | Raibert touchdown | flight law | current limit, as frank-hopping composes it) and the
+// step-length one (step planner | planned hip PFL | HOPFL | flight law | current limit, as
+// frank-step-length composes it),
 // with FE_INVALID, FE_DIVBYZERO and FE_OVERFLOW trapped. The sensor values of one tick in
 // stance and of one in flight are taken from a run of the closed loop; each bad value (NaN,
 // +Inf, -Inf, 1e300, -1e300, a denormal) is put in each input the controller reads (every
@@ -20,6 +22,7 @@
 
 #include <monopod/controller.hpp>
 #include <monopod/scenarios/frank_hopping.hpp>
+#include <monopod/scenarios/frank_step_length.hpp>
 
 #include "fp_traps.hpp"
 
@@ -42,8 +45,15 @@ laws::RaibertParams raibert() {
   rp.K = opts.K_raibert;
   return rp;
 }
-auto make_controller() { return Controller{fh::controller(opts, raibert()), opts.tick}; }
-using Ctrl = decltype(make_controller());
+struct Hopping {
+  static auto make() { return Controller{fh::controller(opts, raibert()), opts.tick}; }
+};
+struct StepLength {
+  static auto make() {
+    const scenarios::FrankStepLengthParams o;
+    return Controller{scenarios::frank_step_detail::controller(o), o.tick};
+  }
+};
 
 // A stance tick and a flight tick of a hop from the drop (the closed loop of the scenario).
 std::vector<Sensors> sample_ticks() {
@@ -77,19 +87,21 @@ std::vector<Sensors> sample_ticks() {
   return picked;
 }
 
+template <class Ctrl>
 void sense(Ctrl& c, const Sensors& s) {
-  c.input<sig::q<6>>() = s.q;
-  c.input<sig::dq<6>>() = s.v;
-  c.input<sig::mode_clock>() = s.clock;
-  c.input<sig::stance>() = s.stance;
+  c.template input<sig::q<6>>() = s.q;
+  c.template input<sig::dq<6>>() = s.v;
+  c.template input<sig::mode_clock>() = s.clock;
+  c.template input<sig::stance>() = s.stance;
 }
 struct Outputs {
   double u_leg, u_hip, theta_td;
   Eigen::Matrix<double, 5, 1> ref;
   bool operator==(const Outputs&) const = default;
 };
+template <class Ctrl>
 Outputs outputs(const Ctrl& c) {
-  return {c.output<sig::u_leg>(), c.output<sig::u_hip>(), c.output<sig::theta_td>(), c.output<sig::leg_ref>()};
+  return {c.template output<sig::u_leg>(), c.template output<sig::u_hip>(), c.template output<sig::theta_td>(), c.template output<sig::leg_ref>()};
 }
 const double bad_values[] = {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
                              -std::numeric_limits<double>::infinity(), 1e300, -1e300,
@@ -103,12 +115,13 @@ void inject(Sensors& s, int input, double bad) {
 }
 }  // namespace
 
-TEST_CASE("frank controller: a bad sensor value is reported the same tick, the currents stay safe, the next tick is clean") {
+TEST_CASE_TEMPLATE("frank controllers: a bad sensor value is reported the same tick, the currents stay safe, the next tick is clean",
+                   Setup, Hopping, StepLength) {
   const auto ticks = sample_ticks();
   const double umax = opts.robot.umax;
   for (const Sensors& clean : ticks) {
     const bool stance = clean.stance != 0.0;
-    Ctrl reference = make_controller();
+    auto reference = Setup::make();
     reference.initialize(0.0);
     sense(reference, clean);
     REQUIRE(reference.tick() == Fault::none);
@@ -119,7 +132,7 @@ TEST_CASE("frank controller: a bad sensor value is reported the same tick, the c
         CAPTURE(bad);
         CAPTURE(input);
         const fault_test::Traps traps;
-        Ctrl c = make_controller();
+        auto c = Setup::make();
         c.initialize(0.0);
         Sensors s = clean;
         inject(s, input, bad);
@@ -149,7 +162,7 @@ TEST_CASE("frank controller: a bad sensor value is reported the same tick, the c
         }
         sense(c, clean);
         CHECK(c.tick() == Fault::none);
-        CHECK(outputs(c) == want);  // stateless: the fault leaves nothing behind
+        CHECK(outputs(c) == want);  // the fault leaves nothing behind
       }
     }
   }
@@ -158,7 +171,7 @@ TEST_CASE("frank controller: a bad sensor value is reported the same tick, the c
 TEST_CASE("frank controller: an absurdly long stance clock and a leg length that unhinges the hip law are flagged, not computed") {
   const auto ticks = sample_ticks();
   const fault_test::Traps traps;
-  Ctrl c = make_controller();
+  auto c = Hopping::make();
   c.initialize(0.0);
   Sensors s = ticks[0];  // stance
   s.clock(0) = 1e5;      // e^(sigma tau) would overflow
