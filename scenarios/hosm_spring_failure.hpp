@@ -29,21 +29,26 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Cholesky>
 
 #include <monopod/integrators/trapezoidal.hpp>
 #include <monopod/laws/hosm_observer.hpp>
+#include <monopod/laws/landing_flight.hpp>
 #include <monopod/laws/laws.hpp>
 #include <monopod/laws/measured_spring.hpp>
 #include <monopod/monopod.hpp>
+#include <monopod/robots/contact_phase.hpp>
 #include <monopod/robots/floating_plant.hpp>
+#include <monopod/robots/locked_coordinates.hpp>
 #include <monopod/robots/passive_failure.hpp>
 #include <monopod/robots/presets.hpp>
 #include <monopod/robots/rigid_dip.hpp>
 #include <monopod/robots/static_balance.hpp>
 #include <monopod/scenarios/hosm_spring_failure_params.hpp>
+#include <monopod/switch.hpp>
 
 namespace monopod::scenarios {
 
@@ -54,6 +59,7 @@ inline constexpr int window = 2048;  // preview samples: 2.048 s at 1 ms, > 8 Tc
 using Robot = robots::SpringyDip<double>;
 using Rigid = robots::RigidDip<double>;
 using Plant = robots::PassiveFailurePlant<Robot>;
+using PhasePlant = robots::ContactPhasePlant<Plant>;  // with landing_law != paper
 using X = Plant::vector;
 inline constexpr double fall_com_height = 0.15;  // m
 inline constexpr double fall_qa = 1.3;           // rad: the edge of the Tc table
@@ -92,6 +98,8 @@ struct HosmVariantRun {
 struct HosmSpringFailureResult {
   HosmVariantRun hosm, unbroken, measured;
   std::vector<RigidRow> rigid;
+  std::vector<std::pair<double, bool>> rigid_contact_events;  // (t, true: lift-off)
+  std::optional<double> rigid_start_foot_vy;
   integrators::StepStats rigid_steps{};
   Fault rigid_faults = Fault::none;
   double rigid_simulated_s = 0.0;
@@ -171,10 +179,10 @@ inline bool fallen(const Robot& robot, const X& x) {
   return robot.com(q)(1) < fall_com_height || std::abs(q(2) + q(4)) > fall_qa;
 }
 
-template <SpringVariant V, class Chain>
-HosmVariantRun run_variant(const HosmSpringFailureParams& o, const Plant& plant, const Chain& chain, double t_end) {
-  using Integrator = integrators::ImplicitTrapezoidal<sim::state_size<Plant, Chain>>;
-  static_assert(sim::state_size<Plant, Chain> == Plant::state_size, "the springy chains hold no continuous state");
+template <SpringVariant V, class P, class Chain>
+HosmVariantRun run_variant(const HosmSpringFailureParams& o, const P& plant, const Chain& chain, double t_end) {
+  using Integrator = integrators::ImplicitTrapezoidal<sim::state_size<P, Chain>>;
+  static_assert(sim::state_size<P, Chain> == Plant::state_size, "the springy chains hold no continuous state");
   integrators::AdaptiveOptions io;
   io.rtol = o.rtol;
   io.atol = o.atol;
@@ -233,10 +241,48 @@ inline laws::IcraBalanceOptions law_options(const HosmSpringFailureParams& o) {
   return lo;
 }
 
+// The flight law of landing_law (not paper), spring force from the model or a signal.
+template <laws::SpringSource Src>
+laws::FlightFootPlacement<Src> flight_law(const HosmSpringFailureParams& o, const Robot& robot) {
+  using Target = laws::FlightFootPlacementParams::Target;
+  laws::FlightFootPlacementParams fp;
+  fp.target = o.landing_law == HosmLandingLaw::flight_com_over_foot   ? Target::com_over_foot
+              : o.landing_law == HosmLandingLaw::flight_stance_effort ? Target::stance_effort
+                                                                      : Target::zero_momentum;
+  fp.wn = o.landing_wn;
+  fp.zeta = o.landing_zeta;
+  if (fp.target == Target::stance_effort) {
+    // the stance law's linear plant and gains at its balance point qa = 0 (poles, -1/Tc)
+    const auto bp = robots::balance_point(robot, 0.0, robots::Angle::absolute);
+    const auto k = laws::balance_gains(laws::characteristic_coefficients(o.pole, o.pole, o.pole, -1.0 / bp.Tc), bp.Y1,
+                                       bp.Y2);
+    fp.Y1 = bp.Y1;
+    fp.Y2 = bp.Y2;
+    fp.kdd = k.kdd;
+    fp.kd = k.kd;
+    fp.kL = k.kL;
+    fp.kq = k.kq;
+  }
+  return laws::FlightFootPlacement<Src>{robot, fp};
+}
+
+// The torque stage: the paper's TorqueMap throughout, or (with the flight law) a Switch on
+// sig::airborne between TorqueMap (stance) and FlightFootPlacement (flight).
+template <laws::SpringSource Src>
+auto torque_stage(const Robot& robot) {
+  return laws::TorqueMap<double, Robot, Src>{robot};
+}
+template <laws::SpringSource Src>
+auto torque_stage(const HosmSpringFailureParams& o, const Robot& robot) {
+  return switch_on<sig::airborne>(laws::TorqueMap<double, Robot, Src>{robot}, flight_law<Src>(o, robot));
+}
+
 // The HOSM variant's controller: Command | PreviewFilter | ZeroInsertion | BalanceLaw (qa =
-// q1 + q3) | SpringForceEstimate | TorqueMap (spring force from the estimate) | HosmObserver.
-template <laws::HosmStep St, laws::RegressorModel Rm>
-auto hosm_controller(const HosmSpringFailureParams& o, const Robot& robot, const laws::Schedule<double, 24>& plan) {
+// q1 + q3) | SpringForceEstimate | TorqueMap (spring force from the estimate) | HosmObserver;
+// `stage` replaces the TorqueMap (torque_stage).
+template <laws::HosmStep St, laws::RegressorModel Rm, class Stage>
+auto hosm_controller(const HosmSpringFailureParams& o, const Robot& robot, const laws::Schedule<double, 24>& plan,
+                     const Stage& stage) {
   const auto lo = law_options(o);
   laws::HosmGains gains;
   gains.k1 = o.k1;
@@ -245,7 +291,11 @@ auto hosm_controller(const HosmSpringFailureParams& o, const Robot& robot, const
   return laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
          laws::ZeroInsertion<double>{lo.zero2, lo.zero3} |
          laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles} | laws::SpringForceEstimate{} |
-         laws::TorqueMap<double, Robot, laws::SpringSource::signal>{robot} | laws::HosmObserver<St, Rm>{robot, gains};
+         stage | laws::HosmObserver<St, Rm>{robot, gains};
+}
+template <laws::HosmStep St, laws::RegressorModel Rm>
+auto hosm_controller(const HosmSpringFailureParams& o, const Robot& robot, const laws::Schedule<double, 24>& plan) {
+  return hosm_controller<St, Rm>(o, robot, plan, torque_stage<laws::SpringSource::signal>(robot));
 }
 
 // The plant: the robot on compliant ground, its spring failing at failure_compression.
@@ -268,7 +318,33 @@ inline Plant hosm_plant(const HosmSpringFailureParams& o) {
 template <laws::HosmStep St, laws::RegressorModel Rm>
 HosmVariantRun run_hosm(const HosmSpringFailureParams& o, const Plant& plant, const laws::Schedule<double, 24>& plan,
                         double t_end) {
-  return run_variant<SpringVariant::hosm>(o, plant, hosm_controller<St, Rm>(o, plant.model(), plan), t_end);
+  if (o.landing_law == HosmLandingLaw::paper)
+    return run_variant<SpringVariant::hosm>(o, plant, hosm_controller<St, Rm>(o, plant.model(), plan), t_end);
+  const auto stage = torque_stage<laws::SpringSource::signal>(o, plant.model());
+  return run_variant<SpringVariant::hosm>(o, PhasePlant{plant}, hosm_controller<St, Rm>(o, plant.model(), plan, stage),
+                                          t_end);
+}
+
+// The unbroken and measured variants, with the paper's torque map or the flight law.
+inline void run_other_variants(const HosmSpringFailureParams& o, const Plant& plant,
+                               const laws::Schedule<double, 24>& plan, HosmSpringFailureResult& res) {
+  const Robot& robot = plant.model();
+  const laws::IcraBalanceOptions lo = law_options(o);
+  const auto base = laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
+                    laws::ZeroInsertion<double>{lo.zero2, lo.zero3} |
+                    laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles};
+  using laws::SpringSource;
+  if (o.landing_law == HosmLandingLaw::paper) {
+    res.unbroken = run_variant<SpringVariant::unbroken>(o, plant, base | torque_stage<SpringSource::model>(robot), res.t_end);
+    res.measured = run_variant<SpringVariant::measured>(
+        o, plant, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal>(robot), res.t_end);
+  } else {
+    const PhasePlant pp{plant};
+    res.unbroken =
+        run_variant<SpringVariant::unbroken>(o, pp, base | torque_stage<SpringSource::model>(o, robot), res.t_end);
+    res.measured = run_variant<SpringVariant::measured>(
+        o, pp, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal>(o, robot), res.t_end);
+  }
 }
 
 }  // namespace hosm_detail
@@ -295,13 +371,7 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
                         : run_hosm<HosmStep::implicit, RegressorModel::pinned>(o, plant, plan, res.t_end))
                  : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(o, plant, plan, res.t_end)
                         : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(o, plant, plan, res.t_end));
-  const auto base = laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
-                    laws::ZeroInsertion<double>{lo.zero2, lo.zero3} |
-                    laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles};
-  res.unbroken = run_variant<SpringVariant::unbroken>(o, plant, base | laws::TorqueMap<double, Robot>{robot}, res.t_end);
-  res.measured = run_variant<SpringVariant::measured>(
-      o, plant, base | laws::MeasuredSpringForce{robot} | laws::TorqueMap<double, Robot, laws::SpringSource::signal>{robot},
-      res.t_end);
+  run_other_variants(o, plant, plan, res);
 
   // ---- rigid leg from the hosm run's state at t_track: joint 2 locked at the static balance
   // of the failed spring (qa = 0), the velocities of an instantaneous lock (the momenta
@@ -313,7 +383,16 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
     const Rigid rigid{robot, *res.q2_locked};
     const robots::FloatingPlant rigid_plant{rigid, ground};
     const X& xs = res.hosm.x_at_track;
-    const Eigen::Matrix<double, 9, 1> xr = robots::lock_joint2(robot, xs);
+    Eigen::Matrix<double, 9, 1> xr = robots::lock_joint2(robot, xs);
+    if (o.rigid_start == HosmRigidStart::foot_held) {
+      // A plastic lock of x, y and q2 on the springy robot: the momenta conjugate to q1 and q3
+      // (the angular momentum about the foot among them) kept, the foot at rest.
+      const Eigen::Matrix<double, 5, 5> H = robot.mass_matrix(xs.head<5>());
+      const Eigen::Matrix<double, 5, 1> v = robots::locked_impact<double, 5>(
+          H, Eigen::Matrix<double, 5, 1>(xs.segment<5>(5)), robots::LockSet<5>{true, true, false, true, false});
+      xr.segment<4>(4) << 0.0, 0.0, v(2), v(4);
+    }
+    res.rigid_start_foot_vy = xr(5);
     const auto rigid_ctrl = laws::icra_balance<window, robots::Angle::absolute>(rigid, plan, o.tick, lo) |
                             laws::LagReference{o.pole, xs(2) + xs(4)};
     integrators::AdaptiveOptions io;
@@ -330,8 +409,18 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
         res.rigid.push_back(RigidRow{l.state().t, get<sig::qa>(b), get<sig::q_t>(b), get<sig::q<2>>(b)(0),
                                      get<sig::q<2>>(b)(1), get<sig::tc>(b)});
     };
+    struct RigidObserver {
+      decltype(rec)* tick;
+      HosmSpringFailureResult* r;
+      void on_tick(const decltype(rl)& l) { (*tick)(l); }
+      void on_event(const decltype(rl)&, const typename decltype(rl)::event_type& e) {
+        const std::string_view n = e.name;
+        if (n == "liftoff" || n == "touchdown") r->rigid_contact_events.emplace_back(e.t, n == "liftoff");
+      }
+    } robs{&rec, &res};
+    res.rigid_contact_events.reserve(256);
     rec(rl);
-    res.rigid_faults = rl.run_until(res.t_end, rec);
+    res.rigid_faults = rl.run_until(res.t_end, robs);
     res.rigid_steps = rl.integrator().stats();
     res.rigid_simulated_s = rl.state().t - o.t_track;
   }
@@ -358,6 +447,18 @@ inline HosmVariantSummary summarize_variant(const HosmVariantRun& run, const Hos
     }
   }
   s.events = static_cast<long>(run.events.size());
+  // The state at the touchdown that ends the hop (the first flight), where a landing law
+  // hands over to the stance law.
+  if (!s.flights.empty() && s.flights.front().touchdown_s) {
+    for (const auto& e : run.events) {
+      if (std::string_view(e.name) != "touchdown" || e.t != *s.flights.front().touchdown_s) continue;
+      const hosm_detail::Robot robot{o.robot};
+      const Eigen::Matrix<double, 5, 1> q = e.x_before.head<5>(), dq = e.x_before.segment<5>(5);
+      s.second_touchdown_qa_rad = q(2) + q(4);
+      s.second_touchdown_cx_m = robot.com(q)(0) - q(0);
+      s.second_touchdown_L_Nms = robot.angular_momentum_about_foot(q, dq);
+    }
+  }
   const auto& R = run.rows;
   for (auto& f : s.flights) {
     double h = 0.0;
@@ -365,6 +466,10 @@ inline HosmVariantSummary summarize_variant(const HosmVariantRun& run, const Hos
       if (r.t >= f.liftoff_s && (!f.touchdown_s || r.t <= *f.touchdown_s)) h = std::max(h, r.foot_y);
     f.max_foot_height_m = h;
   }
+  for (const auto& r : R)
+    for (const auto& f : s.flights)
+      if (r.t > f.liftoff_s && (!f.touchdown_s || r.t < *f.touchdown_s))
+        s.flight_tau3_max_Nm = std::max(s.flight_tau3_max_Nm.value_or(0.0), std::abs(r.tau3));
   const double t_first_lift = s.flights.empty() ? o.t_track : s.flights.front().liftoff_s;
   std::optional<double> t_second;
   if (!s.flights.empty() && s.flights.front().liftoff_s < o.t_track) {
@@ -461,6 +566,19 @@ inline HosmSpringFailureSummary summarize(const HosmSpringFailureResult& res, co
     for (const auto& g : res.rigid) e += (g.qa - g.q_t) * (g.qa - g.q_t);
     s.tracking_rms_rigid_vs_theory_rad = std::sqrt(e / res.rigid.size());
     s.rigid_q2_locked_m = res.q2_locked;
+    double qmax = -1e9;
+    for (const auto& g : res.rigid) qmax = std::max(qmax, g.qa);
+    s.rigid_qa_max_rad = qmax;
+    s.rigid_start_foot_vy_mps = res.rigid_start_foot_vy;
+    for (const auto& [t, lift] : res.rigid_contact_events) {
+      if (lift) {
+        FlightInterval f;
+        f.liftoff_s = t;
+        s.rigid_flights.push_back(f);
+      } else if (!s.rigid_flights.empty() && !s.rigid_flights.back().touchdown_s) {
+        s.rigid_flights.back().touchdown_s = t;
+      }
+    }
   }
   if (res.hosm.reached_track && !h.fell) {
     double lo = 1e9, hi = -1e9;

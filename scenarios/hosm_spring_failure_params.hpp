@@ -21,6 +21,16 @@ namespace monopod::scenarios {
 // here at run time among the instantiated four.
 MONOPOD_CHOICES(HosmObserverStep, implicit, explicit_euler)
 MONOPOD_CHOICES(HosmRegressor, floating, pinned)
+// The hip torque between a lift-off and the next touchdown: the paper's (its stance law and
+// torque map, which assume a pinned foot, stay on in flight) or laws::FlightFootPlacement
+// switched in at the located lift-off and out at the touchdown (docs/modeling.md, "A landing
+// law: foot placement in flight"), aiming at zero angular momentum about the touchdown point,
+// at the CoM over the foot, or at the least horizontal ground force of the stance law after it.
+// How the rigid-leg run takes the springy state at t_track: an instantaneous lock of joint 2
+// (momenta of x, y, q1, q3 kept: a spring still extending launches the rigid robot), or a lock
+// with the foot held too (momenta of q1 and q3 kept, the foot's velocity zero).
+MONOPOD_CHOICES(HosmRigidStart, lock, foot_held)
+MONOPOD_CHOICES(HosmLandingLaw, paper, flight_zero_momentum, flight_com_over_foot, flight_stance_effort)
 
 // Gamba, Leite & Featherstone, Section VI. touchdown_q2: docs/modeling.md ("HOSM scenario",
 // the touchdown reconstruction); the failure at 0.0114 s is out of reach from the rest length.
@@ -49,6 +59,12 @@ struct HosmSpringFailureParams {
     (HosmRegressor, regressor, HosmRegressor::pinned, "", any,
      "observer model: floating base with the measured ground force, or the pinned-foot model"),
     (bool, rigid, true, "", any, "also run the rigid-leg comparison of the tracking"),
+    (HosmRigidStart, rigid_start, HosmRigidStart::lock, "", any,
+     "rigid run's start from the springy state: instantaneous lock of joint 2, or with the foot held too"),
+    (HosmLandingLaw, landing_law, HosmLandingLaw::paper, "", any,
+     "hip torque in flight: the paper's stance law throughout, or the flight foot-placement law"),
+    (double, landing_wn, 25.0, "rad/s", positive, "flight law: bandwidth of the foot-placement loop"),
+    (double, landing_zeta, 1.0, "-", positive, "flight law: damping ratio of the foot-placement loop"),
     (double, stop_at, 0.0, "s", non_negative, "end the springy runs here (0: at the end of the command)"),
     (robots::SpringyDipParams<double>, robot, robots::presets::hosm(), "", any,
      "robot before the failure (thin rods, K = 2000, D = 16)"),
@@ -77,6 +93,10 @@ struct HosmVariantSummary {
     (opt, tracking_rms_vs_rigid_rad, {}, "rad", any, "RMS qa - rigid qa over tracking"),
     (opt, Tc_min_s, {}, "s", any, "smallest Tc during tracking"),
     (opt, Tc_max_s, {}, "s", any, "largest Tc during tracking"),
+    (opt, flight_tau3_max_Nm, {}, "N m", any, "largest |tau3| with the foot off the ground (null: no flight)"),
+    (opt, second_touchdown_qa_rad, {}, "rad", any, "qa at the touchdown that ends the hop"),
+    (opt, second_touchdown_cx_m, {}, "m", any, "CoM x - foot x at the touchdown that ends the hop"),
+    (opt, second_touchdown_L_Nms, {}, "N m s", any, "angular momentum about the foot at that touchdown"),
     (double, qa_max_landing_rad, NAN, "rad", any, "highest qa before tracking"),
     (double, qa_min_landing_rad, NAN, "rad", any, "lowest qa before tracking"),
     (PhaseSummary, steps, {}, "", any, "integrator work"),
@@ -119,6 +139,9 @@ struct HosmSpringFailureSummary {
     (opt, rigid_q2_locked_m, {}, "m", any, "the rigid robot's joint 2 (static balance of the failed spring)"),
     (HosmVariants, variants, {}, "", any, "the three spring-force variants"),
     (PhaseSummary, steps_rigid, {}, "", any, "rigid-leg run"),
+    (std::vector<FlightInterval>, rigid_flights, {}, "", any, "every flight interval of the rigid-leg run"),
+    (opt, rigid_start_foot_vy_mps, {}, "m/s", any, "the rigid robot's foot vertical speed at its start (up > 0)"),
+    (opt, rigid_qa_max_rad, {}, "rad", any, "highest qa of the rigid run"),
     (long, steps_total, 0, "-", any, "accepted steps, all runs"),
     (long, events_total, 0, "-", any, "located events, all runs"),
     (double, simulated_s, 0.0, "s", any, "simulated time, all runs"),
@@ -138,6 +161,8 @@ struct HosmLandingMapParams {
     (double, speed_min, 3.0, "m/s", positive, "lowest touchdown speed"),
     (double, speed_max, 6.0, "m/s", positive, "highest touchdown speed"),
     (int, speed_steps, 7, "-", positive, "speeds in the grid"),
+    (HosmLandingLaw, landing_law, HosmLandingLaw::flight_stance_effort, "", any,
+     "the landing law mapped beside the paper's (base.landing_law is not used)"),
     (double, horizon, 2.0, "s", positive, "a cell survives if the robot is up at this time"),
     (HosmSpringFailureParams, base, {}, "", any, "everything else, as in hosm-spring-failure"))
 };
@@ -147,6 +172,7 @@ struct HosmMapVariant {
     (long, survived, 0, "-", any, "cells in which the robot is up at the horizon"),
     (long, cells, 0, "-", any, "cells run"),
     (double, area_mm_m_per_s, 0.0, "mm m/s", any, "surviving cells x cell area (offset x speed)"),
+    (double, grid_area_mm_m_per_s, 0.0, "mm m/s", any, "cells x cell area: the whole grid"),
     (double, fraction, 0.0, "-", any, "survived / cells"))
 };
 
@@ -156,6 +182,9 @@ struct HosmLandingMapSummary {
     (HosmMapVariant, hosm, {}, "", any, "torque map fed the HOSM estimate"),
     (HosmMapVariant, unbroken, {}, "", any, "torque map assumes the intact spring"),
     (HosmMapVariant, measured, {}, "", any, "torque map fed the true spring force"),
+    (HosmMapVariant, law_hosm, {}, "", any, "hosm variant with landing_law in flight"),
+    (HosmMapVariant, law_unbroken, {}, "", any, "unbroken variant with landing_law in flight"),
+    (HosmMapVariant, law_measured, {}, "", any, "measured variant with landing_law in flight"),
     (double, cell_area_mm_m_per_s, 0.0, "mm m/s", any, "area of one grid cell"),
     (double, simulated_s, 0.0, "s", any, "simulated time, all runs"),
     (unsigned, faults, 0u, "-", any, "monopod::Fault bits, all runs"),

@@ -23,23 +23,33 @@ def main(out):
     cxs = sorted({float(r["cx_m"]) for r in rows})
     vs = sorted({float(r["speed_mps"]) for r in rows})
     variants = [k[:-3] for k in rows[0] if k.endswith("_up")]
-    fig, axes = plt.subplots(1, len(variants), figsize=(4.2 * len(variants), 3.8), sharey=True)
+    # one row per landing law: the paper's (hosm, unbroken, measured), then the law_ columns
+    laws = [[v for v in variants if not v.startswith("law_")], [v for v in variants if v.startswith("law_")]]
+    laws = [r for r in laws if r]
+    ncol = max(len(r) for r in laws)
+    fig, axes = plt.subplots(len(laws), ncol, figsize=(4.2 * ncol, 3.6 * len(laws)), sharex=True, sharey=True,
+                             squeeze=False)
     cmap = ListedColormap(["#d9534f", "#5cb85c"])
     dx = (cxs[1] - cxs[0]) * 1000 if len(cxs) > 1 else 1.0
     dv = vs[1] - vs[0] if len(vs) > 1 else 1.0
-    for ax, name in zip(axes, variants):
-        grid = [[0] * len(cxs) for _ in vs]
-        for r in rows:
-            i = cxs.index(float(r["cx_m"]))
-            j = vs.index(float(r["speed_mps"]))
-            grid[j][i] = int(r[name + "_up"])
-        ax.imshow(grid, origin="lower", aspect="auto", cmap=cmap, vmin=0, vmax=1,
-                  extent=[cxs[0] * 1000 - dx / 2, cxs[-1] * 1000 + dx / 2, vs[0] - dv / 2, vs[-1] + dv / 2])
-        v = s.get(name, {})
-        ax.set_title("%s: %s of %s up, %.3g mm m/s" % (name, v.get("survived"), v.get("cells"),
-                                                      v.get("area_mm_m_per_s", 0.0)), fontsize=9)
-        ax.set_xlabel("touchdown CoM offset [mm]")
-    axes[0].set_ylabel("touchdown speed [m/s]")
+    law_name = s["parameters"].get("landing_law", "landing_law")
+    for row, names in enumerate(laws):
+        for ax, name in zip(axes[row], names):
+            grid = [[0] * len(cxs) for _ in vs]
+            for r in rows:
+                i = cxs.index(float(r["cx_m"]))
+                j = vs.index(float(r["speed_mps"]))
+                grid[j][i] = int(r[name + "_up"])
+            ax.imshow(grid, origin="lower", aspect="auto", cmap=cmap, vmin=0, vmax=1,
+                      extent=[cxs[0] * 1000 - dx / 2, cxs[-1] * 1000 + dx / 2, vs[0] - dv / 2, vs[-1] + dv / 2])
+            v = s.get(name, {})
+            who = ("%s, %s" % (name[4:], law_name)) if name.startswith("law_") else ("%s, paper's law" % name)
+            ax.set_title("%s\n%s of %s up, %.3g mm m/s (%.1f %%)" % (who, v.get("survived"), v.get("cells"),
+                                                                  v.get("area_mm_m_per_s", 0.0),
+                                                                  100.0 * v.get("fraction", 0.0)), fontsize=9)
+            if row == len(laws) - 1:
+                ax.set_xlabel("touchdown CoM offset [mm]")
+        axes[row][0].set_ylabel("touchdown speed [m/s]")
     fig.suptitle("Landing survival (green: up at t = %g s)" % s["parameters"]["horizon"], fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "landing_map.png"), dpi=110)

@@ -20,3 +20,6 @@ monopod_test(NAME laws_hopfl SOURCES test_hopfl.cpp LABEL unit)
 target_include_directories(laws_hopfl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 monopod_test(NAME laws_frank_alloc SOURCES test_frank_alloc.cpp LABEL alloc)
 target_include_directories(laws_frank_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# The flight foot-placement landing law (laws/landing_flight.hpp).
+monopod_test(NAME laws_landing_flight SOURCES test_landing_flight.cpp LABEL unit)

@@ -14,3 +14,5 @@ monopod_test(NAME test_hosm_loop_alloc SOURCES test_hosm_loop_alloc.cpp LABEL al
 
 # FRANK hopping (shortened): HOPFL, hip PFL, Raibert, the constant-angle runaway.
 monopod_test(NAME test_frank_hopping_scenario SOURCES test_frank_hopping_scenario.cpp LABEL scenario)
+# The flight landing law of hosm-spring-failure against the paper's.
+monopod_test(NAME test_hosm_landing_law SOURCES test_hosm_landing_law.cpp LABEL scenario)

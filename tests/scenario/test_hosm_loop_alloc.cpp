@@ -26,3 +26,24 @@ TEST_CASE("a closed-loop tick with the HOSM observer allocates nothing") {
   CHECK_NO_ALLOC(for (int k = 0; k < 60; ++k) CHECK(loop.step() == Fault::none));
   CHECK(loop.state().x(FailPlant::scale_index) == o.failure_fraction);  // the failure happened inside
 }
+
+TEST_CASE("a closed-loop tick with the flight foot-placement law switched in allocates nothing") {
+  namespace hd = scenarios::hosm_detail;
+  scenarios::HosmSpringFailureParams o;
+  o.landing_law = scenarios::HosmLandingLaw::flight_zero_momentum;
+  const hd::PhasePlant plant{hd::hosm_plant(o)};
+  const auto plan = scenarios::hosm_tracking(o);
+  const auto stage = hd::torque_stage<laws::SpringSource::signal>(o, plant.model());
+  const auto ctrl =
+      hd::hosm_controller<laws::HosmStep::implicit, laws::RegressorModel::pinned>(o, plant.model(), plan, stage);
+  integrators::AdaptiveOptions io;
+  io.rtol = o.rtol;
+  io.atol = o.atol;
+  sim::ClosedLoop loop{plant, ctrl, integrators::ImplicitTrapezoidal<hd::PhasePlant::state_size>{io},
+                       {o.tick, sim::Mode::continuous, 1}};
+  loop.reset(0.0, scenarios::hosm_touchdown(plant.model(), o));
+  // 0.3 s: the stance with the failure, the located lift-off at about 0.15 s, then flight
+  CHECK_NO_ALLOC(for (int k = 0; k < 300; ++k) CHECK(loop.step() == Fault::none));
+  CHECK(hd::PhasePlant::in_flight(loop.state().mode));
+  CHECK(get<sig::airborne>(loop.bus()) == 1.0);
+}

@@ -69,7 +69,12 @@ scenarios::Outcome<scenarios::HosmSpringFailureSummary> scenarios::HosmSpringFai
       {"spring range during tracking", "5.5 cm", k(s.tracking_spring_range_m, 100), "cm", "", false},
       {"tracking RMS springy vs theory", "(figure only)", s.tracking_rms_vs_theory_rad, "rad", "", true},
       {"tracking RMS springy vs rigid", "\"almost the same\"", s.tracking_rms_springy_vs_rigid_rad, "rad",
-       "the rigid robot overshoots the first ramp to 1.15 rad (not explained yet)", false},
+       "the lock of joint 2 at t_track launches the rigid robot (its spring still extends): a hop, then the "
+       "overshoot; docs/modeling.md",
+       false},
+      {"rigid robot: highest qa", "(figure only)", s.rigid_qa_max_rad, "rad", "the first ramp commands 0.8 rad", false},
+      {"rigid robot: foot speed at its start", "(not given)", s.rigid_start_foot_vy_mps, "m/s",
+       "up > 0: from the lock (rigid_start)", false},
   };
   const auto variant = [&](const char* name, const HosmVariantSummary& v, const char* paper) {
     rows.push_back({std::string("variant ") + name + ": fell at", paper, v.fell_time_s, "s",
