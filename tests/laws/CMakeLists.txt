@@ -28,3 +28,5 @@ monopod_test(NAME laws_slip_series SOURCES test_slip_series.cpp LABEL unit)
 monopod_test(NAME laws_frank_step_planner SOURCES test_frank_step_planner.cpp LABEL unit)
 monopod_test(NAME laws_frank_step_planner_alloc SOURCES test_frank_step_planner_alloc.cpp LABEL alloc)
 target_include_directories(laws_frank_step_planner_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The flight foot-placement landing law (laws/landing_flight.hpp).
+monopod_test(NAME laws_landing_flight SOURCES test_landing_flight.cpp LABEL unit)

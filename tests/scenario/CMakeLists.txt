@@ -17,3 +17,5 @@ monopod_test(NAME test_frank_hopping_scenario SOURCES test_frank_hopping_scenari
 
 # FRANK step-length control (shortened): the planner in the loop, beside Raibert's law alone.
 monopod_test(NAME test_frank_step_length_scenario SOURCES test_frank_step_length_scenario.cpp LABEL scenario)
+# The flight landing law of hosm-spring-failure against the paper's.
+monopod_test(NAME test_hosm_landing_law SOURCES test_hosm_landing_law.cpp LABEL scenario)
