@@ -277,8 +277,9 @@ auto torque_stage(const HosmSpringFailureParams& o, const Robot& robot) {
   return switch_on<sig::airborne>(laws::TorqueMap<double, Robot, Src>{robot}, flight_law<Src>(o, robot));
 }
 
-// The HOSM variant's controller: Command | PreviewFilter | ZeroInsertion | BalanceLaw (qa =
-// q1 + q3) | SpringForceEstimate | TorqueMap (spring force from the estimate) | HosmObserver;
+// The HOSM variant's controller: Command | PreviewFilter | ZeroInsertion |
+// FixedModelEvaluation | BalanceLaw (qa = q1 + q3) | SpringForceEstimate | TorqueMap (spring
+// force from the estimate) | HosmObserver;
 // `stage` replaces the TorqueMap (torque_stage).
 template <laws::HosmStep St, laws::RegressorModel Rm, class Stage>
 auto hosm_controller(const HosmSpringFailureParams& o, const Robot& robot, const laws::Schedule<double, 24>& plan,
@@ -289,7 +290,7 @@ auto hosm_controller(const HosmSpringFailureParams& o, const Robot& robot, const
   gains.k2 = o.k2;
   gains.k3 = o.k3;
   return laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
-         laws::ZeroInsertion<double>{lo.zero2, lo.zero3} |
+         laws::ZeroInsertion<double>{lo.zero2, lo.zero3} | laws::FixedModelEvaluation<double, Robot>{robot} |
          laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles} | laws::SpringForceEstimate{} |
          stage | laws::HosmObserver<St, Rm>{robot, gains};
 }
@@ -331,7 +332,7 @@ inline void run_other_variants(const HosmSpringFailureParams& o, const Plant& pl
   const Robot& robot = plant.model();
   const laws::IcraBalanceOptions lo = law_options(o);
   const auto base = laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
-                    laws::ZeroInsertion<double>{lo.zero2, lo.zero3} |
+                    laws::ZeroInsertion<double>{lo.zero2, lo.zero3} | laws::FixedModelEvaluation<double, Robot>{robot} |
                     laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles};
   using laws::SpringSource;
   if (o.landing_law == HosmLandingLaw::paper) {

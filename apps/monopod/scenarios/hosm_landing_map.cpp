@@ -3,13 +3,15 @@
 // spring-force variants run until `horizon`, once with the paper's law in flight and once
 // with `landing_law` (the flight foot-placement law). Writes DIR/landing_map.csv (one row per
 // cell: cx, speed, and per variant and law whether it is up at the horizon and when it fell;
-// the landing_law columns are prefixed law_) and prints the surviving area of each.
+// the landing_law columns are prefixed law_) and prints the surviving area of each. Without a
+// folder (a sweep) it only computes: no file, no printing, no wall time.
 #include <chrono>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <string>
 #include <utility>
 
+#include <monopod/logger.hpp>
 #include <monopod/scenarios/hosm_spring_failure.hpp>
 
 namespace monopod {
@@ -18,7 +20,8 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
                                                                                   const std::filesystem::path& out) {
   const auto wall0 = std::chrono::steady_clock::now();
   HosmLandingMapSummary s;
-  std::ofstream csv((out / "landing_map.csv").string());
+  const bool files = !out.empty();
+  std::ostringstream csv;
   csv << "cx_m,speed_mps,hosm_up,unbroken_up,measured_up,hosm_fell_s,unbroken_fell_s,measured_fell_s,"
          "law_hosm_up,law_unbroken_up,law_measured_up,law_hosm_fell_s,law_unbroken_fell_s,law_measured_fell_s\n";
   csv.precision(8);
@@ -29,7 +32,7 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
   HosmMapVariant* const acc[2][3] = {{&s.hosm, &s.unbroken, &s.measured},
                                      {&s.law_hosm, &s.law_unbroken, &s.law_measured}};
   for (int j = 0; j < p.speed_steps; ++j) {
-    std::fprintf(stderr, "hosm-landing-map: speed %d of %d\n", j + 1, p.speed_steps);
+    if (files) std::fprintf(stderr, "hosm-landing-map: speed %d of %d\n", j + 1, p.speed_steps);
     for (int i = 0; i < p.cx_steps; ++i) {
       HosmSpringFailureParams o = p.base;
       o.touchdown_cx = at(p.cx_min, p.cx_max, p.cx_steps, i);
@@ -65,6 +68,9 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
       a->grid_area_mm_m_per_s = a->cells * s.cell_area_mm_m_per_s;
       a->fraction = a->cells > 0 ? static_cast<double>(a->survived) / a->cells : 0.0;
     }
+  // Integrator faults in single cells are map entries (the cell counts as down), not a failed map.
+  if (!files) return {s, Status::ok};
+  sim::write_whole_file(out / "landing_map.csv", [&](std::ostream& f) { f << csv.str(); });
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::printf("hosm-landing-map: cells up at t = %.3g s (of %ld), area in mm x m/s\n", p.horizon, s.hosm.cells);
   std::printf("  variant   paper's law        landing_law = %s\n",
@@ -73,7 +79,6 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
   for (const auto& [name, k] : names)
     std::printf("  %-9s %4ld  %-10.3g   %4ld  %.3g\n", name, acc[0][k]->survived, acc[0][k]->area_mm_m_per_s,
                 acc[1][k]->survived, acc[1][k]->area_mm_m_per_s);
-  // Integrator faults in single cells are map entries (the cell counts as down), not a failed map.
   return {s, Status::ok};
 }
 
