@@ -51,7 +51,7 @@ class FrankPlant {
   static constexpr int state_size = 14;
   static constexpr int iclock = 12, iLtd = 13;
   using inputs = signals<sig::u_leg, sig::u_hip>;
-  using outputs = signals<sig::q<6>, sig::dq<6>, sig::stance, sig::mode_clock>;
+  using outputs = signals<sig::frank_q, sig::frank_dq, sig::stance, sig::mode_clock>;
   using model_type = Frank<S>;
   using vector = Eigen::Matrix<S, 14, 1>;
   using Vec6 = typename Frank<S>::Vec6;

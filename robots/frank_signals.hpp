@@ -22,16 +22,34 @@ namespace tag {
 MONOPOD_SIGNAL_TAG(u_leg, "A", "SEA motor current u_leg");
 MONOPOD_SIGNAL_TAG(u_hip, "A", "hip motor current u_hip");
 MONOPOD_SIGNAL_TAG(stance, "-", "1 in stance (foot pinned), 0 in flight");
-MONOPOD_SIGNAL_TAG(hip_input, "A, A/s, A/s^2, A/s^2/A", "hip law current u, u', and u'' = delta1 + delta2 u_leg");
+MONOPOD_SIGNAL_PARTS(hip_input, "A, A/s, A/s^2, A/s^2/A", "hip law current u, u', and u'' = delta1 + delta2 u_leg",
+                     {"u_hip", "A"}, {"u_hip'", "A/s"}, {"delta1", "A/s^2"}, {"delta2", "A/s^2/A"});
 MONOPOD_SIGNAL_TAG(hopfl_current, "A", "HOPFL SEA current before the current limit");
-MONOPOD_SIGNAL_TAG(mode_clock, "s, m/s", "time since the last mode change; L' just after the last touchdown");
-MONOPOD_SIGNAL_TAG(saturated, "-", "1 where (u_leg, u_hip) was clipped to +-umax");
-MONOPOD_SIGNAL_TAG(leg_ref, "m, m/s, m/s^2, m/s^3, m/s^4", "leg-length reference and its four derivatives");
-MONOPOD_SIGNAL_TAG(leg_state, "m, m/s, m/s^2, m/s^3", "leg length and its first three derivatives");
+MONOPOD_SIGNAL_PARTS(mode_clock, "s, m/s", "time since the last mode change; L' just after the last touchdown",
+                     {"mode_time", "s"}, {"dL_touchdown", "m/s"});
+MONOPOD_SIGNAL_PARTS(saturated, "-", "1 where (u_leg, u_hip) was clipped to +-umax", {"u_leg_clipped", "-"},
+                     {"u_hip_clipped", "-"});
+MONOPOD_SIGNAL_PARTS(leg_ref, "m, m/s, m/s^2, m/s^3, m/s^4", "leg-length reference and its four derivatives",
+                     {"L_ref", "m"}, {"L_ref'", "m/s"}, {"L_ref''", "m/s^2"}, {"L_ref'''", "m/s^3"},
+                     {"L_ref''''", "m/s^4"});
+MONOPOD_SIGNAL_PARTS(leg_state, "m, m/s, m/s^2, m/s^3", "leg length and its first three derivatives", {"L", "m"},
+                     {"L'", "m/s"}, {"L''", "m/s^2"}, {"L'''", "m/s^3"});
 MONOPOD_SIGNAL_TAG(v_leg, "m/s^4", "commanded leg-length jounce v_L");
 MONOPOD_SIGNAL_TAG(theta_td, "rad", "commanded touchdown leg angle");
 MONOPOD_SIGNAL_TAG(hopfl_status, "-", "HOPFL fault bits");
 }  // namespace tag
+
+// FRANK's coordinates q = (x, y, theta, phi, L, La) (robots/frank.hpp) and their rates.
+namespace frank_parts {
+struct q {
+  static constexpr std::array parts = std::to_array<part>(
+      {{"x", "m"}, {"y", "m"}, {"theta", "rad"}, {"phi", "rad"}, {"L", "m"}, {"La", "m"}});
+};
+struct dq {
+  static constexpr std::array parts = std::to_array<part>(
+      {{"dx", "m/s"}, {"dy", "m/s"}, {"dtheta", "rad/s"}, {"dphi", "rad/s"}, {"dL", "m/s"}, {"dLa", "m/s"}});
+};
+}  // namespace frank_parts
 
 namespace sig {
 using u_leg = signal<tag::u_leg, 1>;
@@ -46,5 +64,7 @@ using leg_state = signal<tag::leg_state, 4>;
 using v_leg = signal<tag::v_leg, 1>;
 using theta_td = signal<tag::theta_td, 1>;
 using hopfl_status = fault_signal<tag::hopfl_status>;
+using frank_q = parts_signal<tag::q, 6, frank_parts::q>;
+using frank_dq = parts_signal<tag::dq, 6, frank_parts::dq>;
 }  // namespace sig
 }  // namespace monopod

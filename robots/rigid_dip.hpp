@@ -33,7 +33,7 @@ class RigidDip {
   // Model concept sizes (floating base).
   static constexpr int nq = 4, nv = 4, nu = 1, contact_points = 1;
   using actuation_signal = sig::tau3;
-  using sensor_signals = signals<sig::q<2>, sig::dq<2>, sig::foot, sig::foot_force>;
+  using sensor_signals = signals<sig::dip_q<2>, sig::dip_dq<2>, sig::foot, sig::foot_force>;
   static constexpr int ix = 0, iy = 1, i1 = 2, i3 = 3;
 
   using Vec2 = Eigen::Matrix<S, 2, 1>;

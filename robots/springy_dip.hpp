@@ -142,7 +142,7 @@ class SpringyDip {
   // Model concept sizes (floating base).
   static constexpr int nq = 5, nv = 5, nu = 1, contact_points = 1;
   using actuation_signal = sig::tau3;
-  using sensor_signals = signals<sig::q<3>, sig::dq<3>, sig::foot, sig::foot_force>;
+  using sensor_signals = signals<sig::dip_q<3>, sig::dip_dq<3>, sig::foot, sig::foot_force>;
   // Indices into the floating-base vectors.
   static constexpr int ix = 0, iy = 1, i1 = 2, i2 = 3, i3 = 4;
 

@@ -13,12 +13,26 @@
 namespace toy {
 using namespace monopod;
 
+// The oscillator's coordinate: position x [m], velocity v [m/s], force tau [N].
+struct x_part {
+  static constexpr std::array parts = std::to_array<part>({{"x", "m"}});
+};
+struct v_part {
+  static constexpr std::array parts = std::to_array<part>({{"v", "m/s"}});
+};
+struct force_part {
+  static constexpr std::array parts = std::to_array<part>({{"tau", "N"}});
+};
+using position = parts_signal<tag::q, 1, x_part>;
+using velocity = parts_signal<tag::dq, 1, v_part>;
+using force = parts_signal<tag::tau, 1, force_part>;
+
 // m x'' + c x' + k x = tau. State (x, v). Outputs q<1>, dq<1>; input tau<1>.
 struct DampedOscillator {
   using scalar = double;
   static constexpr int state_size = 2;
-  using inputs = signals<sig::tau<1>>;
-  using outputs = signals<sig::q<1>, sig::dq<1>>;
+  using inputs = signals<force>;
+  using outputs = signals<position, velocity>;
   double m = 1.0, c = 0.2, k = 4.0;
 
   template <class In>

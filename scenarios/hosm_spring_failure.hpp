@@ -481,8 +481,9 @@ inline HosmSpringFailureSummary summarize(const HosmSpringFailureResult& res, co
 // CSV of one springy run / of the rigid run (after the simulation).
 inline void write_hosm_csv(const HosmVariantRun& run, const std::string& path) {
   std::ofstream f(path);
-  f << "t,qc,q1,q2,q3,dq1,dq2,dq3,foot_x,foot_y,fx,fy,L,Ld,Ldd,qa,tc,tau3,tau_s_used,tau_s_true,Ks_hat,Ds_hat,e,"
-       "scale\n";
+  f << "t [s],qc [rad],q1 [rad],q2 [m],q3 [rad],dq1 [rad/s],dq2 [m/s],dq3 [rad/s],foot_x [m],foot_y [m],fx [N],"
+       "fy [N],L [N m s],Ld [N m],Ldd [N m/s],qa [rad],tc [s],tau3 [N m],tau_s_used [N],tau_s_true [N],Ks_hat [N/m],"
+       "Ds_hat [N s/m],e [rad/s],scale [-]\n";
   f.precision(10);
   for (const auto& r : run.rows)
     f << r.t << ',' << r.qc << ',' << r.q1 << ',' << r.q2 << ',' << r.q3 << ',' << r.dq1 << ',' << r.dq2 << ','
@@ -492,13 +493,13 @@ inline void write_hosm_csv(const HosmVariantRun& run, const std::string& path) {
 }
 inline void write_rigid_csv(const std::vector<RigidRow>& rows, const std::string& path) {
   std::ofstream f(path);
-  f << "t,qa,q_t,q1,q3,tc\n";
+  f << "t [s],qa [rad],q_t [rad],q1 [rad],q3 [rad],tc [s]\n";
   f.precision(10);
   for (const auto& r : rows) f << r.t << ',' << r.qa << ',' << r.q_t << ',' << r.q1 << ',' << r.q3 << ',' << r.tc << '\n';
 }
 inline void write_events_csv(const HosmSpringFailureResult& res, const std::string& path) {
   std::ofstream f(path);
-  f << "variant,t,name,q2_before,dq2_before,scale_before,scale_after\n";
+  f << "variant [-],t [s],name [-],q2_before [m],dq2_before [m/s],scale_before [-],scale_after [-]\n";
   f.precision(10);
   const auto one = [&](const char* v, const HosmVariantRun& r) {
     for (const auto& e : r.events)

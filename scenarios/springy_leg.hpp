@@ -60,7 +60,7 @@ using Rigid = robots::RigidDip<double>;
 
 // The logged signals (one row per tick); the rigid run also logs the linear theory q_t.
 template <int n, class... Extra>
-using Log = sim::Logger<sig::t, sig::qc, sig::q<n>, sig::dq<n>, sig::foot, sig::foot_force, sig::L, sig::qa, sig::tc,
+using Log = sim::Logger<sig::t, sig::qc, sig::dip_q<n>, sig::dip_dq<n>, sig::foot, sig::foot_force, sig::L, sig::qa, sig::tc,
                         sig::u, sig::Lddd, sig::tau3, Extra...>;
 }  // namespace springy_leg_detail
 

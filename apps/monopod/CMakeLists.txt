@@ -7,7 +7,8 @@ find_package(Threads REQUIRED)
 # are added (the list itself is scenarios/registry.hpp).
 file(GLOB scenario_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scenarios/*.cpp)
 add_executable(monopod_cli
-  main.cpp run.cpp sweep.cpp config_file.cpp assignments.cpp robot_options.cpp inspect.cpp balance_point.cpp ${scenario_sources})
+  main.cpp run.cpp sweep.cpp config_file.cpp assignments.cpp robot_options.cpp inspect.cpp balance_point.cpp blocks.cpp
+  ${scenario_sources})
 set_target_properties(monopod_cli PROPERTIES OUTPUT_NAME monopod)
 # toml11 (libtoml11-dev) is header-only, reached as <toml.hpp> from config_file.cpp only.
 target_link_libraries(monopod_cli PRIVATE monopod::monopod monopod_warnings CLI11::CLI11 nlohmann_json::nlohmann_json

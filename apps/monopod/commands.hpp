@@ -11,4 +11,5 @@ void add_run(CLI::App& app);
 void add_inspect(CLI::App& app);
 void add_balance_point(CLI::App& app);
 void add_sweep(CLI::App& app);
+void add_blocks(CLI::App& app);
 }  // namespace monopod::cli

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   monopod::cli::add_inspect(app);
   monopod::cli::add_balance_point(app);
   monopod::cli::add_sweep(app);
+  monopod::cli::add_blocks(app);
   bool known = argc < 2 || argv[1][0] == '-';
   for (const CLI::App* sub : app.get_subcommands({})) known = known || sub->get_name() == argv[1];
   if (!known) {

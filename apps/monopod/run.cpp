@@ -5,6 +5,7 @@
 // Parameters: the scenario's defaults, then the config file, then each --set, then
 // validation (messages name a parameter as the user wrote it). --print-config prints the
 // resulting set as TOML (which --config reads back) and runs nothing. A run writes
+// DIR/config.toml (the parameters, as --print-config prints them) and
 // DIR/summary.json: {"scenario", "status": "ok"|"failed", "failure"?, "parameters": {...},
 // figures..., "paper_table"?: [{quantity, paper, ours, unit, note, key}]}. Progress goes to
 // stderr (redrawn on a terminal, plain lines otherwise) for runs longer than a second.
@@ -103,7 +104,16 @@ void require_writable(const std::filesystem::path& out, const std::string& as_gi
   }
 }
 
-// Runs S with parameters p into `out`: prints the table, writes summary.json. Never throws
+// The parameters as --print-config prints them (TOML with units, read back by --config).
+template <class S>
+std::string config_text(const typename S::params& p) {
+  const std::string heading = std::string(S::name) + ": " + std::string(S::description) +
+                              "\nmonopod run " + std::string(S::name) + " --out DIR --config THIS_FILE.toml";
+  return params::to_toml(p, heading);
+}
+
+// Runs S with parameters p into `out`: prints the table, writes summary.json and
+// config.toml (the parameters that ran, as --print-config prints them). Never throws
 // for a run that fails (that is the report's `ok`); throws for bad input only.
 template <class S>
 RunReport run_into(const typename S::params& p, const std::filesystem::path& out, bool quiet) {
@@ -134,6 +144,7 @@ RunReport run_into(const typename S::params& p, const std::filesystem::path& out
     report.failure = e.what();
   }
   sim::write_whole_file(out / "summary.json", [&](std::ostream& f) { f << j.dump(2) << '\n'; });
+  sim::write_whole_file(out / "config.toml", [&](std::ostream& f) { f << config_text<S>(p); });
   if (!report.ok)
     std::fprintf(stderr, "monopod: %s failed: %s (logs up to the failure and summary.json in %s)\n",
                  std::string(S::name).c_str(), report.failure.c_str(), out.string().c_str());
@@ -144,9 +155,7 @@ template <class S>
 void run_scenario(const RunArgs& a) {
   const auto p = resolved_params<S>(a);
   if (a.print_config) {
-    const std::string heading = std::string(S::name) + ": " + std::string(S::description) +
-                                "\nmonopod run " + std::string(S::name) + " --out DIR --config THIS_FILE.toml";
-    std::printf("%s", params::to_toml(p, heading).c_str());
+    std::printf("%s", config_text<S>(p).c_str());
     return;
   }
   if (a.out.empty()) throw std::invalid_argument("run " + std::string(S::name) + ": --out DIR is required");

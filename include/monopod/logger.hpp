@@ -5,7 +5,9 @@
 // listed signals out of any bus that carries them (a missing one is a compile-time
 // "missing signal" naming the logger) and never allocates. When full it counts the rows
 // it had to drop instead of growing. write_csv() runs after the loop.
-// Columns: each signal's tag label, with _0, _1, ... appended for vector signals.
+// Columns: one per component, named with its unit, "q2 [m]", from the signal's declared
+// parts (monopod::part_of in signal.hpp); a component without declared parts is the tag's
+// label (with _0, _1, ... for vector signals) in the tag's unit.
 #pragma once
 
 #include <cstddef>
@@ -120,11 +122,12 @@ class Logger {
   }
   template <class Sig>
   static void append_names(std::vector<std::string>& names) {
-    const std::string base = Sig::tag::label;
-    if (Sig::size == 1) {
-      names.push_back(base);
-    } else {
-      for (int i = 0; i < Sig::size; ++i) names.push_back(base + "_" + std::to_string(i));
+    constexpr bool declared = declares_parts<Sig>;
+    for (int i = 0; i < Sig::size; ++i) {
+      const part p = part_of<Sig>(i);
+      std::string name = p.name;
+      if (!declared && Sig::size > 1) name += "_" + std::to_string(i);
+      names.push_back(name + " [" + p.unit + "]");
     }
   }
 
@@ -136,7 +139,8 @@ class Logger {
 
 // EventLog<Vector>: the events a hybrid run reported (see hybrid.hpp), preallocated like the
 // Logger. Pass it as the observer's on_event target (or call record() from one). Columns
-// of write_csv(): t, guard, name, mode_before, mode_after, x_before_0.., x_after_0..
+// of write_csv(): t [s], guard, name, mode_before, mode_after, x_before_0.., x_after_0.. (the
+// plant's state vector, in the units of the plant's state).
 template <class Vector>
 class EventLog {
  public:
@@ -177,7 +181,7 @@ class EventLog {
 
   void write_csv(const std::string& path) const {
     write_whole_file(path, [&](std::ostream& out) {
-      out << "t,guard,name,mode_before,mode_after";
+      out << "t [s],guard [-],name [-],mode_before [-],mode_after [-]";
       for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ",x_before_" << i;
       for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ",x_after_" << i;
       out << '\n';

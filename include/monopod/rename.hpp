@@ -42,6 +42,10 @@ template <int N, class FromTag, class ToTag>
 struct rename_one<signal<FromTag, N>, FromTag, ToTag> {
   using type = signal<ToTag, N>;
 };
+template <int N, class Parts, class FromTag, class ToTag>
+struct rename_one<parts_signal<FromTag, N, Parts>, FromTag, ToTag> {
+  using type = parts_signal<ToTag, N, Parts>;
+};
 template <class FromTag, class ToTag>
 struct rename_one<fault_signal<FromTag>, FromTag, ToTag> {
   using type = fault_signal<ToTag>;

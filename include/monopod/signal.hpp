@@ -8,8 +8,18 @@
 // A `bus<S, Sigs...>` holds one value per signal, flat (no heap, no Hana in the hot path):
 // get<sig::q<3>>(bus) returns a reference. Any tag may be defined by users with
 // MONOPOD_SIGNAL_TAG(name, "unit", "description").
+//
+// Components: each component of a signal has a name and a unit (the CSV column `q2 [m]`,
+// the `monopod blocks` table). They are declared once, where the signal is: a tag whose
+// size is fixed lists them as `static constexpr std::array<part, N> parts` (see
+// MONOPOD_SIGNAL_PARTS), and a signal whose tag is generic (q, dq, tau: every robot has its
+// own joints) is declared as parts_signal<tag::q, 3, dip_parts::q<3>> by the robot family
+// with its ports. Without either, component i is `label_i` in the
+// tag's single unit. Ports connect by tag and size, whatever their parts.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <type_traits>
 
@@ -55,13 +65,33 @@ constexpr Fault operator&(Fault a, Fault b) noexcept {
   return "an unknown fault";
 }
 
+// One component of a signal: its name and SI unit ("-" for none).
+struct part {
+  const char* name;
+  const char* unit;
+};
+
+// No per-signal components: the tag's parts, or label_i in the tag's unit.
+struct tag_parts {};
+
 template <class Tag, int N>
 struct signal {
   static_assert(N >= 1, "monopod: a signal has size >= 1");
   using tag = Tag;
+  using parts_type = tag_parts;
   static constexpr int size = N;
   template <class S>
   using value_type = std::conditional_t<N == 1, S, Eigen::Matrix<S, N, 1>>;
+};
+
+// A signal whose components are named by Parts (a type with `static constexpr std::array<part,
+// N> parts`): same tag, same size and same value as signal<Tag, N>, so it connects wherever
+// that does; only its components' names and units differ.
+template <class Tag, int N, class Parts>
+struct parts_signal : signal<Tag, N> {
+  static_assert(Parts::parts.size() == static_cast<std::size_t>(N),
+                "monopod: a signal's parts list one name and unit per component");
+  using parts_type = Parts;
 };
 
 // A signal whose value is a Fault bit set whatever the scalar type.
@@ -95,6 +125,43 @@ struct signals {
     static constexpr const char* description = WHAT; \
   }
 
+// A tag of fixed size whose components have their own names and units:
+//   MONOPOD_SIGNAL_PARTS(foot, "m, m/s", "foot point", {"x", "m"}, {"y", "m"}, {"dx", "m/s"}, {"dy", "m/s"});
+// UNIT stays the short summary for prose; the parts are what logs and tables print.
+#define MONOPOD_SIGNAL_PARTS(NAME, UNIT, WHAT, ...)                              \
+  struct NAME {                                                                 \
+    static constexpr const char* label = #NAME;                                 \
+    static constexpr const char* unit = UNIT;                                   \
+    static constexpr const char* description = WHAT;                            \
+    static constexpr std::array parts = std::to_array<::monopod::part>({__VA_ARGS__}); \
+  }
+
+// Component i of Sig: name and unit, from the signal's parts, else the tag's, else
+// (label_i, the tag's unit); a scalar signal without parts is (label, unit).
+template <class Sig>
+inline constexpr bool signal_declares_parts = [] {
+  if constexpr (requires { typename Sig::parts_type; })
+    return !std::is_same_v<typename Sig::parts_type, tag_parts>;
+  else
+    return false;
+}();
+template <class Sig>
+inline constexpr bool declares_parts = signal_declares_parts<Sig> || requires { Sig::tag::parts; };
+
+template <class Sig>
+constexpr part part_of(int i) {
+  using Tag = typename Sig::tag;
+  if constexpr (signal_declares_parts<Sig>) {
+    return Sig::parts_type::parts[static_cast<std::size_t>(i)];
+  } else if constexpr (requires { Tag::parts; }) {
+    static_assert(Tag::parts.size() == static_cast<std::size_t>(Sig::size),
+                  "monopod: the tag's parts list one name and unit per component of this signal");
+    return Tag::parts[static_cast<std::size_t>(i)];
+  } else {
+    return part{Tag::label, Tag::unit};
+  }
+}
+
 // The core tags: those any robot or runner may use. Angles in rad, lengths in m, time in s.
 // Tags of one robot family live with it (the double inverted pendulum's qa, tau3, L, ... in
 // <monopod/robots/dip_signals.hpp>).
@@ -104,8 +171,9 @@ MONOPOD_SIGNAL_TAG(q, "m|rad", "joint positions (the robot's sensor order)");
 MONOPOD_SIGNAL_TAG(dq, "m/s|rad/s", "joint velocities, same order as q");
 MONOPOD_SIGNAL_TAG(tau, "N|N m", "generalised actuator forces");
 MONOPOD_SIGNAL_TAG(ddq, "m/s^2|rad/s^2", "joint accelerations");
-MONOPOD_SIGNAL_TAG(foot, "m, m/s", "foot point (contact point 0) position and velocity (x, y, dx, dy)");
-MONOPOD_SIGNAL_TAG(foot_force, "N", "ground force on the foot (fx, fy)");
+MONOPOD_SIGNAL_PARTS(foot, "m, m/s", "foot point (contact point 0) position and velocity (x, y, dx, dy)",
+                     {"foot_x", "m"}, {"foot_y", "m"}, {"foot_dx", "m/s"}, {"foot_dy", "m/s"});
+MONOPOD_SIGNAL_PARTS(foot_force, "N", "ground force on the foot (fx, fy)", {"fx", "N"}, {"fy", "N"});
 MONOPOD_SIGNAL_TAG(status, "-", "fault bits");
 }  // namespace tag
 

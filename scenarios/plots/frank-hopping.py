@@ -21,10 +21,11 @@ def read_csv(path):
         rows = list(csv.DictReader(f))
     out = {}
     for k in rows[0]:
+        key = k.split(" [")[0]  # the header "L [m]" is the key "L"
         try:
-            out[k] = [float(r[k]) for r in rows]
+            out[key] = [float(r[k]) for r in rows]
         except ValueError:
-            out[k] = [r[k] for r in rows]
+            out[key] = [r[k] for r in rows]
     return out
 
 

@@ -17,11 +17,12 @@ from matplotlib.colors import ListedColormap  # noqa: E402
 
 def main(out):
     with open(os.path.join(out, "landing_map.csv")) as f:
-        rows = list(csv.DictReader(f))
+        # Columns by name, the unit dropped: the header "cx [m]" is the key "cx".
+        rows = [{k.split(" [")[0]: v for k, v in r.items()} for r in csv.DictReader(f)]
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
-    cxs = sorted({float(r["cx_m"]) for r in rows})
-    vs = sorted({float(r["speed_mps"]) for r in rows})
+    cxs = sorted({float(r["cx"]) for r in rows})
+    vs = sorted({float(r["speed"]) for r in rows})
     variants = [k[:-3] for k in rows[0] if k.endswith("_up")]
     fig, axes = plt.subplots(1, len(variants), figsize=(4.2 * len(variants), 3.8), sharey=True)
     cmap = ListedColormap(["#d9534f", "#5cb85c"])
@@ -30,8 +31,8 @@ def main(out):
     for ax, name in zip(axes, variants):
         grid = [[0] * len(cxs) for _ in vs]
         for r in rows:
-            i = cxs.index(float(r["cx_m"]))
-            j = vs.index(float(r["speed_mps"]))
+            i = cxs.index(float(r["cx"]))
+            j = vs.index(float(r["speed"]))
             grid[j][i] = int(r[name + "_up"])
         ax.imshow(grid, origin="lower", aspect="auto", cmap=cmap, vmin=0, vmax=1,
                   extent=[cxs[0] * 1000 - dx / 2, cxs[-1] * 1000 + dx / 2, vs[0] - dv / 2, vs[-1] + dv / 2])

@@ -17,11 +17,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def read_csv(path):
+    """Columns by name, the unit dropped: the header "q2 [m]" is the key "q2"."""
     with open(path) as f:
         rows = list(csv.DictReader(f))
     if not rows:
         return None
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+    return {k.split(" [")[0]: [float(r[k]) for r in rows] for k in rows[0]}
 
 
 def shade_flights(ax, flights):

@@ -14,9 +14,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def read_csv(path):
+    """Columns by name, the unit dropped: the header "q2 [m]" is the key "q2"."""
     with open(path) as f:
         rows = list(csv.DictReader(f))
-    return {k: [float(r[k]) for r in rows] for k in rows[0]}
+    return {k.split(" [")[0]: [float(r[k]) for r in rows] for k in rows[0]}
 
 
 def shade_bounce(ax, s):
@@ -43,7 +44,7 @@ def main(out):
 
     # Fig. 3: controller state variables from landing until settled.
     fig, axes = plt.subplots(4, 1, figsize=(7, 8), sharex=True)
-    series = [("L_0", "L  [N m s]"), ("L_1", "L'  [N m]"), ("L_2", "L''  [N m/s]"), ("q_2", "q3 = qa  [rad]")]
+    series = [("L", "L  [N m s]"), ("L'", "L'  [N m]"), ("L''", "L''  [N m/s]"), ("q3", "q3 = qa  [rad]")]
     for ax, (key, label) in zip(axes, series):
         ax.plot([t[i] for i in landing], [log[key][i] for i in landing], "b-", lw=1)
         shade_bounce(ax, s)
@@ -75,7 +76,7 @@ def main(out):
     # Fig. 5: spring motion from landing to the end of tracking.
     fig, ax = plt.subplots(figsize=(9, 3.5))
     ax.axvspan(t[0], t_track, color="0.9", zorder=0, label="landing and settling")
-    ax.plot(t, [100 * v for v in log["q_1"]], "b-", lw=0.8)
+    ax.plot(t, [100 * v for v in log["q2"]], "b-", lw=0.8)
     ax.set_xlabel("t  [s]")
     ax.set_ylabel("q2 (spring)  [cm]")
     ax.set_title("Spring motion: peak compression %.1f cm at landing, %.1f cm range during tracking"

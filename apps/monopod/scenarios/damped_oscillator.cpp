@@ -17,7 +17,7 @@ scenarios::Outcome<scenarios::DampedOscillatorSummary> scenarios::DampedOscillat
   sim::ClosedLoop loop{plant, law, integrators::Rk4<2>{}, {p.tick, sim::Mode::continuous, 1}};
   loop.reset(0.0, Vec<double, 2>::Zero());
   const auto rows = static_cast<std::size_t>(p.duration / p.tick) + 2;
-  sim::Logger<sig::t, sig::q<1>, sig::dq<1>, sig::tau<1>> log{rows};
+  sim::Logger<sig::t, toy::position, toy::velocity, toy::force> log{rows};
   const Fault faults = loop.run_until(p.duration, [&](const auto& l) { log.record(l.bus()); });
   log.record(loop.bus());
   if (!out.empty()) log.write_csv((out / "log.csv").string());  // empty: compute only (sweeps)

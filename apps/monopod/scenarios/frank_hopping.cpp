@@ -18,8 +18,11 @@ namespace monopod {
 namespace {
 void write_log(const scenarios::frank_hopping_detail::FrankHoppingResult& r, const std::filesystem::path& file) {
   sim::write_whole_file(file, [&](std::ostream& f) {
-  f << "run,t,mode,x,y,theta,phi,L,La,dx,dy,dtheta,dphi,dL,dLa,L_ref,u_leg,u_hip,saturated,theta_td,fx,fy,stop_force,"
-       "power\n";
+  // q and its rates named as FRANK's ports declare them (robots/frank_signals.hpp).
+  f << "run [-],t [s],mode [-]";
+  for (const part& c : sig::frank_q::parts_type::parts) f << ',' << c.name << " [" << c.unit << ']';
+  for (const part& c : sig::frank_dq::parts_type::parts) f << ',' << c.name << " [" << c.unit << ']';
+  f << ",L_ref [m],u_leg [A],u_hip [A],saturated [-],theta_td [rad],fx [N],fy [N],stop_force [N],power [W]\n";
   f.precision(10);
   for (const auto* run : {&r.in_place, &r.forward, &r.constant_angle})
     for (const auto& w : run->rows) {
@@ -33,7 +36,7 @@ void write_log(const scenarios::frank_hopping_detail::FrankHoppingResult& r, con
 }
 void write_events(const scenarios::frank_hopping_detail::FrankHoppingResult& r, const std::filesystem::path& file) {
   sim::write_whole_file(file, [&](std::ostream& f) {
-  f << "run,t,name,x_foot,theta,phi,L,dL_before,dL_after\n";
+  f << "run [-],t [s],name [-],x_foot [m],theta [rad],phi [rad],L [m],dL_before [m/s],dL_after [m/s]\n";
   f.precision(12);
   for (const auto* run : {&r.in_place, &r.forward, &r.constant_angle})
     for (const auto& e : run->events)

@@ -16,7 +16,7 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
   const auto wall0 = std::chrono::steady_clock::now();
   HosmLandingMapSummary s;
   std::ofstream csv((out / "landing_map.csv").string());
-  csv << "cx_m,speed_mps,hosm_up,unbroken_up,measured_up,hosm_fell_s,unbroken_fell_s,measured_fell_s\n";
+  csv << "cx [m],speed [m/s],hosm_up [-],unbroken_up [-],measured_up [-],hosm_fell [s],unbroken_fell [s],measured_fell [s]\n";
   csv.precision(8);
   const auto at = [](double lo, double hi, int n, int i) { return n == 1 ? lo : lo + (hi - lo) * i / (n - 1); };
   const double dcx = p.cx_steps > 1 ? (p.cx_max - p.cx_min) / (p.cx_steps - 1) : 0.0;
