@@ -14,6 +14,7 @@ packages=(
   libtoml11-dev                  # TOML config files (--config, --print-config)
   python3 python3-matplotlib     # figures from the scenario logs
   pkgconf                        # checks the installed monopod.pc (tests)
+  chromium                       # headless browser for report.html (tests/browser; ~85 s to install)
 )
 # The fuzz targets (scripts/fuzz.sh, the CI's fuzz smoke) need clang and its libFuzzer.
 if [ "${MONOPOD_WITH_FUZZ:-0}" = 1 ]; then

@@ -26,7 +26,7 @@ function(monopod_test)
   doctest_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}:" PROPERTIES LABELS ${T_LABEL})
 endfunction()
 
-foreach(dir core params robots integrators laws sim cli scenario failtest fault)
+foreach(dir core params robots integrators laws sim cli scenario failtest fault browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

@@ -29,7 +29,7 @@
   // The robot's size [m]: sets the scale of the scene.
   var size = data.kind === "dip" ? num(g.l1, 0.5) + num(g.l2, 0.5) + num(g.l3, 0.5)
            : data.kind === "frank" ? num(g.l0, 0.5) + 2 * num(g.l1, 0.16) : 1.5;
-  var ppm = H / (1.7 * size);  // pixels per metre
+  var ppm = H / (1.5 * size);  // pixels per metre
 
   var traj = null, cols = null, frames = 0, camera = 0, forceScale = 0;
 
@@ -89,13 +89,13 @@
   function drawDip(i) {
     var p = [value("foot_x", i, 0), value("foot_y", i, 0)];
     var q1 = value("q1", i, 0), q2 = value("q2", i, 0), q3 = value("q3", i, 0);
-    var l1 = num(g.l1, 0.5), l2 = num(g.l2, 0.5), l3 = num(g.l3, 0.5), s0 = 0.35 * l1;
+    var l1 = num(g.l1, 0.5), l2 = num(g.l2, 0.5), l3 = num(g.l3, 0.5), s0 = 0.8 * l1;  // drawn rest length
     var e1 = [-Math.sin(q1), Math.cos(q1)], e3 = [Math.cos(q1 + q3), Math.sin(q1 + q3)];
     var a = add(p, e1, l1 - s0), b = add(p, e1, l1 + q2), h = add(p, e1, l1 + l2 + q2);
     camera = p[0];
     ground();
     line(p, a, "link link1", 5);
-    spring(a, b, 0.025 * size, 6);
+    spring(a, b, 0.02 * size, 7);
     line(b, h, "link link2", 5);
     line(h, add(h, e3, l3), "link link3", 7, "#246");
     joint(h, 5, "joint hip");

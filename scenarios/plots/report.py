@@ -147,7 +147,8 @@ def trajectories(out_dir, params):
             kept = decimate(group, it)
             cols = {c: [round_sig(number(r[names.index(c)])) for r in kept] for c in wanted}
             key_column = "run" if "run" in names else "variant"
-            trajs.append({"name": name, "columns": cols, "events": read_events(out_dir, key_column, name)})
+            label = "run " + name if "run" in names else name
+            trajs.append({"name": label, "columns": cols, "events": read_events(out_dir, key_column, name)})
         robot = params.get("robot", {}) if isinstance(params.get("robot"), dict) else {}
         geometry = {k: v for k, v in robot.items() if isinstance(v, (int, float))}
         return {"kind": kind, "source": os.path.basename(path), "units": {c: units[c] for c in wanted},

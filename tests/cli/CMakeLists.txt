@@ -101,3 +101,8 @@ monopod_cli_test(sweep_nothing 2 "give at least one --grid" sweep damped-oscilla
 monopod_cli_test(inspect_frank 0 "\"H\": \\[" inspect frank --q 0,0,0.1,0.05,0.5,0.01 --dq 0,0,1,0.5,-0.3,0.2)
 monopod_cli_test(inspect_frank_preset 2 "unknown preset 'nope' for frank, accepted: table1" inspect frank --preset nope --q 0,0,0,0,0.5,0)
 monopod_cli_test(inspect_frank_set 2 "monopod: K = -3 \\(N/m\\), should be > 0" inspect frank --set K=-3 --q 0,0,0,0,0.5,0)
+# The README's list of blocks and ports is `monopod blocks --markdown` (readme_blocks.cmake).
+add_test(NAME readme:block_list_is_generated
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DREADME=${PROJECT_SOURCE_DIR}/README.md -DOUT=${out}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_blocks.cmake)
+set_tests_properties(readme:block_list_is_generated PROPERTIES LABELS unit)

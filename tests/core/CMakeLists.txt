@@ -15,3 +15,4 @@ set_tests_properties(alloc:eigen_malloc_denied_aborts PROPERTIES WILL_FAIL TRUE 
 monopod_test(NAME test_core_hybrid SOURCES test_hybrid.cpp LABEL unit)
 monopod_test(NAME test_core_rename_controller SOURCES test_rename_controller.cpp LABEL unit)
 monopod_test(NAME test_core_write_whole_file SOURCES test_write_whole_file.cpp LABEL unit)
+monopod_test(NAME test_core_signal_parts SOURCES test_signal_parts.cpp LABEL unit)
