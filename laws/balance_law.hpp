@@ -108,7 +108,7 @@ struct BalanceLaw {
   static constexpr std::string_view name = "balance_law";  // chain.named<"balance_law">()
   static constexpr int n = Robot::fixed_dofs;
   using scalar = S;
-  using inputs = signals<sig::q<n>, sig::dq<n>, sig::u>;
+  using inputs = signals<sig::dip_q<n>, sig::dip_dq<n>, sig::u>;
   using outputs = signals<sig::L, sig::qa, sig::tc, sig::Lddd, sig::law_status>;
   static constexpr bool direct_feedthrough = true;
   static constexpr Angle angle = A;

@@ -32,7 +32,7 @@ namespace monopod::laws {
 class FrankFlightLaw {
  public:
   using scalar = double;
-  using inputs = signals<sig::q<6>, sig::dq<6>, sig::theta_td>;
+  using inputs = signals<sig::frank_q, sig::frank_dq, sig::theta_td>;
   using outputs = signals<sig::flight_current>;
   static constexpr bool direct_feedthrough = true;
   static constexpr std::string_view name = "flight_law";

@@ -64,7 +64,7 @@ inline HopflGains hopfl_gains(const HopflParams& p) {
 class Hopfl {
  public:
   using scalar = double;
-  using inputs = signals<sig::q<6>, sig::dq<6>, sig::leg_ref, sig::hip_input>;
+  using inputs = signals<sig::frank_q, sig::frank_dq, sig::leg_ref, sig::hip_input>;
   using outputs = signals<sig::hopfl_current, sig::leg_state, sig::v_leg, sig::hopfl_status>;
   static constexpr bool direct_feedthrough = true;
   static constexpr std::string_view name = "hopfl";

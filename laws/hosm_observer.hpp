@@ -183,11 +183,11 @@ struct HosmEstimator {
 
 template <RegressorModel Model>
 struct hosm_inputs {
-  using type = signals<sig::q<3>, sig::dq<3>, sig::tau3, sig::foot_force>;
+  using type = signals<sig::dip_q<3>, sig::dip_dq<3>, sig::tau3, sig::foot_force>;
 };
 template <>
 struct hosm_inputs<RegressorModel::pinned> {
-  using type = signals<sig::q<3>, sig::dq<3>, sig::tau3>;
+  using type = signals<sig::dip_q<3>, sig::dip_dq<3>, sig::tau3>;
 };
 
 template <HosmStep Step = HosmStep::implicit, RegressorModel Model = RegressorModel::floating,
@@ -302,7 +302,7 @@ struct HosmObserver {
 struct SpringForceEstimate {
   static constexpr std::string_view name = "spring_force_estimate";
   using scalar = double;
-  using inputs = signals<sig::q<3>, sig::dq<3>, sig::spring_hat>;
+  using inputs = signals<sig::dip_q<3>, sig::dip_dq<3>, sig::spring_hat>;
   using outputs = signals<sig::tau_s>;
   static constexpr bool direct_feedthrough = true;
   struct state {};

@@ -23,7 +23,7 @@ namespace monopod::laws {
 struct MeasuredSpringForce {
   static constexpr std::string_view name = "measured_spring_force";
   using scalar = double;
-  using inputs = signals<sig::q<3>, sig::dq<3>, sig::passive_scale>;
+  using inputs = signals<sig::dip_q<3>, sig::dip_dq<3>, sig::passive_scale>;
   using outputs = signals<sig::tau_s>;
   static constexpr bool direct_feedthrough = true;
   struct state {};

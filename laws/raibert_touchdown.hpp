@@ -25,7 +25,7 @@ namespace monopod::laws {
 class RaibertTouchdown {
  public:
   using scalar = double;
-  using inputs = signals<sig::q<6>, sig::dq<6>>;
+  using inputs = signals<sig::frank_q, sig::frank_dq>;
   using outputs = signals<sig::theta_td>;
   static constexpr bool direct_feedthrough = true;
   static constexpr std::string_view name = "raibert_touchdown";

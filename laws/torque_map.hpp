@@ -56,11 +56,11 @@ enum class SpringSource {
 namespace detail {
 template <int n, SpringSource Src>
 struct torque_map_inputs {
-  using type = signals<sig::q<n>, sig::dq<n>, sig::Lddd>;
+  using type = signals<sig::dip_q<n>, sig::dip_dq<n>, sig::Lddd>;
 };
 template <int n>
 struct torque_map_inputs<n, SpringSource::signal> {
-  using type = signals<sig::q<n>, sig::dq<n>, sig::Lddd, sig::tau_s>;
+  using type = signals<sig::dip_q<n>, sig::dip_dq<n>, sig::Lddd, sig::tau_s>;
 };
 }  // namespace detail
 
