@@ -3,6 +3,8 @@
 if(NOT TARGET monopod_cli)
   return()
 endif()
+# The figure scripts need matplotlib: Debian's python3 first (as scripts/quickstart.sh).
+find_program(MONOPOD_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(MONOPOD_PYTHON3 python3)
 if(NOT MONOPOD_PYTHON3)
   return()

@@ -67,10 +67,10 @@ def main():
                "--proxy-server=127.0.0.1:9", "--host-resolver-rules=MAP * ~NOTFOUND", "--no-first-run",
                "--dump-dom", "file://" + os.path.abspath(page) + "?selftest"]
         dom = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
-    m = re.search(r'<pre id="selftest">(.*?)</pre>', dom.stdout, re.S)
-    if not m:
+    found = re.findall(r'<pre id="selftest">(\{.*?)</pre>', dom.stdout, re.S)
+    if not found:
         fail("the page's self-test wrote nothing (chromium exit %d): %s" % (dom.returncode, dom.stderr[-2000:]))
-    result = json.loads(m.group(1).replace("&quot;", '"').replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">"))
+    result = json.loads(found[-1].replace("&quot;", '"').replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">"))
     print("self-test:", json.dumps(result))
     if result.get("fetched"):
         fail("the page fetched resources: %s" % result["fetched"])
@@ -83,8 +83,8 @@ def main():
         fail("expected a %s animation, got %s" % (animation, result))
     checks = {
         "the frame has finite coordinates": result["finite"],
-        "the robot is drawn (>= 3 links, a spring, the ground)": result["links"] >= 3 and result["springs"] >= 1
-        and result["grounds"] >= 1,
+        "the robot is drawn (its links, a spring, the ground)": result["links"] >= (1 if animation == "oscillator" else 3)
+        and result["springs"] >= 1 and result["grounds"] >= 1,
         "moving the slider changes the frame": result["frame_changed"] and result["label_changed"],
         "more than one frame": result["frames"] > 10,
     }
