@@ -9,17 +9,18 @@ What it shows is driven by the folder's files, so a new scenario needs nothing h
   summary.json   scenario, status, failure, "paper_table" rows (figure, paper, ours, note);
   config.toml    the parameters that ran, as --print-config prints them (the CLI writes it);
   *.png          every figure, in name order;
-  a log          the first CSV (log.csv first, then by name) whose columns are a robot's
+  the logs       every CSV (log.csv first, then by name) whose columns are a robot's
                  coordinates, animated from the log: the DIP family (q1 [rad], q2 [m] or a
                  locked joint 2, q3 [rad], foot_x, foot_y, fx, fy), FRANK (x, y, theta, phi,
-                 L, La, fx, fy; one trajectory per value of `run`), or the damped oscillator
-                 (x [m]). Columns are found by name, the unit dropped ("q2 [m]" is q2).
+                 L, La, fx, fy), or the damped oscillator (x [m]): one trajectory per file
+                 (hosm, measured, unbroken) or per value of its `run` column, chosen in
+                 the page. Columns are found by name, the unit dropped ("q2 [m]" is q2).
   events.csv     a marker on the time axis at each event (touchdown, lift-off, spring
                  failure, pole switch, ...), of the animated trajectory (its `run` or
                  `variant`).
 A folder with no such log (hosm-landing-map) gets the figures, the table and the parameters.
-The log is decimated to one frame per `FRAME_DT` of simulated time (at most MAX_FRAMES per
-trajectory) so the page stays small.
+The logs are decimated to one frame per `FRAME_DT` of simulated time (coarser if the page
+would hold more than MAX_FRAMES) so the page stays small (< 2 MB, tests/browser).
 """
 import base64
 import csv
@@ -31,7 +32,7 @@ import os
 import sys
 
 FRAME_DT = 0.01  # s of simulated time between animation frames
-MAX_FRAMES = 4000  # per trajectory
+MAX_FRAMES = 8000  # in all the page's trajectories
 
 
 def strip_unit(header):
@@ -74,12 +75,10 @@ def number(text):
     return v if math.isfinite(v) else None
 
 
-def decimate(rows, it):
-    """Rows of one trajectory, one per FRAME_DT (the first and the last kept)."""
+def decimate(rows, it, dt):
+    """Rows of one trajectory, one per dt of simulated time (the first and the last kept)."""
     if not rows:
         return rows
-    t0, t1 = number(rows[0][it]) or 0.0, number(rows[-1][it]) or 0.0
-    dt = max(FRAME_DT, (t1 - t0) / MAX_FRAMES)
     kept, next_t = [], -math.inf
     for r in rows:
         t = number(r[it])
@@ -122,38 +121,50 @@ def read_events(out_dir, key_column, key):
 
 
 def trajectories(out_dir, params):
-    """The animated log: (kind, geometry, [ {name, columns, events} ]) or None."""
+    """The animated logs: every CSV of the first robot found (log.csv first, then by name),
+    one trajectory per file, or per value of its `run` column:
+    {kind, sources, units, geometry, trajectories: [{name, columns, events}]}, or None."""
     csvs = sorted(glob.glob(os.path.join(out_dir, "*.csv")))
     csvs.sort(key=lambda p: (os.path.basename(p) != "log.csv", os.path.basename(p)))
+    kind, sources, units, groups = None, [], {}, []
     for path in csvs:
         if os.path.basename(path) == "events.csv":
             continue
-        names, units, rows = read_csv(path)
-        kind = robot_of(names)
-        if kind is None or not rows:
+        names, file_units, rows = read_csv(path)
+        k = robot_of(names)
+        if k is None or not rows or (kind is not None and k != kind):
             continue
-        wanted = [c for c in ROBOTS[kind][0] + ROBOTS[kind][1] if c in names and c not in ("run",)]
+        kind = k
+        sources.append(os.path.basename(path))
+        units.update(file_units)
         stem = os.path.splitext(os.path.basename(path))[0]
-        groups = {}
         if "run" in names:
             irun = names.index("run")
+            by_run = {}
             for r in rows:
-                groups.setdefault(r[irun], []).append(r)
+                by_run.setdefault(r[irun], []).append(r)
+            groups += [("run " + key, "run", key, names, g) for key, g in by_run.items()]
         else:
-            groups[stem] = rows
+            groups.append((stem, "variant", stem, names, rows))
+    if kind is None:
+        return None
+    # One frame per FRAME_DT, coarser when the page would hold more than MAX_FRAMES in all.
+    span = 0.0
+    for _, _, _, names, rows in groups:
         it = names.index("t")
-        trajs = []
-        for name, group in groups.items():
-            kept = decimate(group, it)
-            cols = {c: [round_sig(number(r[names.index(c)])) for r in kept] for c in wanted}
-            key_column = "run" if "run" in names else "variant"
-            label = "run " + name if "run" in names else name
-            trajs.append({"name": label, "columns": cols, "events": read_events(out_dir, key_column, name)})
-        robot = params.get("robot", {}) if isinstance(params.get("robot"), dict) else {}
-        geometry = {k: v for k, v in robot.items() if isinstance(v, (int, float))}
-        return {"kind": kind, "source": os.path.basename(path), "units": {c: units[c] for c in wanted},
-                "geometry": geometry, "trajectories": trajs}
-    return None
+        span += max(0.0, (number(rows[-1][it]) or 0.0) - (number(rows[0][it]) or 0.0))
+    dt = max(FRAME_DT, span / MAX_FRAMES)
+    trajs = []
+    for label, key_column, key, names, rows in groups:
+        wanted = [c for c in ROBOTS[kind][0] + ROBOTS[kind][1] if c in names and c != "run"]
+        kept = decimate(rows, names.index("t"), dt)
+        cols = {c: [round_sig(number(r[names.index(c)])) for r in kept] for c in wanted}
+        trajs.append({"name": label, "columns": cols, "events": read_events(out_dir, key_column, key)})
+    robot = params.get("robot", {}) if isinstance(params.get("robot"), dict) else {}
+    geometry = {k: v for k, v in robot.items() if isinstance(v, (int, float))}
+    wanted_all = set(c for t in trajs for c in t["columns"])
+    return {"kind": kind, "source": ", ".join(sources), "units": {c: units[c] for c in sorted(wanted_all)},
+            "geometry": geometry, "trajectories": trajs}
 
 
 def figure_text(row, failed):
@@ -208,7 +219,7 @@ def page(out_dir):
     <button id="play" type="button">play</button>
     <label>speed <select id="speed"><option value="0.1">0.1x</option><option value="0.25">0.25x</option>
       <option value="0.5">0.5x</option><option value="1" selected>1x</option></select></label>
-    <label id="runlabel">run <select id="run"></select></label>
+    <label id="runlabel">trajectory <select id="run"></select></label>
     <span id="time">t = </span>
   </div>
   <svg id="scene" viewBox="0 0 800 420" width="800" height="420"></svg>
