@@ -29,9 +29,9 @@ static_assert(robots::ContactPlant<SpringyDip<double>>::state_size == 11);
 static_assert(robots::ContactPlant<RigidDip<double>>::state_size == 9);
 static_assert(std::is_same_v<robots::ContactPlant<SpringyDip<double>>::inputs, signals<sig::tau3>>);
 static_assert(std::is_same_v<robots::ContactPlant<SpringyDip<double>>::outputs,
-                             signals<sig::q<3>, sig::dq<3>, sig::foot, sig::foot_force>>);
+                             signals<sig::dip_q<3>, sig::dip_dq<3>, sig::foot, sig::foot_force>>);
 static_assert(std::is_same_v<robots::ContactPlant<RigidDip<double>>::outputs,
-                             signals<sig::q<2>, sig::dq<2>, sig::foot, sig::foot_force>>);
+                             signals<sig::dip_q<2>, sig::dip_dq<2>, sig::foot, sig::foot_force>>);
 
 namespace {
 
