@@ -84,7 +84,7 @@ std::string port_text() {
 }
 
 template <class... Sigs>
-std::string ports_text(signals<Sigs...>, std::string_view sep) {
+std::string ports_text(signals<Sigs...>, [[maybe_unused]] std::string_view sep) {
   std::string s;
   ((s += (s.empty() ? "" : std::string(sep)) + port_text<Sigs>()), ...);
   return s.empty() ? "-" : s;
