@@ -18,10 +18,12 @@ from sweep_map import classify  # noqa: E402
 
 def main(map_dir, sweep_dir):
     with open(os.path.join(map_dir, "landing_map.csv"), newline="") as f:
-        cells = list(csv.DictReader(f))
+        # Columns by name, the unit dropped ("cx [m]" is "cx").
+        cells = [{k.split(" [")[0]: v for k, v in r.items()} for r in csv.DictReader(f)]
     with open(os.path.join(sweep_dir, "runs.csv"), newline="") as f:
         runs = list(csv.DictReader(f))
-    variants = [k[:-3] for k in cells[0] if k.endswith("_up")]
+    # The paper's law's columns (law_*: the map's second landing law, not swept here).
+    variants = [k[:-3] for k in cells[0] if k.endswith("_up") and not k.startswith("law_")]
     if len(cells) != len(runs):
         print("landing map has %d cells, the sweep %d runs" % (len(cells), len(runs)))
         return 1
@@ -31,7 +33,7 @@ def main(map_dir, sweep_dir):
 
     bad = 0
     for c in cells:
-        cx, v = float(c["cx_m"]), float(c["speed_mps"])
+        cx, v = float(c["cx"]), float(c["speed"])
         match = [r for r in runs if same(float(r["touchdown_cx"]), cx) and same(float(r["touchdown_speed"]), v)]
         if len(match) != 1:
             print("cell cx = %g m, speed = %g m/s: %d sweep runs" % (cx, v, len(match)))
@@ -41,7 +43,7 @@ def main(map_dir, sweep_dir):
         for name in variants:
             up = c[name + "_up"] == "1"
             cls = classify(r, "variants." + name)
-            t_map, t_sweep = c[name + "_fell_s"], r["variants.%s.fell_time_s" % name]
+            t_map, t_sweep = c[name + "_fell"], r["variants.%s.fell_time_s" % name]
             times_agree = (t_map == "") == (t_sweep == "") and (
                 t_map == "" or same(float(t_map), float(t_sweep)))
             if up != (cls == "survived") or not times_agree:

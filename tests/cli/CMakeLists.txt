@@ -125,3 +125,8 @@ monopod_cli_test(inspect_frank_set 2 "monopod: K = -3 \\(N/m\\), should be > 0" 
 add_test(NAME cli:disk_full COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh $<TARGET_FILE:monopod_cli>
                                     ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(cli:disk_full PROPERTIES LABELS unit SKIP_RETURN_CODE 77 RUN_SERIAL ON)
+# The README's list of blocks and ports is `monopod blocks --markdown` (readme_blocks.cmake).
+add_test(NAME readme:block_list_is_generated
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DREADME=${PROJECT_SOURCE_DIR}/README.md -DOUT=${out}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_blocks.cmake)
+set_tests_properties(readme:block_list_is_generated PROPERTIES LABELS unit)

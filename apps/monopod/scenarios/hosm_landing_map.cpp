@@ -22,8 +22,9 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
   HosmLandingMapSummary s;
   const bool files = !out.empty();
   std::ostringstream csv;
-  csv << "cx_m,speed_mps,hosm_up,unbroken_up,measured_up,hosm_fell_s,unbroken_fell_s,measured_fell_s,"
-         "law_hosm_up,law_unbroken_up,law_measured_up,law_hosm_fell_s,law_unbroken_fell_s,law_measured_fell_s\n";
+  csv << "cx [m],speed [m/s],hosm_up [-],unbroken_up [-],measured_up [-],hosm_fell [s],unbroken_fell [s],"
+         "measured_fell [s],law_hosm_up [-],law_unbroken_up [-],law_measured_up [-],law_hosm_fell [s],"
+         "law_unbroken_fell [s],law_measured_fell [s]\n";
   csv.precision(8);
   const auto at = [](double lo, double hi, int n, int i) { return n == 1 ? lo : lo + (hi - lo) * i / (n - 1); };
   const double dcx = p.cx_steps > 1 ? (p.cx_max - p.cx_min) / (p.cx_steps - 1) : 0.0;
