@@ -26,6 +26,10 @@ function(monopod_test)
   doctest_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}:" PROPERTIES LABELS ${T_LABEL})
 endfunction()
 
+# Every test of the sanitizer build also carries the label sanitize (`ctest -L sanitize`).
+if(MONOPOD_SANITIZE)
+  set_property(DIRECTORY PROPERTY LABELS sanitize)
+endif()
 foreach(dir core params robots integrators laws sim cli scenario failtest fault browser)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
