@@ -34,7 +34,7 @@ TEST_CASE("the logger records named signals without allocating and writes CSV") 
   std::ifstream in(path);
   std::string header;
   std::getline(in, header);
-  CHECK(header == "t,q,tau");
+  CHECK(header == "t [s],q [m|rad],tau [N|N m]");
   sim::Logger<sig::t> tiny{1};
   CHECK(tiny.record(loop.bus()));
   CHECK_FALSE(tiny.record(loop.bus()));
