@@ -437,9 +437,9 @@ class StepPlannerBlock {
     auto& ref = get<sig::leg_ref>(out);
     const auto clock = get<sig::mode_clock>(in);
     // The values update() plans from at a take-off, and the clock and flag read here.
-    const Fault bad = input_faults(get<sig::q<6>>(in), get<sig::dq<6>>(in), clock, get<sig::stance>(in));
-    get<sig::planner_status>(out) = bad;
-    if (get<sig::stance>(in) != 0.0 && !any(input_faults(clock, get<sig::stance>(in)))) {
+    const Fault bad_mode = input_faults(clock, get<sig::stance>(in));
+    get<sig::planner_status>(out) = bad_mode | input_faults(get<sig::q<6>>(in), get<sig::dq<6>>(in));
+    if (get<sig::stance>(in) != 0.0 && !any(bad_mode)) {
       const SlipLegProfile prof{r.l0, planner_.predictor().profile_params(), clock(1), s.plan};
       ref = prof.at(clock(0));
       if (!ref.allFinite()) ref << r.l0, 0, 0, 0, 0;

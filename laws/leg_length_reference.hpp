@@ -64,10 +64,11 @@ class LegLengthReference {
     return p_.omega / std::numbers::pi * std::log(v_to_ / -vtd);
   }
   // (L_ref, L_ref', ..., L_ref'''') at time tau after a touchdown at leg rate Ltd.
-  Eigen::Matrix<double, 5, 1> at(double tau, double Ltd) const {
+  Eigen::Matrix<double, 5, 1> at(double tau, double Ltd) const { return at(tau, Ltd, growth(Ltd)); }
+  // The same with sigma = growth(Ltd) already known.
+  Eigen::Matrix<double, 5, 1> at(double tau, double Ltd, double sigma) const {
     const double vtd = std::min(Ltd, -1e-3);
     const double w = p_.omega;
-    const double sigma = growth(Ltd);
     const std::complex<double> s{sigma, w};
     const double a = vtd / w;
     std::complex<double> z = std::exp(s * tau);
@@ -88,11 +89,12 @@ class LegLengthReference {
     r << l0_, 0, 0, 0, 0;
     status = input_faults(clock, get<sig::stance>(in));
     if (any(status) || get<sig::stance>(in) == 0.0) return;
-    if (growth(clock(1)) * clock(0) > 40.0) {
+    const double sigma = growth(clock(1));
+    if (sigma * clock(0) > 40.0) {
       status = Fault::implausible_input;
       return;
     }
-    r = at(clock(0), clock(1));
+    r = at(clock(0), clock(1), sigma);
   }
 
  private:

@@ -28,10 +28,10 @@
 namespace monopod::scenarios {
 
 namespace frank_step_detail {
-using Plant = robots::FrankPlant<double>;
-using X = Plant::vector;
-using F = robots::Frank<double>;
-using Vec6 = Eigen::Matrix<double, 6, 1>;
+using frank_hopping_detail::F;
+using frank_hopping_detail::Plant;
+using frank_hopping_detail::Vec6;
+using frank_hopping_detail::X;
 
 inline laws::StepSequence sequence(const FrankStepLengthParams& o) {
   laws::StepSequence s;

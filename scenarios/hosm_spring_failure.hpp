@@ -437,13 +437,8 @@ inline HosmVariantSummary summarize_variant(const HosmVariantRun& run, const Hos
   s.fell_time_s = run.fell_time_s;
   for (const auto& e : run.events) {
     const std::string_view name = e.name;
-    if (name == "liftoff") {
-      FlightInterval f;
-      f.liftoff_s = e.t;
-      s.flights.push_back(f);
-    } else if (name == "touchdown" && !s.flights.empty() && !s.flights.back().touchdown_s) {
-      s.flights.back().touchdown_s = e.t;
-    } else if (name == "spring_failure" && !s.spring_failure_time_s) {
+    if (add_flight_event(s.flights, name, e.t)) continue;
+    if (name == "spring_failure" && !s.spring_failure_time_s) {
       s.spring_failure_time_s = e.t;
     }
   }

@@ -266,13 +266,8 @@ inline SpringyLegSummary summarize(const SpringyLegResult& res, const SpringyLeg
   // first flight, when it starts before tracking.
   for (const auto& e : res.events.entries()) {
     const std::string_view name = e.name;
-    if (name == "liftoff") {
-      FlightInterval f;
-      f.liftoff_s = e.t;
-      s.flights.push_back(f);
-    } else if (name == "touchdown" && !s.flights.empty() && !s.flights.back().touchdown_s) {
-      s.flights.back().touchdown_s = e.t;
-    } else if (name == "pole_switch") {
+    if (add_flight_event(s.flights, name, e.t)) continue;
+    if (name == "pole_switch") {
       s.pole_switch_s = e.t;
     }
   }

@@ -98,6 +98,20 @@ struct FlightInterval {
     (double, max_foot_height_m, NAN, "m", any, "highest logged foot point in the flight"))
 };
 
+// Adds a located event to the flight list: a lift-off opens a flight, the next touchdown
+// closes it. Returns false for any other event (the caller's to read).
+inline bool add_flight_event(std::vector<FlightInterval>& flights, std::string_view name, double t) {
+  if (name == "liftoff") {
+    FlightInterval f;
+    f.liftoff_s = t;
+    flights.push_back(f);
+    return true;
+  }
+  if (name != "touchdown") return false;
+  if (!flights.empty() && !flights.back().touchdown_s) flights.back().touchdown_s = t;
+  return true;
+}
+
 // The figures of one run. Figures that may not happen (no bounce, never at rest before
 // tracking, not timed yet) are empty (JSON null), never a placeholder value.
 struct SpringyLegSummary {

@@ -27,6 +27,20 @@ struct Convergence {
   double settled_at = std::numeric_limits<double>::infinity();
   double worst_after = 0.0;  // largest relative error after settled_at
   Eigen::Vector2d final_theta = Eigen::Vector2d::Zero();
+  bool inside = false;
+  // One sample: the estimate theta at t, with relative error err against the truth.
+  void observe(double t, double err, double tol, const Eigen::Vector2d& theta) {
+    if (err <= tol && !inside) {
+      inside = true;
+      settled_at = t;
+      worst_after = 0.0;
+    } else if (err > tol) {
+      inside = false;
+      settled_at = std::numeric_limits<double>::infinity();
+    }
+    if (inside) worst_after = std::max(worst_after, err);
+    final_theta = theta;
+  }
 };
 
 // Scalar channel w' = f + G theta with G = c (-q2, -q2'), q2 = A sin(om t) + B sin(om2 t),
@@ -51,7 +65,6 @@ Convergence run_synthetic(const Synthetic& sys, double t_end, double tol, double
   const HosmEstimator est{};
   HosmEstimator::State s;
   Convergence c;
-  bool inside = false;
   for (int k = 0; k * h <= t_end; ++k) {
     const double t = k * h;
     const Eigen::Vector2d before = s.theta;
@@ -59,16 +72,7 @@ Convergence run_synthetic(const Synthetic& sys, double t_end, double tol, double
     if (variation != nullptr && t > t_end - 5.0) *variation += std::abs(s.theta(1) - before(1));
     const double err = std::max(std::abs(s.theta(0) / sys.theta(0) - 1), std::abs(s.theta(1) / sys.theta(1) - 1));
     REQUIRE(std::isfinite(err));
-    if (err <= tol && !inside) {
-      inside = true;
-      c.settled_at = t;
-      c.worst_after = 0.0;
-    } else if (err > tol) {
-      inside = false;
-      c.settled_at = std::numeric_limits<double>::infinity();
-    }
-    if (inside) c.worst_after = std::max(c.worst_after, err);
-    c.final_theta = s.theta;
+    c.observe(t, err, tol, s.theta);
   }
   return c;
 }
@@ -186,7 +190,6 @@ Convergence run_robot(double t_end, double tol, double& max_abs_e) {
   const laws::HosmObserver<Step, Model> obs{nominal};
   auto st = obs.initial_state();
   Convergence c;
-  bool inside = false;
   max_abs_e = 0.0;
   for (const laws_test::HosmSample& x : laws_test::hosm_robot_trajectory(t_end, h)) {
     const double t = x.t;
@@ -199,16 +202,7 @@ Convergence run_robot(double t_end, double tol, double& max_abs_e) {
     const Eigen::Vector2d th = st.est.theta;
     const double err = std::max(std::abs(th(0) / 1000.0 - 1), std::abs(th(1) / 8.0 - 1));
     max_abs_e = std::max(max_abs_e, std::abs(st.est.e));
-    if (err <= tol && !inside) {
-      inside = true;
-      c.settled_at = t;
-      c.worst_after = 0.0;
-    } else if (err > tol) {
-      inside = false;
-      c.settled_at = std::numeric_limits<double>::infinity();
-    }
-    if (inside) c.worst_after = std::max(c.worst_after, err);
-    c.final_theta = th;
+    c.observe(t, err, tol, th);
   }
   return c;
 }
