@@ -35,6 +35,8 @@
 #include <tuple>
 #include <type_traits>
 #include <utility>
+#include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -113,6 +115,19 @@ class ContactPlant {
     requires(contact_points == 1)
   {
     return pack(q, v, tangential_vector::Constant(w));
+  }
+  // The state's columns for logs (events.csv): the model's coordinates and their rates,
+  // then w_i [m], the tangential contact deformation of point i.
+  static std::vector<column> state_columns()
+    requires model_names_coordinates<Model>
+  {
+    auto c = coordinate_columns<Model>();
+    for (int i = 0; i < contact_points; ++i) {
+      std::string name = "w";  // not "w" + to_string(i): GCC 12 warns falsely (-Wrestrict) on it
+      name += std::to_string(i);
+      c.push_back({std::move(name), "m"});
+    }
+    return c;
   }
   static auto positions(const vector& x) { return x.template head<nq>(); }
   static auto velocities(const vector& x) { return x.template segment<nv>(nq); }

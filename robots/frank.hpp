@@ -42,6 +42,7 @@
 #include <Eigen/Core>
 
 #include <monopod/robots/frank_params.hpp>
+#include <monopod/robots/frank_signals.hpp>
 #include <monopod/robots/locked_coordinates.hpp>
 #include <monopod/robots/model.hpp>
 #include <monopod/scalar.hpp>
@@ -56,6 +57,8 @@ class Frank {
   // Coordinate indices; inputs (u_leg, u_hip).
   static constexpr int ix = 0, iy = 1, itheta = 2, iphi = 3, iL = 4, iLa = 5;
   static constexpr int ileg = 0, ihip = 1;
+  // Names and units of q (robots/model.hpp), the sensor signal's parts.
+  static constexpr std::array coordinates = frank_parts::q::parts;
   using Vec6 = Eigen::Matrix<S, 6, 1>;
   using Mat6 = Eigen::Matrix<S, 6, 6>;
   using Vec2 = Eigen::Matrix<S, 2, 1>;

@@ -31,6 +31,7 @@
 #pragma once
 
 #include <algorithm>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -60,6 +61,15 @@ class FrankPlant {
   explicit FrankPlant(const Frank<S>& model) : model_{model} {}
 
   const Frank<S>& model() const noexcept { return model_; }
+
+  // The state's columns for logs (events.csv): q and v as the model names them, then the
+  // mode clock tau [s] and the leg rate just after the last touchdown Ltd [m/s].
+  static std::vector<column> state_columns() {
+    auto c = coordinate_columns<model_type>();
+    c.push_back({"tau", "s"});
+    c.push_back({"Ltd", "m/s"});
+    return c;
+  }
 
   static vector pack(const Vec6& q, const Vec6& v) {
     vector x;

@@ -31,6 +31,10 @@
 //
 // Compile-time declarations:
 //   using Scalar = S;  static constexpr int nq, nv, nu, contact_points;
+// Optional names: a model may declare
+//   static constexpr std::array<part, nq> coordinates   name and SI unit of each q_i
+// (monopod/signal.hpp's part); the velocities are then "d" + name in unit + "/s", and a
+// plant's state_columns() names its events.csv columns with them.
 // Optional fast path: a model may provide
 //   forward_dynamics(q, v, u, F) -> v'   (u: nu vector, F: 2 x contact_points, column i = f_i)
 // (SpringyDip and RigidDip do: a Schur-complement solve of their H); forward_dynamics() below
@@ -43,9 +47,15 @@
 // points such as ContactPlant call.
 #pragma once
 
+#include <array>
 #include <concepts>
+#include <cstddef>
+#include <string>
+#include <vector>
 
 #include <Eigen/Core>
+
+#include <monopod/signal.hpp>
 
 namespace monopod::robots {
 
@@ -219,6 +229,25 @@ template <RobotModel M>
 [[nodiscard]] typename M::Scalar mechanical_energy(const M& m, const model_config_t<M>& q,
                                                    const model_velocity_t<M>& v) {
   return m.kinetic_energy(q, v) + m.potential_energy(q);
+}
+
+// ---------------------------------------------------------------- column names
+template <class M>
+concept model_names_coordinates = requires {
+  requires M::coordinates.size() == static_cast<std::size_t>(M::nq);
+  { M::coordinates[0].name } -> std::convertible_to<const char*>;
+};
+
+// The columns of (q, v): each coordinate, then its rate ("d" + name, unit + "/s"; a unit of
+// "-" gives "1/s").
+template <class M>
+  requires model_names_coordinates<M> && (M::nq == M::nv)
+std::vector<column> coordinate_columns() {
+  std::vector<column> c;
+  for (const auto& p : M::coordinates) c.push_back({p.name, p.unit});
+  for (const auto& p : M::coordinates)
+    c.push_back({std::string("d") + p.name, std::string(p.unit) == "-" ? "1/s" : std::string(p.unit) + "/s"});
+  return c;
 }
 
 }  // namespace monopod::robots

@@ -35,6 +35,8 @@ class RigidDip {
   using actuation_signal = sig::tau3;
   using sensor_signals = signals<sig::dip_q<2>, sig::dip_dq<2>, sig::foot, sig::foot_force>;
   static constexpr int ix = 0, iy = 1, i1 = 2, i3 = 3;
+  // Names and units of q (robots/model.hpp): the foot point, then the two joints.
+  static constexpr std::array coordinates = std::to_array<part>({{"x", "m"}, {"y", "m"}, {"q1", "rad"}, {"q3", "rad"}});
 
   using Vec2 = Eigen::Matrix<S, 2, 1>;
   using Vec3 = Eigen::Matrix<S, 3, 1>;

@@ -145,6 +145,9 @@ class SpringyDip {
   using sensor_signals = signals<sig::dip_q<3>, sig::dip_dq<3>, sig::foot, sig::foot_force>;
   // Indices into the floating-base vectors.
   static constexpr int ix = 0, iy = 1, i1 = 2, i2 = 3, i3 = 4;
+  // Names and units of q (robots/model.hpp): the foot point, then the three joints.
+  static constexpr std::array coordinates =
+      std::to_array<part>({{"x", "m"}, {"y", "m"}, {"q1", "rad"}, {"q2", "m"}, {"q3", "rad"}});
 
   using Vec2 = Eigen::Matrix<S, 2, 1>;
   using Vec3 = Eigen::Matrix<S, 3, 1>;

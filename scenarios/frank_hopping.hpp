@@ -9,12 +9,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <monopod/closed_loop.hpp>
+#include <monopod/logger.hpp>
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/laws/frank_currents.hpp>
 #include <monopod/laws/frank_flight_law.hpp>
@@ -56,6 +59,38 @@ struct EventRow {
   X x_before = X::Zero(), x_after = X::Zero();
   bool seed = false;  // the previous run's last touchdown, copied to start this run's first hop
 };
+
+// events.csv of FRANK's scenarios: the run's name (a column only when the runs are named), t,
+// touchdown or takeoff, then the plant's state before and after the impact map
+// (NAME_before [UNIT], NAME_after [UNIT], robots::FrankPlant::state_columns()). Event is any row
+// with t, touchdown, x_before and x_after (and optionally seed: rows copied from a previous run).
+template <class Event>
+struct NamedEvents {
+  std::string_view run;  // empty: no run column
+  const std::vector<Event>* events;
+};
+template <class Event>
+void write_events_csv(const std::filesystem::path& file, const std::vector<NamedEvents<Event>>& runs) {
+  const auto cols = robots::FrankPlant<double>::state_columns();
+  const bool named = !runs.empty() && !runs.front().run.empty();
+  sim::write_whole_file(file, [&](std::ostream& f) {
+    f << (named ? "run [-]," : "") << "t [s],name [-]";
+    for (const char* when : {"_before", "_after"})
+      for (const auto& c : cols) f << ',' << c.name << when << " [" << c.unit << ']';
+    f << '\n';
+    f.precision(12);
+    for (const auto& r : runs)
+      for (const auto& e : *r.events) {
+        if constexpr (requires { e.seed; })
+          if (e.seed) continue;  // a copy of the previous run's last touchdown
+        if (named) f << r.run << ',';
+        f << e.t << ',' << (e.touchdown ? "touchdown" : "takeoff");
+        for (int i = 0; i < X::SizeAtCompileTime; ++i) f << ',' << e.x_before(i);
+        for (int i = 0; i < X::SizeAtCompileTime; ++i) f << ',' << e.x_after(i);
+        f << '\n';
+      }
+  });
+}
 
 struct RunResult {
   std::vector<Row> rows;

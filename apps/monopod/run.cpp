@@ -7,7 +7,8 @@
 // resulting set as TOML (which --config reads back) and runs nothing. A run writes
 // DIR/config.toml (the parameters, as --print-config prints them) and
 // DIR/summary.json: {"scenario", "status": "ok"|"failed", "failure"?, "parameters": {...},
-// figures..., "paper_table"?: [{quantity, paper, ours, unit, note, key}]}. Progress goes to
+// figures..., "paper_table"?: [{quantity, paper, ours, unit, note, key}]}, then its figures
+// and DIR/report.html (report.hpp; --no-report or MONOPOD_REPORT=off: none). Progress goes to
 // stderr (redrawn on a terminal, plain lines otherwise) for runs longer than a second.
 // Exit status: 2 bad input (main), 1 the run failed.
 #include <cmath>
@@ -31,6 +32,7 @@
 #include "assignments.hpp"
 #include "config_file.hpp"
 #include "commands.hpp"
+#include "report.hpp"
 
 namespace monopod::cli {
 
@@ -48,6 +50,7 @@ struct RunArgs {
   std::vector<std::string> sets;
   bool print_config = false;
   bool quiet = false;
+  bool no_report = false;
 };
 
 // What one run produced, for the `run all` table.
@@ -116,7 +119,7 @@ std::string config_text(const typename S::params& p) {
 // config.toml (the parameters that ran, as --print-config prints them). Never throws
 // for a run that fails (that is the report's `ok`); throws for bad input only.
 template <class S>
-RunReport run_into(const typename S::params& p, const std::filesystem::path& out, bool quiet) {
+RunReport run_into(const typename S::params& p, const std::filesystem::path& out, bool quiet, bool report_page) {
   scenarios::progress().configure(quiet ? scenarios::Progress::Style::off
                                         : (isatty(fileno(stderr)) ? scenarios::Progress::Style::terminal
                                                                   : scenarios::Progress::Style::lines));
@@ -164,8 +167,19 @@ RunReport run_into(const typename S::params& p, const std::filesystem::path& out
   if (!report.ok)
     std::fprintf(stderr, "monopod: %s failed: %s (%s)\n", std::string(S::name).c_str(), report.failure.c_str(),
                  where.c_str());
+  if (report_page && std::filesystem::exists(out / "summary.json")) {  // a failed run's page says so
+    std::fflush(stdout);
+    const std::string why = make_report(std::string(S::name), out);
+    if (why.empty())
+      std::printf("figures and report: %s\n", (out / "report.html").string().c_str());
+    else
+      std::fprintf(stderr, "monopod: %s: figures and report.html not made: %s (--no-report skips them)\n",
+                   std::string(S::name).c_str(), why.c_str());
+  }
   return report;
 }
+
+bool wants_report(const RunArgs& a) { return !a.no_report && !report_disabled_by_environment(); }
 
 template <class S>
 void run_scenario(const RunArgs& a) {
@@ -176,7 +190,7 @@ void run_scenario(const RunArgs& a) {
   }
   if (a.out.empty()) throw std::invalid_argument("run " + std::string(S::name) + ": --out DIR is required");
   require_writable(a.out, a.out);
-  if (!run_into<S>(p, a.out, a.quiet).ok) throw CLI::RuntimeError(1);
+  if (!run_into<S>(p, a.out, a.quiet, wants_report(a)).ok) throw CLI::RuntimeError(1);
 }
 
 // `run all --out DIR`: every scenario with its defaults into DIR/NAME/, then one table of
@@ -194,7 +208,7 @@ void run_all(const RunArgs& a) {
     require_writable(dir, dir.string());
     std::printf("== %s: %s\n", std::string(S::name).c_str(), std::string(S::description).c_str());
     std::fflush(stdout);
-    reports.push_back(run_into<S>(typename S::params{}, dir, a.quiet));
+    reports.push_back(run_into<S>(typename S::params{}, dir, a.quiet, wants_report(a)));
   });
   std::printf("\nall scenarios: key figures, the paper's beside ours (every figure: DIR/NAME/summary.json)\n");
   std::printf("  %-20s %-40s %-22s %s\n", "scenario", "quantity", "paper", "monopod");
@@ -243,6 +257,8 @@ void add_run(CLI::App& app) {
       ->take_all();
   cmd->add_flag("--print-config", args->print_config, "Print the parameters as TOML, with units, and run nothing");
   cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
+  cmd->add_flag("--no-report", args->no_report,
+                "No figures and no report.html (also MONOPOD_REPORT=off); they need python3 with matplotlib");
   cmd->callback([args] {
     if (args->scenario == "all") return run_all(*args);
     bool found = false;

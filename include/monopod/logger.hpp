@@ -139,8 +139,9 @@ class Logger {
 
 // EventLog<Vector>: the events a hybrid run reported (see hybrid.hpp), preallocated like the
 // Logger. Pass it as the observer's on_event target (or call record() from one). Columns
-// of write_csv(): t [s], guard, name, mode_before, mode_after, x_before_0.., x_after_0.. (the
-// plant's state vector, in the units of the plant's state).
+// of write_csv(path, state): t [s], guard, name, mode_before, mode_after, then the plant's
+// state before and after the reset, NAME_before [UNIT] and NAME_after [UNIT] for each of
+// `state` (a plant's state_columns(), e.g. robots::ContactPlant::state_columns()).
 template <class Vector>
 class EventLog {
  public:
@@ -179,11 +180,15 @@ class EventLog {
     return t;
   }
 
-  void write_csv(const std::string& path) const {
+  void write_csv(const std::string& path, const std::vector<column>& state) const {
+    if (state.size() != static_cast<std::size_t>(Vector::SizeAtCompileTime))
+      throw std::invalid_argument("EventLog::write_csv: " + std::to_string(state.size()) +
+                                  " state columns named, should be " + std::to_string(Vector::SizeAtCompileTime) +
+                                  " (the plant's state size)");
     write_whole_file(path, [&](std::ostream& out) {
       out << "t [s],guard [-],name [-],mode_before [-],mode_after [-]";
-      for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ",x_before_" << i;
-      for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ",x_after_" << i;
+      for (const auto& c : state) out << ',' << c.name << "_before [" << c.unit << ']';
+      for (const auto& c : state) out << ',' << c.name << "_after [" << c.unit << ']';
       out << '\n';
       out.precision(17);
       for (const auto& e : events_) {

@@ -21,6 +21,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <type_traits>
 
 #include <Eigen/Core>
@@ -71,6 +72,13 @@ constexpr Fault operator&(Fault a, Fault b) noexcept {
 struct part {
   const char* name;
   const char* unit;
+};
+
+// A column of a log written outside the hot loop (a plant's state in events.csv): its name
+// and SI unit, built at run time ("dq1" from "q1").
+struct column {
+  std::string name;
+  std::string unit;
 };
 
 // No per-signal components: the tag's parts, or label_i in the tag's unit.

@@ -56,7 +56,7 @@ def main(out):
     hl = runs[1]["hop_list"]
     t0 = hl[-4]["touchdown_s"] if len(hl) >= 4 else log["t"][0]
     t1 = hl[-1]["touchdown_s"] if hl else log["t"][-1]
-    idx = window(log, 1, t0 - 0.02, t1 + 0.02)
+    idx = window(log, "forward", t0 - 0.02, t1 + 0.02)
     t = [log["t"][i] for i in idx]
 
     fig, ax = plt.subplots(figsize=(8, 3.5))
@@ -76,7 +76,7 @@ def main(out):
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(8, 3.5))
-    for run, name, c in [(0, RUNS[0], "g"), (1, RUNS[1], "b"), (2, RUNS[2], "r")]:
+    for run, name, c in [("in_place", RUNS[0], "g"), ("forward", RUNS[1], "b"), ("constant_angle", RUNS[2], "r")]:
         ii = [i for i, r in enumerate(log["run"]) if r == run]
         ax.plot([log["t"][i] for i in ii], [math.degrees(log["phi"][i]) for i in ii], c, lw=0.8, label=name)
         ax.plot([log["t"][i] for i in ii], [math.degrees(log["theta"][i]) for i in ii], c + ":", lw=0.6)
@@ -106,7 +106,7 @@ def main(out):
     # Stick figures of one hop (touchdown to touchdown) of the forward run, every 25 ms.
     if len(hl) >= 2:
         a, b = hl[-2]["touchdown_s"], hl[-1]["touchdown_s"]
-        ii = window(log, 1, a, b)
+        ii = window(log, "forward", a, b)
         fig, ax = plt.subplots(figsize=(10, 3.2))
         l1 = s["parameters"]["robot"]["l1"] if "parameters" in s else 0.162
         last = -1.0

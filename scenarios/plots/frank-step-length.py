@@ -27,7 +27,7 @@ def read_csv(path):
                 vals.append(float(r[k]))
             except ValueError:
                 vals.append(r[k])
-        out[k] = vals
+        out[k.split(" [")[0]] = vals  # "step [m]" is read as step
     return out
 
 
@@ -87,11 +87,11 @@ def fig5(d):
         s = json.load(f)
     warm = s["parameters"]["warmup_hops"]
     fig, (a1, a2, a3) = plt.subplots(3, 1, figsize=(8, 8))
-    a1.step(h["hop"], h["step_ref_m"], "k-", where="mid", label="reference S_r")
-    a1.plot(h["hop"], h["step_m"], "bo-", ms=4, label="achieved (planner)")
-    a1.plot(h["hop"], h["step_predicted_m"], "g^", ms=4, label="planner's prediction")
+    a1.step(h["hop"], h["step_ref"], "k-", where="mid", label="reference S_r")
+    a1.plot(h["hop"], h["step"], "bo-", ms=4, label="achieved (planner)")
+    a1.plot(h["hop"], h["step_predicted"], "g^", ms=4, label="planner's prediction")
     if r:
-        a1.plot(r["hop"], r["step_m"], "rs:", ms=3, label="Raibert's law alone")
+        a1.plot(r["hop"], r["step"], "rs:", ms=3, label="Raibert's law alone")
     a1.axvspan(-0.5, warm - 0.5, color="0.9", zorder=0)
     a1.set_ylabel("step length [m]")
     a1.legend(fontsize=7)
@@ -99,11 +99,11 @@ def fig5(d):
     mx = s["summary"].get("step_length_error_max_pct") if "summary" in s else s.get("step_length_error_max_pct")
     a1.set_title(f"Step-length regulation: error mean {mean if mean is None else round(mean, 2)} %, "
                  f"max {mx if mx is None else round(mx, 2)} % (paper: 1.4 %, 3.5 %)", fontsize=9)
-    a2.plot(h["hop"], h["error_pct"], "bo-", ms=4, label="planner: |S - S_r| / S_r")
-    a2.plot(h["hop"], [100 * abs(a - b) / c for a, b, c in zip(h["step_m"], h["step_predicted_m"], h["step_ref_m"])],
+    a2.plot(h["hop"], h["error"], "bo-", ms=4, label="planner: |S - S_r| / S_r")
+    a2.plot(h["hop"], [100 * abs(a - b) / c for a, b, c in zip(h["step"], h["step_predicted"], h["step_ref"])],
             "g^-", ms=3, label="planner: |S - S_predicted| / S_r")
     if r:
-        a2.plot(r["hop"], r["error_pct"], "rs:", ms=3, label="Raibert alone")
+        a2.plot(r["hop"], r["error"], "rs:", ms=3, label="Raibert alone")
     a2.set_ylabel("error [%]")
     a2.set_xlabel("hop")
     a2.legend(fontsize=7)

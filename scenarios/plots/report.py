@@ -143,7 +143,7 @@ def trajectories(out_dir, params):
             by_run = {}
             for r in rows:
                 by_run.setdefault(r[irun], []).append(r)
-            groups += [("run " + key, "run", key, names, g) for key, g in by_run.items()]
+            groups += [(key.replace("_", " "), "run", key, names, g) for key, g in by_run.items()]
         else:
             groups.append((stem, "variant", stem, names, rows))
     if kind is None:

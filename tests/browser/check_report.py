@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""report.html in headless Chromium: runs a scenario, its figure script and report.py, then
+"""report.html in headless Chromium: runs a scenario (`monopod run` makes its figures and the page), then
 opens the page with every network request refused and reads back the page's self-test
 (scenarios/plots/report.js, ?selftest): the robot drawn with finite coordinates, a different
 frame after the slider moves, event markers on the time axis, no resource fetched. Also
@@ -41,14 +41,16 @@ def main():
         sys.exit(SKIP)
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
-    run = subprocess.run([monopod, "run", scenario, "--out", out, "--quiet"] + sets, capture_output=True, text=True)
+    # `monopod run` makes the figures and the page itself (scripts from SOURCE_DIR/scenarios/plots).
+    env = dict(os.environ, MONOPOD_PLOTS_DIR=os.path.join(src, "scenarios", "plots"))
+    env.pop("MONOPOD_REPORT", None)
+    run = subprocess.run([monopod, "run", scenario, "--out", out, "--quiet"] + sets, capture_output=True, text=True,
+                         env=env)
     if run.returncode != 0:
         fail("monopod run %s failed (%d): %s" % (scenario, run.returncode, run.stderr))
-    plot = os.path.join(src, "scenarios", "plots", scenario + ".py")
-    if os.path.exists(plot):
-        subprocess.run([sys.executable, plot, out], check=True, capture_output=True)
-    subprocess.run([sys.executable, os.path.join(src, "scenarios", "plots", "report.py"), out], check=True)
     page = os.path.join(out, "report.html")
+    if not os.path.exists(page) or "figures and report: " not in run.stdout:
+        fail("monopod run %s made no report.html: %s" % (scenario, run.stderr.strip()))
     size = os.path.getsize(page)
     if size > 2 * 1024 * 1024:
         fail("report.html is %.2f MB, should be < 2 MB" % (size / 1048576))

@@ -130,3 +130,16 @@ add_test(NAME readme:block_list_is_generated
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DREADME=${PROJECT_SOURCE_DIR}/README.md -DOUT=${out}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_blocks.cmake)
 set_tests_properties(readme:block_list_is_generated PROPERTIES LABELS unit)
+
+# The CLI tests check the runs, not the figures: no report.html (tests/browser checks it).
+get_property(cli_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${cli_tests} APPEND PROPERTY ENVIRONMENT MONOPOD_REPORT=off)
+
+# With the report on: a figure script that fails leaves the run's outputs, exit 0, and one
+# line naming the script and its error (here a missing module, as without matplotlib).
+monopod_cli_test(report_not_made 0
+                 "figures and report.html not made: report.py exited 1: ModuleNotFoundError: No module named 'matplotlib_is_not_installed' \\(--no-report skips them\\)"
+                 run damped-oscillator --out ${out}/report_not_made --quiet)
+set_tests_properties(cli:report_not_made PROPERTIES ENVIRONMENT "MONOPOD_PLOTS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/failing_plots")
+monopod_cli_test(no_report 0 "^damped-oscillator: final x[^\n]*\n$" run damped-oscillator --out ${out}/no_report --quiet --no-report)
+set_tests_properties(cli:no_report PROPERTIES ENVIRONMENT "MONOPOD_PLOTS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/failing_plots")

@@ -1,5 +1,6 @@
 # Determinism: every scenario `monopod list` shows, run twice, writes byte-identical files
-# (every CSV log, events, summary.json). The only figures allowed to differ are the wall
+# (every CSV log, events, summary.json), and every CSV's header names each column with its
+# unit ("q2 [m]", "mode [-]"). The only figures allowed to differ are the wall
 # clock's: summary fields named wall_time_s and real_time_factor, and frank-step-length's
 # planner_time_*_us (measured, not computed), removed before comparing. -DCLI=<monopod> -DOUT=<scratch dir>
 execute_process(COMMAND ${CLI} list RESULT_VARIABLE rc OUTPUT_VARIABLE listing)
@@ -35,6 +36,15 @@ foreach(s IN LISTS scenarios)
     endif()
     if(NOT ta STREQUAL tb)
       message(FATAL_ERROR "determinism: ${s}/${f} differs between two runs")
+    endif()
+    if(f MATCHES "\\.csv$")
+      string(REGEX MATCH "^[^\n]*" header "${ta}")
+      string(REPLACE "," ";" columns "${header}")
+      foreach(c IN LISTS columns)
+        if(NOT c MATCHES "^[^][]+ \\[[^][]+\\]$")
+          message(FATAL_ERROR "determinism: ${s}/${f}: column '${c}' has no unit, should read 'NAME [UNIT]'")
+        endif()
+      endforeach()
     endif()
   endforeach()
   list(LENGTH files n)

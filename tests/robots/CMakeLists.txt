@@ -23,3 +23,4 @@ monopod_test(NAME robots_frank SOURCES test_frank.cpp LABEL unit)
 monopod_test(NAME robots_frank_mujoco SOURCES test_frank_mujoco.cpp
              LABEL crosscheck LIBS mujoco::mujoco monopod_support)
 monopod_test(NAME robots_frank_plant SOURCES test_frank_plant.cpp LABEL unit)
+monopod_test(NAME robots_state_columns SOURCES test_state_columns.cpp LABEL unit)

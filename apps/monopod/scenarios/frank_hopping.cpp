@@ -16,6 +16,9 @@
 namespace monopod {
 
 namespace {
+// The run column holds the run's name (in_place, forward, constant_angle), as summary.json.
+std::string_view run_name(int run) { return scenarios::monopod_choice_names(scenarios::FrankRun{}).at(static_cast<std::size_t>(run)); }
+
 void write_log(const scenarios::frank_hopping_detail::FrankHoppingResult& r, const std::filesystem::path& file) {
   sim::write_whole_file(file, [&](std::ostream& f) {
   // q and its rates named as FRANK's ports declare them (robots/frank_signals.hpp).
@@ -26,24 +29,12 @@ void write_log(const scenarios::frank_hopping_detail::FrankHoppingResult& r, con
   f.precision(10);
   for (const auto* run : {&r.in_place, &r.forward, &r.constant_angle})
     for (const auto& w : run->rows) {
-      f << w.run << ',' << w.t << ',' << w.mode;
+      f << run_name(w.run) << ',' << w.t << ',' << w.mode;
       for (int i = 0; i < 6; ++i) f << ',' << w.q(i);
       for (int i = 0; i < 6; ++i) f << ',' << w.v(i);
       f << ',' << w.L_ref << ',' << w.u_leg << ',' << w.u_hip << ',' << (w.saturated ? 1 : 0) << ',' << w.theta_td
         << ',' << w.fx << ',' << w.fy << ',' << w.stop_force << ',' << w.power << '\n';
     }
-  });
-}
-void write_events(const scenarios::frank_hopping_detail::FrankHoppingResult& r, const std::filesystem::path& file) {
-  sim::write_whole_file(file, [&](std::ostream& f) {
-  f << "run [-],t [s],name [-],x_foot [m],theta [rad],phi [rad],L [m],dL_before [m/s],dL_after [m/s]\n";
-  f.precision(12);
-  for (const auto* run : {&r.in_place, &r.forward, &r.constant_angle})
-    for (const auto& e : run->events)
-      if (!e.seed)
-        f << e.run << ',' << e.t << ',' << (e.touchdown ? "touchdown" : "takeoff") << ',' << e.x_after(0) << ','
-        << e.x_after(2) << ',' << e.x_after(3) << ',' << e.x_after(4) << ',' << e.x_before(10) << ',' << e.x_after(10)
-        << '\n';
   });
 }
 }  // namespace
@@ -64,7 +55,10 @@ scenarios::Outcome<scenarios::FrankHoppingSummary> scenarios::FrankHopping::run(
     s.wall_time_s = wall;  // measured: left out of a sweep's rows, which are reproducible
     s.real_time_factor = simulated / wall;
     write_log(r, out / "log.csv");
-    write_events(r, out / "events.csv");
+    const auto names = scenarios::monopod_choice_names(scenarios::FrankRun{});
+    frank_hopping_detail::write_events_csv<frank_hopping_detail::EventRow>(out / "events.csv", {{names[0], &r.in_place.events},
+                                                                {names[1], &r.forward.events},
+                                                                {names[2], &r.constant_angle.events}});
   }
 
   // The paper reports no hopping figures of its own (its experiment is the step-length one);

@@ -1,10 +1,11 @@
 // `monopod run frank-step-length`: FRANK's step-length control (scenarios/frank_step_length.hpp).
-// Writes log.csv (every tick of the planner run), hops.csv (each hop: reference, achieved,
-// predicted, plan), raibert_hops.csv (Raibert's law alone), slip_series.csv (Fig. 3: the
-// series against numerical SLIP stance for one touchdown state), approx.csv (Fig. 4: eq. 21
-// in stance and eq. 16 in flight beside the simulation, for the first measured hop) and the
-// summary. Planner wall times go to summary.json's planner_time_* fields only (measured; not
-// in the paper table, whose rows the determinism test compares).
+// Writes log.csv (every tick of the planner run), events.csv (its touchdowns and take-offs),
+// hops.csv (each hop: reference, achieved, predicted, plan), raibert_hops.csv (Raibert's law
+// alone), slip_series.csv (Fig. 3: the series against numerical SLIP stance for one touchdown
+// state), approx.csv (Fig. 4: eq. 21 in stance and eq. 16 in flight beside the simulation, for
+// the first measured hop) and the summary. Planner wall times go to summary.json's
+// planner_time_* fields only (measured; not in the paper table, whose rows the determinism
+// test compares).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,7 +24,9 @@ using namespace scenarios::frank_step_detail;
 
 void write_log(const RunResult& r, const std::filesystem::path& file) {
   sim::write_whole_file(file, [&](std::ostream& f) {
-    f << "t,mode,x,y,theta,phi,L,La,dx,dy,dtheta,dphi,dL,dLa,L_ref,u_leg,u_hip,saturated\n";
+    f << "t [s],mode [-]";
+    for (const auto& c : robots::coordinate_columns<F>()) f << ',' << c.name << " [" << c.unit << ']';
+    f << ",L_ref [m],u_leg [A],u_hip [A],saturated [-]\n";
     f.precision(10);
     for (const auto& w : r.rows) {
       f << w.t << ',' << w.mode;
@@ -36,8 +39,8 @@ void write_log(const RunResult& r, const std::filesystem::path& file) {
 
 void write_hops(const scenarios::StepRunSummary& s, const std::filesystem::path& file) {
   sim::write_whole_file(file, [&](std::ostream& f) {
-    f << "hop,touchdown_s,step_ref_m,step_m,step_predicted_m,error_pct,La0_m,ts_s,u_tilde,phi_td_deg,phi_td_predicted_deg,"
-         "speed_mps\n";
+    f << "hop [-],touchdown [s],step_ref [m],step [m],step_predicted [m],error [%],La0 [m],ts [s],u_tilde [rad/s^2],"
+         "phi_td [deg],phi_td_predicted [deg],speed [m/s]\n";
     f.precision(10);
     int k = 0;
     for (const auto& h : s.hop_list)
@@ -63,7 +66,7 @@ void write_slip_series(const scenarios::FrankStepLengthParams& o, const std::fil
   prof.angle_series(th0, dth0, 0.0, o.robot.g, prof.piece_at(T), s1);
   prof.angle_series(th0, dth0, 0.0, o.robot.g, prof.piece_at(T), s2);
   sim::write_whole_file(file, [&](std::ostream& f) {
-    f << "t,L,theta_numerical,theta_series0,theta_series1,theta_series2\n";
+    f << "t [s],L [m],theta_numerical [rad],theta_series0 [rad],theta_series1 [rad],theta_series2 [rad]\n";
     f.precision(10);
     const int n = 2000;
     const double h = T / n;
@@ -125,7 +128,7 @@ void write_approx(const RunResult& r, const scenarios::FrankStepLengthParams& o,
   prof.angle_series(s.q(F::itheta), s.v(F::itheta), p.result.plan.u_tilde, o.robot.g, laws::SlipLegProfile::max_pieces - 1, series);
   const laws::FlightBodyConstants fb{o.robot};
   sim::write_whole_file(file, [&](std::ostream& f) {
-    f << "t,phase,theta_approx,phi_approx\n";
+    f << "t [s],phase [-],theta_approx [rad],phi_approx [rad]\n";
     f.precision(10);
     for (std::size_t i = 0; i < body.t.size(); ++i) {
       double th, dth;
@@ -163,6 +166,7 @@ scenarios::Outcome<scenarios::FrankStepLengthSummary> scenarios::FrankStepLength
       s.planner_time_max_us = mx;
     }
     write_log(r.planned, out / "log.csv");
+    frank_hopping_detail::write_events_csv<EventRow>(out / "events.csv", {{"", &r.planned.events}});
     write_hops(s.planned, out / "hops.csv");
     if (r.raibert_ran) write_hops(s.raibert, out / "raibert_hops.csv");
     write_slip_series(o, out / "slip_series.csv");

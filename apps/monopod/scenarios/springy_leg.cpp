@@ -28,7 +28,8 @@ scenarios::Outcome<scenarios::SpringyLegSummary> scenarios::SpringyLeg::run(cons
   if (files) {
     r.springy.write_csv((out / "log.csv").string());
     r.rigid.write_csv((out / "rigid.csv").string());
-    r.events.write_csv((out / "events.csv").string());
+    r.events.write_csv((out / "events.csv").string(),
+                      robots::FloatingPlant<robots::SpringyDip<double>>::state_columns());
     s.wall_time_s = wall;  // measured: left out of a sweep's rows, which are reproducible
     s.real_time_factor = simulated / wall;
   }

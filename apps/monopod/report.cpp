@@ -1,0 +1,124 @@
+// See report.hpp.
+#include "report.hpp"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#ifndef MONOPOD_SOURCE_PLOTS_DIR
+#define MONOPOD_SOURCE_PLOTS_DIR ""
+#endif
+
+namespace monopod::cli {
+namespace fs = std::filesystem;
+
+namespace {
+std::optional<fs::path> plots_dir() {
+  std::vector<fs::path> candidates;
+  if (const char* env = std::getenv("MONOPOD_PLOTS_DIR"); env && *env) candidates.emplace_back(env);
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) candidates.push_back(exe.parent_path().parent_path() / "share" / "monopod" / "plots");
+  if (*MONOPOD_SOURCE_PLOTS_DIR) candidates.emplace_back(MONOPOD_SOURCE_PLOTS_DIR);
+  for (const auto& c : candidates)
+    if (fs::is_regular_file(c / "report.py", ec)) return c;
+  return std::nullopt;
+}
+
+std::optional<fs::path> python3() {
+  std::error_code ec;
+  if (fs::is_regular_file("/usr/bin/python3", ec)) return fs::path("/usr/bin/python3");
+  const char* path = std::getenv("PATH");
+  std::string_view rest = path ? path : "";
+  while (!rest.empty()) {
+    const auto colon = rest.find(':');
+    const fs::path p = fs::path(std::string(rest.substr(0, colon))) / "python3";
+    if (fs::is_regular_file(p, ec) && ::access(p.c_str(), X_OK) == 0) return p;
+    rest = colon == std::string_view::npos ? std::string_view{} : rest.substr(colon + 1);
+  }
+  return std::nullopt;
+}
+
+// Runs `python script dir`, its output captured; returns its exit status (-1: not started)
+// and its output.
+int run_script(const fs::path& python, const fs::path& script, const fs::path& dir, std::string& output) {
+  int fds[2];
+  if (::pipe(fds) != 0) return -1;
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return -1;
+  }
+  if (pid == 0) {
+    ::dup2(fds[1], STDOUT_FILENO);
+    ::dup2(fds[1], STDERR_FILENO);
+    ::close(fds[0]);
+    ::close(fds[1]);
+    const std::string py = python.string(), sc = script.string(), d = dir.string();
+    std::array<char*, 4> argv{const_cast<char*>(py.c_str()), const_cast<char*>(sc.c_str()),
+                              const_cast<char*>(d.c_str()), nullptr};
+    ::execv(py.c_str(), argv.data());
+    ::_exit(127);
+  }
+  ::close(fds[1]);
+  std::array<char, 4096> buf;
+  for (;;) {
+    const ssize_t n = ::read(fds[0], buf.data(), buf.size());
+    if (n > 0) output.append(buf.data(), static_cast<std::size_t>(n));
+    else if (n == 0 || errno != EINTR) break;
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string last_line(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  const auto nl = s.rfind('\n');
+  return nl == std::string::npos ? s : s.substr(nl + 1);
+}
+}  // namespace
+
+bool report_disabled_by_environment() {
+  const char* v = std::getenv("MONOPOD_REPORT");
+  if (!v) return false;
+  const std::string_view s = v;
+  return s == "off" || s == "0" || s == "no";
+}
+
+std::string make_report(const std::string& scenario, const fs::path& dir) {
+  const auto plots = plots_dir();
+  if (!plots)
+    return "the figure scripts (report.py) were not found: set MONOPOD_PLOTS_DIR to the plots folder "
+           "(scenarios/plots in the source tree)";
+  const auto python = python3();
+  if (!python) return "python3 was not found (apt-get install python3-matplotlib)";
+  std::vector<fs::path> scripts;
+  std::error_code ec;
+  if (fs::is_regular_file(*plots / (scenario + ".py"), ec)) scripts.push_back(*plots / (scenario + ".py"));
+  scripts.push_back(*plots / "report.py");
+  for (const auto& script : scripts) {
+    std::string output;
+    const int status = run_script(*python, script, dir, output);
+    if (status != 0) {
+      std::string why = last_line(output);
+      if (why.find("No module named 'matplotlib'") != std::string::npos)
+        why = "python3 has no matplotlib (apt-get install python3-matplotlib)";
+      return script.filename().string() + " exited " + std::to_string(status) + (why.empty() ? "" : ": " + why);
+    }
+  }
+  return {};
+}
+
+}  // namespace monopod::cli

@@ -1,0 +1,22 @@
+// The figures and report.html of a run's folder: the scenario's figure script
+// (scenarios/plots/NAME.py, when there is one) and scenarios/plots/report.py, run by Debian's
+// python3 (/usr/bin/python3 first, for its matplotlib) on DIR after `monopod run`.
+//
+// Where the scripts are: $MONOPOD_PLOTS_DIR, else the installed copy
+// (<bindir>/../share/monopod/plots), else the source tree the CLI was built from.
+// Off with `--no-report` or MONOPOD_REPORT=off in the environment (batch jobs, the CLI tests).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace monopod::cli {
+
+// Whether MONOPOD_REPORT asks for no report ("off", "0" or "no").
+bool report_disabled_by_environment();
+
+// Makes DIR's figures and DIR/report.html. Returns an empty string when it did, else one line
+// saying why not (no python3, no matplotlib, a script that failed and its last message line).
+std::string make_report(const std::string& scenario, const std::filesystem::path& dir);
+
+}  // namespace monopod::cli
