@@ -37,6 +37,7 @@
 #include <monopod/integrators/trapezoidal.hpp>
 #include <monopod/laws/hosm_observer.hpp>
 #include <monopod/laws/landing_flight.hpp>
+#include <monopod/laws/landing_takeoff.hpp>
 #include <monopod/laws/laws.hpp>
 #include <monopod/laws/measured_spring.hpp>
 #include <monopod/monopod.hpp>
@@ -194,7 +195,7 @@ HosmVariantRun run_variant(const HosmSpringFailureParams& o, const P& plant, con
   HosmVariantRun run;
   run.variant = V;
   run.rows.reserve(static_cast<std::size_t>(t_end / o.tick) + 8);
-  run.events.reserve(64);
+  run.events.reserve(1024);  // lift-offs, touchdowns (and rebounds) of every bounce
   const Robot& robot = plant.model();
   struct Observer {
     HosmVariantRun* r;
@@ -246,9 +247,11 @@ template <laws::SpringSource Src>
 laws::FlightFootPlacement<Src> flight_law(const HosmSpringFailureParams& o, const Robot& robot) {
   using Target = laws::FlightFootPlacementParams::Target;
   laws::FlightFootPlacementParams fp;
-  fp.target = o.landing_law == HosmLandingLaw::flight_com_over_foot   ? Target::com_over_foot
-              : o.landing_law == HosmLandingLaw::flight_stance_effort ? Target::stance_effort
-                                                                      : Target::zero_momentum;
+  fp.target = o.landing_law == HosmLandingLaw::flight_com_over_foot ? Target::com_over_foot
+              : (o.landing_law == HosmLandingLaw::flight_stance_effort ||
+                 o.landing_law == HosmLandingLaw::takeoff_stance_effort)
+                  ? Target::stance_effort
+                  : Target::zero_momentum;
   fp.wn = o.landing_wn;
   fp.zeta = o.landing_zeta;
   if (fp.target == Target::stance_effort) {
@@ -267,14 +270,30 @@ laws::FlightFootPlacement<Src> flight_law(const HosmSpringFailureParams& o, cons
 }
 
 // The torque stage: the paper's TorqueMap throughout, or (with the flight law) a Switch on
-// sig::airborne between TorqueMap (stance) and FlightFootPlacement (flight).
+// sig::airborne between TorqueMap (stance) and FlightFootPlacement (flight); with Takeoff
+// (landing_law = takeoff_stance_effort) the stance branch is itself a Switch on sig::rebound
+// between TorqueMap and TakeoffSpinNull (the plant then tracks the rebound: PhasePlant with
+// rebound_dof = q2, phase_plant()).
 template <laws::SpringSource Src>
 auto torque_stage(const Robot& robot) {
   return laws::TorqueMap<double, Robot, Src>{robot};
 }
-template <laws::SpringSource Src>
+template <laws::SpringSource Src, bool Takeoff = false>
 auto torque_stage(const HosmSpringFailureParams& o, const Robot& robot) {
-  return switch_on<sig::airborne>(laws::TorqueMap<double, Robot, Src>{robot}, flight_law<Src>(o, robot));
+  if constexpr (Takeoff) {
+    laws::TakeoffSpinNullParams tp;
+    tp.rate = o.takeoff_rate;
+    tp.mu = o.ground.mu;
+    return switch_on<sig::airborne>(
+        switch_on<sig::rebound>(laws::TorqueMap<double, Robot, Src>{robot}, laws::TakeoffSpinNull<Src>{robot, tp}),
+        flight_law<Src>(o, robot));
+  } else {
+    return switch_on<sig::airborne>(laws::TorqueMap<double, Robot, Src>{robot}, flight_law<Src>(o, robot));
+  }
+}
+// The plant with its contact phase; the rebound phase (spring q2) only for the take-off law.
+inline PhasePlant phase_plant(const HosmSpringFailureParams& o, const Plant& plant) {
+  return PhasePlant{plant, o.landing_law == HosmLandingLaw::takeoff_stance_effort ? Robot::i2 : -1};
 }
 
 // The HOSM variant's controller: Command | PreviewFilter | ZeroInsertion |
@@ -321,6 +340,11 @@ HosmVariantRun run_hosm(const HosmSpringFailureParams& o, const Plant& plant, co
                         double t_end) {
   if (o.landing_law == HosmLandingLaw::paper)
     return run_variant<SpringVariant::hosm>(o, plant, hosm_controller<St, Rm>(o, plant.model(), plan), t_end);
+  if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
+    const auto stage = torque_stage<laws::SpringSource::signal, true>(o, plant.model());
+    return run_variant<SpringVariant::hosm>(o, phase_plant(o, plant), hosm_controller<St, Rm>(o, plant.model(), plan, stage),
+                                            t_end);
+  }
   const auto stage = torque_stage<laws::SpringSource::signal>(o, plant.model());
   return run_variant<SpringVariant::hosm>(o, PhasePlant{plant}, hosm_controller<St, Rm>(o, plant.model(), plan, stage),
                                           t_end);
@@ -339,6 +363,12 @@ inline void run_other_variants(const HosmSpringFailureParams& o, const Plant& pl
     res.unbroken = run_variant<SpringVariant::unbroken>(o, plant, base | torque_stage<SpringSource::model>(robot), res.t_end);
     res.measured = run_variant<SpringVariant::measured>(
         o, plant, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal>(robot), res.t_end);
+  } else if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
+    const PhasePlant pp = phase_plant(o, plant);
+    res.unbroken = run_variant<SpringVariant::unbroken>(o, pp, base | torque_stage<SpringSource::model, true>(o, robot),
+                                                        res.t_end);
+    res.measured = run_variant<SpringVariant::measured>(
+        o, pp, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal, true>(o, robot), res.t_end);
   } else {
     const PhasePlant pp{plant};
     res.unbroken =

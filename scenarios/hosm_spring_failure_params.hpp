@@ -30,7 +30,11 @@ MONOPOD_CHOICES(HosmRegressor, floating, pinned)
 // (momenta of x, y, q1, q3 kept: a spring still extending launches the rigid robot), or a lock
 // with the foot held too (momenta of q1 and q3 kept, the foot's velocity zero).
 MONOPOD_CHOICES(HosmRigidStart, lock, foot_held)
-MONOPOD_CHOICES(HosmLandingLaw, paper, flight_zero_momentum, flight_com_over_foot, flight_stance_effort)
+// takeoff_stance_effort adds laws::TakeoffSpinNull in the rebound of each landing stance (from
+// the spring's largest compression to the lift-off: no spin about the CoM when the foot leaves)
+// to the least-stance-effort flight law (docs/modeling.md, "A take-off law: no spin at lift-off").
+MONOPOD_CHOICES(HosmLandingLaw, paper, flight_zero_momentum, flight_com_over_foot, flight_stance_effort,
+                takeoff_stance_effort)
 
 // Gamba, Leite & Featherstone, Section VI. touchdown_q2: docs/modeling.md ("HOSM scenario",
 // the touchdown reconstruction); the failure at 0.0114 s is out of reach from the rest length.
@@ -65,6 +69,8 @@ struct HosmSpringFailureParams {
      "hip torque in flight: the paper's stance law throughout, or the flight foot-placement law"),
     (double, landing_wn, 25.0, "rad/s", positive, "flight law: bandwidth of the foot-placement loop"),
     (double, landing_zeta, 1.0, "-", positive, "flight law: damping ratio of the foot-placement loop"),
+    (double, takeoff_rate, 50.0, "1/s", positive,
+     "take-off law (takeoff_stance_effort): decay rate of the spin about the CoM in the rebound"),
     (double, stop_at, 0.0, "s", non_negative, "end the springy runs here (0: at the end of the command)"),
     (robots::SpringyDipParams<double>, robot, robots::presets::hosm(), "", any,
      "robot before the failure (thin rods, K = 2000, D = 16)"),
