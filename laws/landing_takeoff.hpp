@@ -1,4 +1,4 @@
-// TakeoffSpinNull<Src>: the hip torque in the rebound of a landing (from the spring's largest
+// TakeoffSpinNull: the hip torque in the rebound of a landing (from the spring's largest
 // compression to the lift-off) that removes the robot's spin about its CoM before it leaves
 // the ground, for the springy double inverted pendulum (SpringyDip) on a pinned foot.
 // Derivation: docs/modeling.md, "A take-off law: no spin at lift-off".
@@ -23,14 +23,22 @@
 // the largest compression on. It does not regulate qa: the rebound lasts about 0.1 s, and
 // what the next stance inherits from the flight is set by H_c (the flight law places the foot,
 // the balance law takes qa back after the next touchdown).
+// The spring force the torque map needs is not taken from a spring model or an estimate (in
+// the rebound right after the failure the HOSM estimate is far off: D_hat 45 N s/m for 8, a
+// 100 N error at q2' = 3 m/s, which moves fx by tens of N): with the foot pinned (x'' = y'' = 0)
+// the floating rows x, y and q1 of H v' + C = (fx, fy, 0, tau_s, tau3) hold no unknown but
+// the joint accelerations a = (q1'', q2'', q3''), so the measured force gives them and then the
+// spring's force, row q2:
+//     H[x,y,q1; j] a = (fx - C_x, fy - C_y, -C_1),   tau_s = H[q2; j] a + C_2.          (4)
 //
 // Ports (the same outputs as TorqueMap, so that a monopod::Switch can swap the two)
 //   inputs   sig::q<3>, sig::dq<3>   [rad, m; rad/s, m/s]  q1 (absolute), q2, q3 and rates
+//            sig::foot               [m, m/s] (x, y, x', y') of the foot
 //            sig::foot_force         [N] ground force on the foot (fx, fy)
-//            sig::tau_s              [N] only with SpringSource::signal (the torque map's spring)
 //   outputs  sig::tau3               [N m] hip torque
 //            sig::ddq<3>             [rad/s^2, m/s^2, rad/s^2] predicted (q1'', q2'', q3'')
-//            sig::torque_status      fault bits (the torque map's; cy <= 1 cm: singular)
+//            sig::torque_status      fault bits (the torque map's; cy <= 1 cm or (4) singular:
+//                                    singular_configuration, tau3 = 0)
 //   direct feedthrough: yes. Stateless. No allocation.
 #pragma once
 
@@ -41,6 +49,7 @@
 #include <string_view>
 
 #include <Eigen/Core>
+#include <Eigen/LU>  // the 3x3 solve of (4), fixed size
 
 #include <monopod/block.hpp>
 #include <monopod/input_faults.hpp>
@@ -63,22 +72,11 @@ struct TakeoffSpinNullParams {
   }
 };
 
-namespace detail {
-template <SpringSource Src>
-struct takeoff_inputs {
-  using type = signals<sig::q<3>, sig::dq<3>, sig::foot_force>;
-};
-template <>
-struct takeoff_inputs<SpringSource::signal> {
-  using type = signals<sig::q<3>, sig::dq<3>, sig::foot_force, sig::tau_s>;
-};
-}  // namespace detail
 
-template <SpringSource Src = SpringSource::model>
 struct TakeoffSpinNull {
   static constexpr std::string_view name = "takeoff_spin_null";
   using scalar = double;
-  using inputs = typename detail::takeoff_inputs<Src>::type;
+  using inputs = signals<sig::q<3>, sig::dq<3>, sig::foot, sig::foot_force>;
   using outputs = signals<sig::tau3, sig::ddq<3>, sig::torque_status>;
   static constexpr bool direct_feedthrough = true;
   using Params = TakeoffSpinNullParams;
@@ -95,12 +93,14 @@ struct TakeoffSpinNull {
     double H_c = 0.0;         // N m s, angular momentum about the CoM
     double fx = 0.0;          // N, commanded horizontal ground force (3)
     double Lddd = 0.0;        // N m/s^2, -g fx
+    double tau_s = 0.0;       // N, the spring force the foot force implies (4)
     Fault fault = Fault::none;
   };
 
-  [[nodiscard]] Solution solve(const Vec3& q, const Vec3& dq, const Eigen::Vector2d& f, double tau_s) const {
+  [[nodiscard]] Solution solve(const Vec3& q, const Vec3& dq, const Eigen::Vector4d& foot,
+                               const Eigen::Vector2d& f) const {
     Solution r;
-    if (const Fault bad = input_faults(q, dq, f, tau_s); any(bad)) {
+    if (const Fault bad = input_faults(q, dq, foot, f); any(bad)) {
       r.fault = bad;
       return r;
     }
@@ -115,7 +115,23 @@ struct TakeoffSpinNull {
     const double fy = std::max(f(1), 0.0);
     r.fx = std::clamp((c(0) * fy - p_.rate * r.H_c) / c(1), -p_.mu * fy, p_.mu * fy);
     r.Lddd = -g * r.fx;
-    const auto s = map_.solve(q, dq, r.Lddd, tau_s);
+    // (4): the spring force from the measured ground force, foot pinned
+    Eigen::Matrix<double, 5, 1> q5, v5;
+    q5 << foot(0), foot(1), q;
+    v5 << 0.0, 0.0, dq;
+    const Eigen::Matrix<double, 5, 5> H = robot.mass_matrix(q5);
+    const Eigen::Matrix<double, 5, 1> C = robot.bias(q5, v5);
+    Eigen::Matrix3d A;
+    A << H.block<2, 3>(0, 2), H.block<1, 3>(Robot::i1, 2);
+    const Eigen::Vector3d rhs(f(0) - C(0), f(1) - C(1), -C(Robot::i1));
+    const double det = A.determinant();
+    if (!(std::abs(det) > 1e-9 * A.row(0).norm() * A.row(1).norm() * A.row(2).norm())) {
+      r.fault = Fault::singular_configuration;
+      return r;
+    }
+    const Eigen::Vector3d acc = A.partialPivLu().solve(rhs);
+    r.tau_s = H.block<1, 3>(Robot::i2, 2).dot(acc) + C(Robot::i2);
+    const auto s = map_.solve(q, dq, r.Lddd, r.tau_s);
     r.fault = s.fault;
     if (any(s.fault)) return r;
     r.tau3 = s.tau3;
@@ -125,9 +141,7 @@ struct TakeoffSpinNull {
 
   template <class In, class Out>
   void output(const state&, const In& in, Out& out, double) const {
-    double tau_s = 0.0;
-    if constexpr (Src == SpringSource::signal) tau_s = get<sig::tau_s>(in);
-    const Solution r = solve(get<sig::q<3>>(in), get<sig::dq<3>>(in), get<sig::foot_force>(in), tau_s);
+    const Solution r = solve(get<sig::q<3>>(in), get<sig::dq<3>>(in), get<sig::foot>(in), get<sig::foot_force>(in));
     get<sig::tau3>(out) = r.tau3;
     get<sig::ddq<3>>(out) = r.ddq;
     get<sig::torque_status>(out) = r.fault;
@@ -137,7 +151,7 @@ struct TakeoffSpinNull {
   [[nodiscard]] const Params& params() const noexcept { return p_; }
 
  private:
-  TorqueMap<double, Robot, Src> map_;
+  TorqueMap<double, Robot, SpringSource::signal> map_;  // fed the spring force of (4)
   Params p_;
 };
 

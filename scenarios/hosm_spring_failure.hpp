@@ -285,7 +285,7 @@ auto torque_stage(const HosmSpringFailureParams& o, const Robot& robot) {
     tp.rate = o.takeoff_rate;
     tp.mu = o.ground.mu;
     return switch_on<sig::airborne>(
-        switch_on<sig::rebound>(laws::TorqueMap<double, Robot, Src>{robot}, laws::TakeoffSpinNull<Src>{robot, tp}),
+        switch_on<sig::rebound>(laws::TorqueMap<double, Robot, Src>{robot}, laws::TakeoffSpinNull{robot, tp}),
         flight_law<Src>(o, robot));
   } else {
     return switch_on<sig::airborne>(laws::TorqueMap<double, Robot, Src>{robot}, flight_law<Src>(o, robot));
@@ -503,6 +503,14 @@ inline HosmVariantSummary summarize_variant(const HosmVariantRun& run, const Hos
     s.hop_touchdown_s = s.flights.front().touchdown_s;
     s.hop_max_foot_height_m = s.flights.front().max_foot_height_m;
     t_second = s.flights.front().touchdown_s;
+    for (const auto& e : run.events) {
+      if (std::string_view(e.name) != "liftoff" || e.t != s.flights.front().liftoff_s) continue;
+      const hosm_detail::Robot robot{o.robot};
+      const Eigen::Matrix<double, 5, 1> q = e.x_before.head<5>(), dq = e.x_before.segment<5>(5);
+      const Eigen::Vector2d c = robot.com(q) - q.head<2>(), vc = robot.com_velocity(q, dq);
+      s.hop_liftoff_Hc_Nms =
+          robot.angular_momentum_about_foot(q, dq) - robot.total_mass() * (c(0) * vc(1) - c(1) * vc(0));
+    }
   }
   double q2min = 0.0, qamin = 0.0, qamax = 0.0;
   std::optional<double> q2min2;

@@ -57,6 +57,7 @@ map() {
 map hosm     variants.hosm
 map unbroken variants.unbroken
 map measured variants.measured
+map hosm-takeoff variants.hosm landing_law=takeoff_stance_effort
 
 # Every map's counts and survival area in one file.
 "$python" - "$out" "$docs/maps.json" "${maps[@]}" <<'EOF'

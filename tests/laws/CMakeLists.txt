@@ -30,3 +30,5 @@ monopod_test(NAME laws_frank_step_planner_alloc SOURCES test_frank_step_planner_
 target_include_directories(laws_frank_step_planner_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The flight foot-placement landing law (laws/landing_flight.hpp).
 monopod_test(NAME laws_landing_flight SOURCES test_landing_flight.cpp LABEL unit)
+# The take-off law of the HOSM landing (laws/landing_takeoff.hpp).
+monopod_test(NAME laws_landing_takeoff SOURCES test_landing_takeoff.cpp LABEL unit)

@@ -19,3 +19,5 @@ monopod_test(NAME test_frank_hopping_scenario SOURCES test_frank_hopping_scenari
 monopod_test(NAME test_frank_step_length_scenario SOURCES test_frank_step_length_scenario.cpp LABEL scenario)
 # The flight landing law of hosm-spring-failure against the paper's.
 monopod_test(NAME test_hosm_landing_law SOURCES test_hosm_landing_law.cpp LABEL scenario)
+# The take-off law (no spin at lift-off) with the flight law, against the paper's landing.
+monopod_test(NAME test_hosm_takeoff_law SOURCES test_hosm_takeoff_law.cpp LABEL scenario)

@@ -47,3 +47,32 @@ TEST_CASE("a closed-loop tick with the flight foot-placement law switched in all
   CHECK(hd::PhasePlant::in_flight(loop.state().mode));
   CHECK(get<sig::airborne>(loop.bus()) == 1.0);
 }
+
+TEST_CASE("a closed-loop tick with the take-off law and the flight law switched in allocates nothing") {
+  namespace hd = scenarios::hosm_detail;
+  scenarios::HosmSpringFailureParams o;
+  o.landing_law = scenarios::HosmLandingLaw::takeoff_stance_effort;
+  const hd::PhasePlant plant = hd::phase_plant(o, hd::hosm_plant(o));
+  const auto plan = scenarios::hosm_tracking(o);
+  const auto stage = hd::torque_stage<laws::SpringSource::signal, true>(o, plant.model());
+  const auto ctrl =
+      hd::hosm_controller<laws::HosmStep::implicit, laws::RegressorModel::pinned>(o, plant.model(), plan, stage);
+  integrators::AdaptiveOptions io;
+  io.rtol = o.rtol;
+  io.atol = o.atol;
+  sim::ClosedLoop loop{plant, ctrl, integrators::ImplicitTrapezoidal<hd::PhasePlant::state_size>{io},
+                       {o.tick, sim::Mode::continuous, 1}};
+  loop.reset(0.0, scenarios::hosm_touchdown(plant.model(), o));
+  // 0.1 s: the failure and the spring's largest compression (the rebound phase from about 0.075 s)
+  bool rebound = false;
+  CHECK_NO_ALLOC(for (int k = 0; k < 100; ++k) {
+    CHECK(loop.step() == Fault::none);
+    rebound = rebound || get<sig::rebound>(loop.bus()) == 1.0;
+  });
+  CHECK(rebound);
+  CHECK(hd::PhasePlant::in_rebound(loop.state().mode));
+  // on to 0.3 s: the located lift-off, then the flight law
+  CHECK_NO_ALLOC(for (int k = 0; k < 200; ++k) CHECK(loop.step() == Fault::none));
+  CHECK(hd::PhasePlant::in_flight(loop.state().mode));
+  CHECK_FALSE(hd::PhasePlant::in_rebound(loop.state().mode));
+}
