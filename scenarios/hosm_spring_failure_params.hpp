@@ -30,7 +30,11 @@ MONOPOD_CHOICES(HosmRegressor, floating, pinned)
 // (momenta of x, y, q1, q3 kept: a spring still extending launches the rigid robot), or a lock
 // with the foot held too (momenta of q1 and q3 kept, the foot's velocity zero).
 MONOPOD_CHOICES(HosmRigidStart, lock, foot_held)
-MONOPOD_CHOICES(HosmLandingLaw, paper, flight_zero_momentum, flight_com_over_foot, flight_stance_effort)
+// takeoff_stance_effort adds laws::TakeoffSpinNull in the rebound of each landing stance (from
+// the spring's largest compression to the lift-off: no spin about the CoM when the foot leaves)
+// to the least-stance-effort flight law (docs/modeling.md, "A take-off law: no spin at lift-off").
+MONOPOD_CHOICES(HosmLandingLaw, paper, flight_zero_momentum, flight_com_over_foot, flight_stance_effort,
+                takeoff_stance_effort)
 
 // Gamba, Leite & Featherstone, Section VI. touchdown_q2: docs/modeling.md ("HOSM scenario",
 // the touchdown reconstruction); the failure at 0.0114 s is out of reach from the rest length.
@@ -62,9 +66,11 @@ struct HosmSpringFailureParams {
     (HosmRigidStart, rigid_start, HosmRigidStart::lock, "", any,
      "rigid run's start from the springy state: instantaneous lock of joint 2, or with the foot held too"),
     (HosmLandingLaw, landing_law, HosmLandingLaw::paper, "", any,
-     "hip torque in flight: the paper's stance law throughout, or the flight foot-placement law"),
+     "hip torque in flight: the paper's stance law throughout, or the flight foot-placement law (takeoff_: with the take-off law in each rebound)"),
     (double, landing_wn, 25.0, "rad/s", positive, "flight law: bandwidth of the foot-placement loop"),
     (double, landing_zeta, 1.0, "-", positive, "flight law: damping ratio of the foot-placement loop"),
+    (double, takeoff_rate, 50.0, "1/s", positive,
+     "take-off law (takeoff_stance_effort): decay rate of the spin about the CoM in the rebound"),
     (double, stop_at, 0.0, "s", non_negative, "end the springy runs here (0: at the end of the command)"),
     (robots::SpringyDipParams<double>, robot, robots::presets::hosm(), "", any,
      "robot before the failure (thin rods, K = 2000, D = 16)"),
@@ -83,6 +89,7 @@ struct HosmVariantSummary {
     (opt, hop_liftoff_s, {}, "s", any, "first lift-off (null: no hop)"),
     (opt, hop_touchdown_s, {}, "s", any, "touchdown that ends the hop"),
     (opt, hop_max_foot_height_m, {}, "m", any, "highest foot point in the hop"),
+    (opt, hop_liftoff_Hc_Nms, {}, "N m s", any, "angular momentum about the CoM at the hop's lift-off (constant in the flight)"),
     (opt, second_landing_max_compression_m, {}, "m", any, "largest compression after the hop, before tracking"),
     (opt, settle_time_s, {}, "s", any,
      "at rest after the second landing, before tracking: |q1'|, |q3'| < 0.05 rad/s, |q2'| < 5 mm/s (null: never)"),
@@ -161,7 +168,7 @@ struct HosmLandingMapParams {
     (double, speed_min, 3.0, "m/s", positive, "lowest touchdown speed"),
     (double, speed_max, 6.0, "m/s", positive, "highest touchdown speed"),
     (int, speed_steps, 7, "-", positive, "speeds in the grid"),
-    (HosmLandingLaw, landing_law, HosmLandingLaw::flight_stance_effort, "", any,
+    (HosmLandingLaw, landing_law, HosmLandingLaw::takeoff_stance_effort, "", any,
      "the landing law mapped beside the paper's (base.landing_law is not used)"),
     (double, horizon, 2.0, "s", positive, "a cell survives if the robot is up at this time"),
     (HosmSpringFailureParams, base, {}, "", any, "everything else, as in hosm-spring-failure"))
