@@ -5,6 +5,8 @@
 // median_us and max_us over all timed calls of all iterations, calls, evaluations_max.
 // BM_FrankStepPrediction is one prediction (stance + impacts + flight) from the first state,
 // the unit a planner call is made of (a call is about grid + Nelder-Mead predictions).
+// Both run twice: full_model:1 with the stance rows from the model's 6x6 H and C (the
+// baseline), full_model:0 with the closed-form rows the planner uses.
 #include <algorithm>
 #include <chrono>
 #include <vector>
@@ -31,9 +33,16 @@ const Recorded& recorded() {
 }
 }  // namespace
 
+// state.range(0) = 1: the stance rows from the model's 6x6 H and C (the reference path,
+// FrankStepPredictor::with_full_model_stance), 0: the closed-form rows the planner uses.
+laws::FrankStepPredictor bench_predictor(const scenarios::FrankStepLengthParams& o, bool full_model) {
+  const auto pred = scenarios::frank_step_detail::predictor(o);
+  return full_model ? pred.with_full_model_stance() : pred;
+}
+
 static void BM_FrankStepPlanner(benchmark::State& state) {
   const auto& rec = recorded();
-  const laws::FrankStepPlanner planner{scenarios::frank_step_detail::predictor(rec.o)};
+  const laws::FrankStepPlanner planner{bench_predictor(rec.o, state.range(0) != 0)};
   std::vector<double> us;
   us.reserve(rec.plans.size() * 64);
   int ev = 0;
@@ -55,16 +64,16 @@ static void BM_FrankStepPlanner(benchmark::State& state) {
   state.counters["calls"] = static_cast<double>(us.size());
   state.counters["evaluations_max"] = ev;
 }
-BENCHMARK(BM_FrankStepPlanner)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_FrankStepPlanner)->ArgName("full_model")->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 static void BM_FrankStepPrediction(benchmark::State& state) {
   const auto& rec = recorded();
-  const auto pred = scenarios::frank_step_detail::predictor(rec.o);
+  const auto pred = bench_predictor(rec.o, state.range(0) != 0);
   const auto& p = rec.plans.front();
   const auto td = pred.flight(p.q, p.v, pred.touchdown_angle(p.q, p.v));
   const laws::SlipPlan plan = p.result.plan;
   for (auto _ : state) benchmark::DoNotOptimize(pred.predict(td, plan));
 }
-BENCHMARK(BM_FrankStepPrediction)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FrankStepPrediction)->ArgName("full_model")->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 }  // namespace monopod::bench

@@ -86,6 +86,14 @@ class FrankStepPredictor {
   const SlipProfileParams& profile_params() const noexcept { return prof_; }
   const HipPfl& hip() const noexcept { return hip_; }
   const FlightBodyConstants& flight_constants() const noexcept { return body_; }
+  // The same predictor with the stance rows taken from the model's 6x6 H and C
+  // (reduced_stance_full_model): the reference the closed form is tested and benchmarked
+  // against; not used by the planner in the loop.
+  FrankStepPredictor with_full_model_stance() const {
+    FrankStepPredictor p = *this;
+    p.full_model_stance_ = true;
+    return p;
+  }
 
   // Eq. (22) from the hip's forward velocity.
   double touchdown_angle(const Vec6& q, const Vec6& v) const {
@@ -165,7 +173,12 @@ class FrankStepPredictor {
       ph = body.phi.back();
       dph = body.dphi.back();
     }
-    if (!p_.paper_stance) reduced_stance(td, prof, plan.u_tilde, T, th, dth, ph, dph);
+    if (!p_.paper_stance) {
+      if (full_model_stance_)
+        reduced_stance_full_model(td, prof, plan.u_tilde, T, th, dth, ph, dph);
+      else
+        reduced_stance(td, prof, plan.u_tilde, T, th, dth, ph, dph);
+    }
     const auto Lto = prof.at(T);
     Vec6 q, vm;
     q << td.q(F::ix), 0.0, th, ph, r.l0, 0.0;
@@ -188,9 +201,46 @@ class FrankStepPredictor {
   // The leg and body rows of the stance dynamics (robots/frank.hpp, foot pinned) with L(t)
   // prescribed by the profile (HOPFL enforces it) and u_hip the hip law (eq. 19) with u~:
   //   [H_tt H_tp; H_pt H_pp] (theta'', phi'') = (tau - C)_(theta, phi) - H_(theta/phi, L) L''
-  // no small-angle step; RK4 with stance_steps steps from the touchdown to T.
+  // no small-angle step; RK4 with stance_steps steps from the touchdown to T. The rows are
+  // evaluated in closed form (StanceRows, four sines and cosines per evaluation) instead of
+  // the model's 6x6 H and C (reduced_stance_full_model: the same integration, the reference
+  // the closed form is tested against, laws_frank_step_planner).
   void reduced_stance(const Touchdown& td, const SlipLegProfile& prof, double u_tilde, double T, double& th, double& dth,
                       double& ph, double& dph) const {
+    // The profile and the hip law's L-dependent coefficients depend on time only: evaluated
+    // once per RK4 node (t_k, t_k + h/2; the step's end is the next step's start), 2n + 1
+    // times instead of 4n, at the same instants as the full-model path.
+    const auto node = [&](double tau) {
+      LegNode o;
+      const auto L = prof.at(tau);
+      o.L = L(0);
+      o.dL = L(1);
+      o.ddL = L(2);
+      double omp, ka;
+      hip_.coefficients(o.L, o.om, o.xi, omp, ka);
+      return o;
+    };
+    Eigen::Vector4d y{td.q(F::itheta), td.q(F::iphi), td.v(F::itheta), td.v(F::iphi)};
+    const int n = p_.stance_steps;
+    const double h = T / n;
+    double t = 0;
+    LegNode a = node(t);
+    for (int i = 0; i < n; ++i, t += h) {
+      const LegNode m = node(t + 0.5 * h), b = node(t + h);
+      const Eigen::Vector4d k1 = stance_acceleration(y, a, u_tilde);
+      const Eigen::Vector4d k2 = stance_acceleration(y + 0.5 * h * k1, m, u_tilde);
+      const Eigen::Vector4d k3 = stance_acceleration(y + 0.5 * h * k2, m, u_tilde);
+      const Eigen::Vector4d k4 = stance_acceleration(y + h * k3, b, u_tilde);
+      y += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      a = b;
+    }
+    th = y(0);
+    ph = y(1);
+    dth = y(2);
+    dph = y(3);
+  }
+  void reduced_stance_full_model(const Touchdown& td, const SlipLegProfile& prof, double u_tilde, double T, double& th,
+                                 double& dth, double& ph, double& dph) const {
     const double nkt = robot_.params().N * robot_.params().Kt;
     const auto acc = [&](double tau, const Eigen::Vector4d& y) {
       const auto L = prof.at(tau);
@@ -206,6 +256,67 @@ class FrankStepPredictor {
       const double det = a * d - b * b;
       return Eigen::Vector4d{y(2), y(3), (d * b0 - b * b1) / det, (a * b1 - b * b0) / det};
     };
+    integrate_stance(td, T, acc, th, dth, ph, dph);
+  }
+
+  // The entries of the stance model that the (theta, phi) rows need, foot pinned (x' = y' = 0;
+  // La and La' enter neither row): with s = sin(theta - phi), c = cos(theta - phi),
+  //   H_tt = ml d^2 + Jl + mB L^2,  H_tp = mB L l1 c,  H_pp = mB l1^2 + JB,
+  //   H_tL = 0,  H_pL = mB l1 s,
+  //   C_t = 2 mB L L' theta' + mB L l1 phi'^2 s - g (ml d + mB L) sin(theta),
+  //   C_p = mB l1 (2 L' theta' c - L theta'^2 s) - g mB l1 sin(phi),
+  // robots/frank.hpp's H and C restricted to these rows and columns (tested to 1e-12).
+  struct StanceRows {
+    double Htt = 0, Htp = 0, Hpp = 0, HtL = 0, HpL = 0, Ct = 0, Cp = 0;
+  };
+  // (Each product in the order robots/frank.hpp forms it, so that the two agree to the bit.)
+  StanceRows stance_rows(double th, double ph, double L, double dth, double dph, double dL) const {
+    const auto& r = robot_.params();
+    const double s = std::sin(th - ph), c = std::cos(th - ph);
+    const double dth2 = dth * dth, dph2 = dph * dph;
+    StanceRows o;
+    o.Htt = r.ml * r.d_leg * r.d_leg + r.Jl + r.mB * L * L;
+    o.Htp = r.mB * L * r.l1 * c;
+    o.Hpp = r.mB * r.l1 * r.l1 + r.JB;
+    o.HpL = r.mB * r.l1 * s;
+    o.Ct = 2.0 * r.mB * L * dL * dth + r.mB * L * r.l1 * dph2 * s - r.g * (r.ml * r.d_leg + r.mB * L) * std::sin(th);
+    o.Cp = r.mB * r.l1 * (2.0 * dL * dth * c - L * dth2 * s) - r.g * r.mB * r.l1 * std::sin(ph);
+    return o;
+  }
+  // (theta', phi', theta'', phi'') of the stance with L, L', L'' prescribed and the hip law
+  // (eq. 19, HipPfl::current with u~) in the loop.
+  Eigen::Vector4d stance_acceleration(double th, double ph, double L, double dth, double dph, double dL, double ddL,
+                                      double u_tilde) const {
+    LegNode n;
+    n.L = L;
+    n.dL = dL;
+    n.ddL = ddL;
+    double omp, ka;
+    hip_.coefficients(L, n.om, n.xi, omp, ka);
+    return stance_acceleration(Eigen::Vector4d{th, ph, dth, dph}, n, u_tilde);
+  }
+
+ private:
+  // The leg's prescribed (L, L', L'') at one instant and the hip law's Omega_theta(L), xi(L).
+  struct LegNode {
+    double L = 0, dL = 0, ddL = 0, om = 0, xi = 0;
+  };
+  // y = (theta, phi, theta', phi').
+  Eigen::Vector4d stance_acceleration(const Eigen::Vector4d& y, const LegNode& n, double u_tilde) const {
+    const double th = y(0), ph = y(1), dth = y(2), dph = y(3);
+    const StanceRows m = stance_rows(th, ph, n.L, dth, dph, n.dL);
+    const auto& r = robot_.params();
+    const double ut = u_tilde + hip_.params().k_phi * ph + hip_.params().k_dphi * dph;
+    const double tau = r.N * r.Kt * ((-n.xi * (ph - th) + ut) / n.om);  // N Kt u_hip, eq. (19)
+    const double b0 = -tau - m.Ct - m.HtL * n.ddL;
+    const double b1 = tau - m.Cp - m.HpL * n.ddL;
+    const double det = m.Htt * m.Hpp - m.Htp * m.Htp;
+    return {dth, dph, (m.Hpp * b0 - m.Htp * b1) / det, (m.Htt * b1 - m.Htp * b0) / det};
+  }
+
+  template <class Acc>
+  void integrate_stance(const Touchdown& td, double T, const Acc& acc, double& th, double& dth, double& ph,
+                        double& dph) const {
     Eigen::Vector4d y{td.q(F::itheta), td.q(F::iphi), td.v(F::itheta), td.v(F::iphi)};
     const int n = p_.stance_steps;
     const double h = T / n;
@@ -223,8 +334,8 @@ class FrankStepPredictor {
     dph = y(3);
   }
 
- private:
   F robot_;
+  bool full_model_stance_ = false;
   SlipProfileParams prof_;
   StepPlannerParams p_;
   HipPfl hip_;

@@ -93,25 +93,44 @@ class SlipLegProfile {
     return r;
   }
   double length(double tau) const { return at(tau)(0); }
+  // L_lin(tau), the piecewise linear part of eq. (13) (the active SLIP's actuator travel
+  // without its L_nl: robots::ActiveSlip::slip_input).
+  double linear_part(double tau) const {
+    const Piece& q = pieces_[static_cast<std::size_t>(piece_at(tau))];
+    return q.Llin0 + q.slope * (tau - q.t0);
+  }
 
   // The take-off time: the first tau in (0, t_max] where L rises through l0 (NaN: none).
-  // Scan at 8 ms, then bisection (36 halvings: 1e-13 s).
+  // Scan at 8 ms for the first bracket, then safeguarded Newton on L - l0 inside it (L' from
+  // the same closed form; a step that leaves the bracket bisects instead), at most 60
+  // iterations, to a step below 1e-15 s or a bracket below 1e-14 s: the root to round-off
+  // (the bisection this replaces took 36 halvings to 1e-13 s; this takes about 5 evaluations).
   double takeoff_time(double t_max = 0.5) const {
     constexpr double dt = 0.008;
     double ta = 1e-4, ga = length(ta) - l0_;
     for (double tb = ta + dt; tb <= t_max + 1e-12; tb += dt) {
       const double gb = length(tb) - l0_;
-      if (ga < 0 && gb >= 0) {
-        for (int k = 0; k < 36; ++k) {
-          const double tm = 0.5 * (ta + tb);
-          (length(tm) - l0_ < 0 ? ta : tb) = tm;
-        }
-        return 0.5 * (ta + tb);
-      }
+      if (ga < 0 && gb >= 0) return refine_root(ta, tb);
       ta = tb;
       ga = gb;
     }
     return NAN;
+  }
+  // The root of L - l0 in [ta, tb] with L(ta) < l0 <= L(tb).
+  double refine_root(double ta, double tb) const {
+    double x = tb;
+    for (int k = 0; k < 60; ++k) {
+      const auto r = at(x);
+      const double gx = r(0) - l0_;
+      if (gx == 0) return x;
+      (gx < 0 ? ta : tb) = x;
+      double xn = r(1) > 0 ? x - gx / r(1) : NAN;
+      if (!(xn > ta && xn < tb)) xn = 0.5 * (ta + tb);
+      const double step = std::abs(xn - x);
+      x = xn;
+      if (step < 1e-15 || tb - ta < 1e-14) break;
+    }
+    return x;
   }
 
   // The SLIP angle along the profile (eq. 12 per piece, eq. 20's u~ carried through the

@@ -21,6 +21,7 @@
 #include <monopod/laws/frank_flight_law.hpp>
 #include <monopod/laws/frank_step_planner.hpp>
 #include <monopod/laws/hopfl.hpp>
+#include <monopod/robots/active_slip.hpp>
 #include <monopod/robots/frank_plant.hpp>
 #include <monopod/scenarios/frank_hopping.hpp>
 #include <monopod/scenarios/frank_step_length_params.hpp>
@@ -250,15 +251,51 @@ inline StepRunSummary summarize_raibert(const frank_hopping_detail::RunResult& r
   return summarize_steps(ev, rows, nullptr, r.fell, o);
 }
 
-// Fig. 3: the SLIP series against numerical SLIP stance over a grid of touchdown states
-// (leg angle, angle rate, leg rate), the planner's order and profile (plan = mid-grid). The
-// error is the leg angle's at take-off; the worst and the grid size.
+// The active SLIP (robots/active_slip.hpp, eqs. 1-2) of the planner's profile: the point
+// mass FRANK's mB, k = mB omega^2 (the profile's leg frequency), rest length l0.
+inline robots::ActiveSlip<double> slip_model(const FrankStepLengthParams& o) {
+  return robots::ActiveSlip<double>{
+      robots::ActiveSlipParams{o.robot.mB, o.robot.mB * o.profile.omega * o.profile.omega, o.robot.l0, o.robot.g}};
+}
+// The model's stance from a touchdown (theta0, theta0', L = l0, L' = Ltd) under eq. (13)'s
+// input with the profile's L_lin (so that L follows the profile): RK4 with n steps to T;
+// visit(i, t, q, v) before each step and after the last (i = 0..n).
+template <class Visit>
+void slip_model_stance(const robots::ActiveSlip<double>& model, const laws::SlipLegProfile& prof, double th0,
+                       double dth0, double Ltd, double T, int n, Visit&& visit) {
+  using V2 = Eigen::Vector2d;
+  V2 q{th0, model.params().l0}, v{dth0, Ltd};
+  const double h = T / n;
+  const auto f = [&](double tt, const V2& a, const V2& b, V2& da, V2& db) {
+    da = b;
+    db = model.stance_acceleration(a, b, model.slip_input(a, b, prof.linear_part(tt)));
+  };
+  double t = 0;
+  for (int i = 0; i < n; ++i, t = i * h) {
+    visit(i, t, q, v);
+    V2 k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v;
+    f(t, q, v, k1q, k1v);
+    f(t + h / 2, q + h / 2 * k1q, v + h / 2 * k1v, k2q, k2v);
+    f(t + h / 2, q + h / 2 * k2q, v + h / 2 * k2v, k3q, k3v);
+    f(t + h, q + h * k3q, v + h * k3v, k4q, k4v);
+    q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+  }
+  visit(n, T, q, v);
+}
+
+// Fig. 3: the SLIP series against the active SLIP model's numerical stance over a grid of
+// touchdown states (leg angle, angle rate, leg rate), the planner's order and profile (plan =
+// mid-grid). The error is the leg angle's at take-off; the worst and the grid size; and the
+// largest gap between the model's leg length and the profile's (eq. 13 makes it round-off).
 struct SlipGridError {
   double max_error_rad = 0;
+  double max_leg_gap_m = 0;
   int points = 0;
 };
 inline SlipGridError slip_series_grid_error(const FrankStepLengthParams& o) {
   SlipGridError out;
+  const auto model = slip_model(o);
   const laws::SlipPlan plan{0.5 * (o.planner.La0_min + o.planner.La0_max), 0.5 * (o.planner.ts_min + o.planner.ts_max), 0.0};
   for (double th0 : {-0.25, -0.15, -0.05, 0.05})
     for (double dth0 : {0.5, 1.0, 1.5, 2.0})
@@ -270,25 +307,14 @@ inline SlipGridError slip_series_grid_error(const FrankStepLengthParams& o) {
         prof.angle_series(th0, dth0, 0.0, o.robot.g, prof.piece_at(T), series);
         double th, dth;
         prof.angle(series, T, th, dth);
-        // RK4 of theta'' = (g sin theta - 2 L' theta') / L along the same L(t), 1e-5 s steps
-        const int n = static_cast<int>(std::ceil(T / 1e-5));
-        const double h = T / n;
-        double y0 = th0, y1 = dth0, t = 0;
-        const auto f = [&](double tt, double a, double b, double& da, double& db) {
-          const auto L = prof.at(tt);
-          da = b;
-          db = (o.robot.g * std::sin(a) - 2.0 * L(1) * b) / L(0);
-        };
-        for (int i = 0; i < n; ++i, t += h) {
-          double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
-          f(t, y0, y1, k1a, k1b);
-          f(t + h / 2, y0 + h / 2 * k1a, y1 + h / 2 * k1b, k2a, k2b);
-          f(t + h / 2, y0 + h / 2 * k2a, y1 + h / 2 * k2b, k3a, k3b);
-          f(t + h, y0 + h * k3a, y1 + h * k3b, k4a, k4b);
-          y0 += h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
-          y1 += h / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
-        }
-        out.max_error_rad = std::max(out.max_error_rad, std::abs(th - y0));
+        // the model's stance along the same L(t), 1e-5 s steps
+        double th_model = th0;
+        slip_model_stance(model, prof, th0, dth0, Ltd, T, static_cast<int>(std::ceil(T / 1e-5)),
+                          [&](int, double t, const Eigen::Vector2d& q, const Eigen::Vector2d&) {
+                            th_model = q(0);
+                            out.max_leg_gap_m = std::max(out.max_leg_gap_m, std::abs(q(1) - prof.length(t)));
+                          });
+        out.max_error_rad = std::max(out.max_error_rad, std::abs(th - th_model));
         ++out.points;
       }
   return out;

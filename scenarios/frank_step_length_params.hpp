@@ -101,7 +101,7 @@ struct FrankStepLengthSummary {
     (opt, current_saturated_fraction, {}, "-", any, "planner run: ticks with a clipped current"),
     (opt, prediction_error_max_pct, {}, "%", any, "largest 100 |S - S_predicted| / S_r: the approximations' share"),
     (opt, slip_approx_max_error, {}, "deg", any,
-     "SLIP series (order 1) vs numerical SLIP stance: largest leg-angle error at take-off over the touchdown grid"),
+     "SLIP series (order 1) vs the active SLIP model's numerical stance: largest leg-angle error at take-off over the touchdown grid"),
     (opt, slip_approx_grid_points, {}, "-", any, "touchdown states in that grid"),
     (opt, body_approx_max_error, {}, "deg", any,
      "largest |phi approximated - phi simulated| at take-off (eq. 21) and at touchdown (eq. 16) over the measured hops"),

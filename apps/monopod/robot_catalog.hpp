@@ -10,6 +10,7 @@
 #include <tuple>
 #include <vector>
 
+#include <monopod/robots/active_slip.hpp>
 #include <monopod/robots/frank.hpp>
 #include <monopod/robots/presets.hpp>
 #include <monopod/robots/rigid_dip.hpp>
@@ -53,7 +54,21 @@ struct FrankEntry {
   static model make(const params& p) { return model{p}; }
 };
 
-using RobotCatalog = std::tuple<SpringyDipEntry, RigidDipEntry, FrankEntry>;
+// The active SLIP (Terry, Piovan & Byl, eqs. 1-2) in stance: q = (theta, L) about the foot.
+struct ActiveSlipEntry {
+  static constexpr std::string_view name = "active-slip";
+  static constexpr std::string_view description =
+      "the active SLIP (Terry, Piovan & Byl, eqs. 1-2) in stance, FRANK's mB, K, l0; q = (theta, L) about the foot";
+  using params = robots::ActiveSlipParams;
+  using model = robots::ActiveSlip<double>;
+  static params preset(std::string_view name) {
+    if (name.empty() || name == "frank") return params{};
+    throw std::invalid_argument("unknown preset '" + std::string(name) + "' for active-slip, accepted: frank");
+  }
+  static model make(const params& p) { return model{p}; }
+};
+
+using RobotCatalog = std::tuple<SpringyDipEntry, RigidDipEntry, FrankEntry, ActiveSlipEntry>;
 
 inline std::vector<std::string> robot_names() {
   std::vector<std::string> names;

@@ -2,14 +2,21 @@
 // integration (RK4 at 2e-5 s, its own error below 1e-13) of the ODE it expands,
 //     u'' = ((g + L'') / L) u + u~ L,   L = r + eps (a cos(w t + beta) + v t),
 // the order-N truncation's error falls as eps^(N+1): halving eps divides it by about
-// 2^(N+1) (checked: ratio above 0.6 * 2^(N+1) on two halvings, N = 0..3). Against the full
-// nonlinear SLIP angle equation (sin theta kept), the error is what the small-angle step
-// adds: reported, and bounded for a FRANK-sized stance.
+// 2^(N+1) (checked: ratio above 0.6 * 2^(N+1) on two halvings, N = 0..3; this ODE carries the
+// hip law's u~ forcing, which the SLIP model has no input for). The same order test on the
+// active SLIP model itself (robots/active_slip.hpp, eqs. 1-2, its stance integrated by RK4
+// with eq. 13's input making L follow r + eps f): at touchdown angles of 1e-5 rad, where the
+// small-angle step's relative error (theta^2/6) is below 1e-9, the series' truncation error
+// falls as eps^(N+1) there too. At FRANK-sized angles, against the same model, the error is
+// what the small-angle step adds: reported, and bounded. The leg profile's take-off time is
+// the root of L - l0 to round-off.
 #include <doctest/doctest.h>
 
 #include <cmath>
 
+#include <monopod/laws/slip_leg_profile.hpp>
 #include <monopod/laws/slip_series.hpp>
+#include <monopod/robots/active_slip.hpp>
 
 using namespace monopod;
 
@@ -48,7 +55,78 @@ struct Ode {
     }
   }
 };
+// The active SLIP's stance (robots::ActiveSlip, the model's H, C, B and spring through
+// its generic forward dynamics) with the leg rest length l0 = r and eq. (13)'s input
+// La = eps v t + L_nl, so that L = r + eps (a cos(w t + beta) + v t) (k = m w^2): RK4 at h.
+struct ModelStance {
+  robots::ActiveSlip<double> model;
+  double v_eps;  // eps v
+  Eigen::Vector2d q, dq;
+  double t = 0;
+  ModelStance(double r, double w, double g, double a_eps, double beta, double v_eps_, double th0, double dth0)
+      : model{robots::ActiveSlipParams{7.59, 7.59 * w * w, r, g}}, v_eps{v_eps_} {
+    q << th0, r + a_eps * std::cos(beta);
+    dq << dth0, -a_eps * w * std::sin(beta) + v_eps;
+  }
+  void advance(double T, double h = 2e-5) {
+    const int n = static_cast<int>(std::ceil(T / h));
+    const double hh = T / n;
+    const auto f = [&](double tt, const Eigen::Vector2d& a, const Eigen::Vector2d& b, Eigen::Vector2d& da,
+                       Eigen::Vector2d& db) {
+      da = b;
+      db = model.stance_acceleration(a, b, model.slip_input(a, b, v_eps * tt));
+    };
+    for (int i = 0; i < n; ++i, t += hh) {
+      Eigen::Vector2d k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v;
+      f(t, q, dq, k1q, k1v);
+      f(t + hh / 2, q + hh / 2 * k1q, dq + hh / 2 * k1v, k2q, k2v);
+      f(t + hh / 2, q + hh / 2 * k2q, dq + hh / 2 * k2v, k3q, k3v);
+      f(t + hh, q + hh * k3q, dq + hh * k3v, k4q, k4v);
+      q += hh / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+      dq += hh / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    }
+  }
+};
 }  // namespace
+
+TEST_CASE("slip series: the order-N truncation's error falls as eps^(N+1) on the active SLIP model") {
+  const double r = 0.5, a0 = 0.12, v0 = 0.3, w = 17.7, beta = 0.4, g = 9.81, T = 0.18;
+  const double th0 = -1e-5, dth0 = 1.2e-4;
+  double err[3][4];
+  const double eps[3] = {0.4, 0.2, 0.1};
+  for (int e = 0; e < 3; ++e) {
+    laws::SlipSeries<3> s;
+    laws::SlipSeries<3>::Input in;
+    in.r = r;
+    in.a = eps[e] * a0;
+    in.w = w;
+    in.beta = beta;
+    in.v = eps[e] * v0;
+    in.g = g;
+    ModelStance m{r, w, g, in.a, beta, in.v, th0, dth0};
+    in.u0 = m.q(1) * th0;
+    in.du0 = m.dq(1) * th0 + m.q(1) * dth0;
+    REQUIRE(s.compute(in));
+    for (int N = 0; N <= 3; ++N) err[e][N] = 0.0;
+    for (int k = 1; k <= 12; ++k) {
+      m.advance(T / 12);
+      const double t = k * T / 12;
+      CHECK(std::abs(m.q(1) - s.leg(t)) < 1e-11);  // eq. (13) makes the leg follow the profile
+      for (int N = 0; N <= 3; ++N) {
+        double th, dth;
+        s.angle(t, th, dth, N);
+        err[e][N] = std::max(err[e][N], std::abs(th - m.q(0)) / std::abs(th0));
+      }
+    }
+  }
+  for (int N = 0; N <= 3; ++N) {
+    const double r1 = err[0][N] / err[1][N], r2 = err[1][N] / err[2][N];
+    MESSAGE("model, order " << N << ": relative error " << err[0][N] << ", " << err[1][N] << ", " << err[2][N]
+                            << " (ratios " << r1 << ", " << r2 << ", expected " << std::pow(2.0, N + 1) << ")");
+    CHECK(r1 > 0.6 * std::pow(2.0, N + 1));
+    CHECK(r2 > 0.6 * std::pow(2.0, N + 1));
+  }
+}
 
 TEST_CASE("slip series: the order-N truncation's error falls as eps^(N+1)") {
   const double r = 0.5, a0 = 0.12, v0 = 0.3, w = 17.7, beta = 0.4, g = 9.81, ut = 4.0, T = 0.18;
@@ -95,8 +173,8 @@ TEST_CASE("slip series: the order-N truncation's error falls as eps^(N+1)") {
   for (int N = 1; N <= 3; ++N) CHECK(err[2][N] < err[2][N - 1]);
 }
 
-TEST_CASE("slip series: against the nonlinear SLIP stance, errors of FRANK-sized stances") {
-  // A 0.18 s stance, leg 0.543 m compressing by 5 cm, touchdown at -8 deg and 1.5 rad/s.
+TEST_CASE("slip series: against the active SLIP model, errors of FRANK-sized stances") {
+  // A 0.18 s stance, leg 0.543 m compressing by 5 cm, touchdown at -11..0 deg and 1.5 rad/s.
   double worst = 0;
   for (double th0 : {-0.2, -0.1, 0.0}) {
     laws::SlipSeries<2> s;
@@ -107,17 +185,44 @@ TEST_CASE("slip series: against the nonlinear SLIP stance, errors of FRANK-sized
     in.beta = 0.0;
     in.v = 0.0;
     in.u_tilde = 0.0;
-    Ode ode{in.r, in.a, in.w, in.beta, in.v, in.g, 0.0, true};
     const double dth0 = 1.5;
-    in.u0 = ode.L(0) * th0;
-    in.du0 = ode.dL(0) * th0 + ode.L(0) * dth0;
+    ModelStance m{in.r, in.w, in.g, in.a, in.beta, in.v, th0, dth0};
+    in.u0 = m.q(1) * th0;
+    in.du0 = m.dq(1) * th0 + m.q(1) * dth0;
     REQUIRE(s.compute(in));
-    double y[2] = {th0, dth0};
-    ode.integrate(0.18, y);
+    m.advance(0.18);
     double th, dth;
     s.angle(0.18, th, dth);
-    worst = std::max(worst, std::abs(th - y[0]));
-    MESSAGE("theta0 " << th0 << ": series " << th << " rad, nonlinear " << y[0] << " rad");
+    worst = std::max(worst, std::abs(th - m.q(0)));
+    MESSAGE("theta0 " << th0 << ": series " << th << " rad, model " << m.q(0) << " rad");
   }
   CHECK(worst < 5e-3);
+}
+
+TEST_CASE("slip leg profile: the take-off time is the root of L - l0, to round-off") {
+  // Against a bisection of the same bracket to 200 halvings (the bracket's width is then
+  // below one ulp), over plans and touchdown rates of the planner's range.
+  const laws::SlipProfileParams pp;
+  const double l0 = 0.543;
+  int n = 0;
+  for (double La0 : {-0.02, 0.0, 0.02, 0.06})
+    for (double ts : {0.03, 0.09, 0.2})
+      for (double Ltd : {-0.5, -1.0, -1.6}) {
+        const laws::SlipLegProfile prof{l0, pp, Ltd, laws::SlipPlan{La0, ts, 0.0}};
+        const double T = prof.takeoff_time();
+        if (!std::isfinite(T)) continue;
+        ++n;
+        // the first 8 ms bracket with L(ta) < l0 <= L(tb), as takeoff_time scans
+        double ta = 1e-4;
+        while (!(prof.length(ta) < l0 && prof.length(ta + 0.008) >= l0)) ta += 0.008;
+        double a = ta, b = ta + 0.008;
+        for (int k = 0; k < 200; ++k) {
+          const double m = 0.5 * (a + b);
+          (prof.length(m) - l0 < 0 ? a : b) = m;
+        }
+        CHECK(std::abs(T - 0.5 * (a + b)) < 1e-14);
+        CHECK(std::abs(prof.length(T) - l0) < 1e-14);
+        CHECK(prof.at(T)(1) > 0);  // rising through l0
+      }
+  CHECK(n >= 30);
 }

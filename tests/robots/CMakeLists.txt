@@ -23,3 +23,6 @@ monopod_test(NAME robots_frank SOURCES test_frank.cpp LABEL unit)
 monopod_test(NAME robots_frank_mujoco SOURCES test_frank_mujoco.cpp
              LABEL crosscheck LIBS mujoco::mujoco monopod_support)
 monopod_test(NAME robots_frank_plant SOURCES test_frank_plant.cpp LABEL unit)
+
+# The active SLIP (eqs. 1-2): H and C against the Lagrangian, energy, eq. (13), flight.
+monopod_test(NAME robots_active_slip SOURCES test_active_slip.cpp LABEL unit)

@@ -10,12 +10,15 @@
 //     series' theta are reported, not bounded (several degrees: they neglect the L''
 //     coupling, docs/modeling.md);
 //   - the planner's bounds: every call within its prediction bound;
-//   - the SLIP series against numerical SLIP stance over the touchdown grid within 2 deg of
-//     leg angle at take-off (measured 0.74 deg, order 1: the small-angle step at -14 deg);
+//   - the SLIP series against the active SLIP model's numerical stance (robots/active_slip.hpp
+//     under eq. 13's input) over the touchdown grid within 2 deg of leg angle at take-off
+//     (measured 0.74 deg, order 1: the small-angle step at -14 deg), the model's leg length on
+//     the profile's to 1e-9 m (eq. 13 cancels the nonlinear leg terms; RK4's error);
 //   - Raibert's law alone runs the same hops; its step-length error is reported.
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include <monopod/scenarios/frank_step_length.hpp>
 
@@ -52,4 +55,15 @@ TEST_CASE("frank-step-length: the planner in the loop, shortened") {
   CHECK(r.raibert_ran);
   CHECK(s.raibert.hops == o.hops);
   CHECK(s.raibert.step_length_error_mean_pct);
+}
+
+TEST_CASE("frank-step-length: the SLIP series against the active SLIP model (Fig. 3's grid)") {
+  const scenarios::FrankStepLengthParams o;
+  const auto g = scenarios::frank_step_detail::slip_series_grid_error(o);
+  MESSAGE("series vs model: " << g.max_error_rad * 180.0 / std::numbers::pi << " deg over " << g.points
+                              << " touchdown states; model leg vs profile " << g.max_leg_gap_m << " m");
+  CHECK(g.points > 40);
+  CHECK(g.max_leg_gap_m < 1e-9);
+  CHECK(g.max_error_rad * 180.0 / std::numbers::pi < 2.0);
+  CHECK(g.max_error_rad > 0.0);  // the small-angle step is not exact
 }

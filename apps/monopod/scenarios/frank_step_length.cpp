@@ -1,7 +1,7 @@
 // `monopod run frank-step-length`: FRANK's step-length control (scenarios/frank_step_length.hpp).
 // Writes log.csv (every tick of the planner run), hops.csv (each hop: reference, achieved,
 // predicted, plan), raibert_hops.csv (Raibert's law alone), slip_series.csv (Fig. 3: the
-// series against numerical SLIP stance for one touchdown state), approx.csv (Fig. 4: eq. 21
+// series against the active SLIP model's numerical stance for one touchdown state), approx.csv (Fig. 4: eq. 21
 // in stance and eq. 16 in flight beside the simulation, for the first measured hop) and the
 // summary. Planner wall times go to summary.json's planner_time_* fields only (measured; not
 // in the paper table, whose rows the determinism test compares).
@@ -48,7 +48,7 @@ void write_hops(const scenarios::StepRunSummary& s, const std::filesystem::path&
 }
 
 // Fig. 3: one touchdown state (leg at -8 deg, 1.2 rad/s, leg rate -1.6 m/s), the mid-grid plan:
-// the series of orders 0 and 1 and RK4 of the nonlinear SLIP angle along the same L(t).
+// the series of orders 0, 1 and 2 and the active SLIP model's numerical stance along the same L(t).
 void write_slip_series(const scenarios::FrankStepLengthParams& o, const std::filesystem::path& file) {
   const laws::SlipPlan plan{0.5 * (o.planner.La0_min + o.planner.La0_max), 0.5 * (o.planner.ts_min + o.planner.ts_max), 0.0};
   const laws::SlipLegProfile prof{o.robot.l0, o.profile, -1.6, plan};
@@ -65,31 +65,18 @@ void write_slip_series(const scenarios::FrankStepLengthParams& o, const std::fil
   sim::write_whole_file(file, [&](std::ostream& f) {
     f << "t,L,theta_numerical,theta_series0,theta_series1,theta_series2\n";
     f.precision(10);
-    const int n = 2000;
-    const double h = T / n;
-    double y0 = th0, y1 = dth0, t = 0;
-    const auto rhs = [&](double tt, double a, double b, double& da, double& db) {
-      const auto L = prof.at(tt);
-      da = b;
-      db = (o.robot.g * std::sin(a) - 2.0 * L(1) * b) / L(0);
-    };
-    for (int i = 0; i <= n; ++i, t = i * h) {
-      if (i % 20 == 0) {
-        double th[3], dth;
-        prof.angle(s0, t, th[0], dth);
-        prof.angle(s1, t, th[1], dth);
-        prof.angle(s2, t, th[2], dth);
-        f << t << ',' << prof.length(t) << ',' << y0 << ',' << th[0] << ',' << th[1] << ',' << th[2] << '\n';
-      }
-      if (i == n) break;
-      double k1a, k1b, k2a, k2b, k3a, k3b, k4a, k4b;
-      rhs(t, y0, y1, k1a, k1b);
-      rhs(t + h / 2, y0 + h / 2 * k1a, y1 + h / 2 * k1b, k2a, k2b);
-      rhs(t + h / 2, y0 + h / 2 * k2a, y1 + h / 2 * k2b, k3a, k3b);
-      rhs(t + h, y0 + h * k3a, y1 + h * k3b, k4a, k4b);
-      y0 += h / 6 * (k1a + 2 * k2a + 2 * k3a + k4a);
-      y1 += h / 6 * (k1b + 2 * k2b + 2 * k3b + k4b);
-    }
+    // theta_numerical: the active SLIP model's stance (robots/active_slip.hpp) under eq. (13)'s
+    // input, its leg on the same L(t); RK4, 2000 steps
+    scenarios::frank_step_detail::slip_model_stance(
+        scenarios::frank_step_detail::slip_model(o), prof, th0, dth0, -1.6, T, 2000,
+        [&](int i, double t, const Eigen::Vector2d& q, const Eigen::Vector2d&) {
+          if (i % 20 != 0) return;
+          double th[3], dth;
+          prof.angle(s0, t, th[0], dth);
+          prof.angle(s1, t, th[1], dth);
+          prof.angle(s2, t, th[2], dth);
+          f << t << ',' << prof.length(t) << ',' << q(0) << ',' << th[0] << ',' << th[1] << ',' << th[2] << '\n';
+        });
   });
 }
 
