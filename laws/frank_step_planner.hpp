@@ -86,13 +86,18 @@ class FrankStepPredictor {
   const SlipProfileParams& profile_params() const noexcept { return prof_; }
   const HipPfl& hip() const noexcept { return hip_; }
   const FlightBodyConstants& flight_constants() const noexcept { return body_; }
-  // The same predictor with the stance rows taken from the model's 6x6 H and C
-  // (reduced_stance_full_model): the reference the closed form is tested and benchmarked
-  // against; not used by the planner in the loop.
-  FrankStepPredictor with_full_model_stance() const {
+  // The same predictor on the reference paths: the stance rows from the model's 6x6 H and C
+  // (reduced_stance_full_model) and the take-off time by bisection
+  // (SlipLegProfile::takeoff_time_bisection), the computation before the closed-form rows and
+  // the Newton refinement; what those are tested and benchmarked against. Not used in the loop.
+  FrankStepPredictor with_reference_paths() const {
     FrankStepPredictor p = *this;
-    p.full_model_stance_ = true;
+    p.reference_paths_ = true;
     return p;
+  }
+  // The plan's take-off time (the first return of L to l0).
+  double takeoff_time(const SlipLegProfile& prof) const {
+    return reference_paths_ ? prof.takeoff_time_bisection() : prof.takeoff_time();
   }
 
   // Eq. (22) from the hip's forward velocity.
@@ -150,7 +155,7 @@ class FrankStepPredictor {
   Prediction predict(const Touchdown& td, const SlipPlan& plan, StanceBodyApprox<16>* stance_body = nullptr) const {
     if (!td.ok) return {};
     const SlipLegProfile prof{robot_.params().l0, prof_, td.v(F::iL), plan};
-    return predict(td, plan, prof, prof.takeoff_time(), stance_body);
+    return predict(td, plan, prof, takeoff_time(prof), stance_body);
   }
   // The same with the plan's profile and take-off time already computed (they do not depend
   // on u~: the grid computes them once per (La0, t_s)).
@@ -174,7 +179,7 @@ class FrankStepPredictor {
       dph = body.dphi.back();
     }
     if (!p_.paper_stance) {
-      if (full_model_stance_)
+      if (reference_paths_)
         reduced_stance_full_model(td, prof, plan.u_tilde, T, th, dth, ph, dph);
       else
         reduced_stance(td, prof, plan.u_tilde, T, th, dth, ph, dph);
@@ -335,7 +340,7 @@ class FrankStepPredictor {
   }
 
   F robot_;
-  bool full_model_stance_ = false;
+  bool reference_paths_ = false;
   SlipProfileParams prof_;
   StepPlannerParams p_;
   HipPfl hip_;
@@ -376,7 +381,7 @@ class FrankStepPlanner {
       for (int j = 0; j < p.grid_ts; ++j) {
         SlipPlan s{lerp(p.La0_min, p.La0_max, i, p.grid_La0), lerp(p.ts_min, p.ts_max, j, p.grid_ts), 0.0};
         const SlipLegProfile prof{pred_.robot().params().l0, pred_.profile_params(), td.v(robots::Frank<double>::iL), s};
-        const double T = prof.takeoff_time();
+        const double T = pred_.takeoff_time(prof);
         for (int k = 0; k < p.grid_u; ++k) {
           s.u_tilde = lerp(-p.u_tilde_max, p.u_tilde_max, k, p.grid_u);
           const auto pr = pred_.predict(td, s, prof, T);

@@ -116,6 +116,25 @@ class SlipLegProfile {
     }
     return NAN;
   }
+  // The same scan with 36 halvings of the bracket (1e-13 s) instead: the reference the Newton
+  // refinement is benchmarked against (bench/bench_frank_planner.cpp).
+  double takeoff_time_bisection(double t_max = 0.5) const {
+    constexpr double dt = 0.008;
+    double ta = 1e-4, ga = length(ta) - l0_;
+    for (double tb = ta + dt; tb <= t_max + 1e-12; tb += dt) {
+      const double gb = length(tb) - l0_;
+      if (ga < 0 && gb >= 0) {
+        for (int k = 0; k < 36; ++k) {
+          const double tm = 0.5 * (ta + tb);
+          (length(tm) - l0_ < 0 ? ta : tb) = tm;
+        }
+        return 0.5 * (ta + tb);
+      }
+      ta = tb;
+      ga = gb;
+    }
+    return NAN;
+  }
   // The root of L - l0 in [ta, tb] with L(ta) < l0 <= L(tb).
   double refine_root(double ta, double tb) const {
     double x = tb;

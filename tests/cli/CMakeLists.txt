@@ -40,7 +40,7 @@ monopod_cli_test(config_json 0 "integrator = \"dormand_prince54\".*\nK = 2500.0"
 monopod_cli_test(run_too_long 2 "the run would be 7000000006.25[0-9]* s long \\(gap = 1e\\+09 s, .*: its logs would need .* rows, should be at most 1e\\+07" run springy-leg --out ${out} --set gap=1e9)
 monopod_cli_test(inspect_rigid 0 "\"contacts\"" inspect rigid-dip --q 0,0,0.54,0)
 monopod_cli_test(inspect_wrong_size_from_model 2 "--q: expected 4 comma-separated values \\(nq values for --base floating\\)" inspect rigid-dip --q 0,0,0.54,0,0)
-monopod_cli_test(inspect_active_slip 0 "\"H\": \\[\\[2.0903[0-9]*,0.0\\],\\[0.0,7.59\\]\\]" inspect active-slip --q 0.1,0.5248 --dq 1,-1)
+monopod_cli_test(inspect_active_slip 0 "\"kinetic_energy\": 4\\.8402" inspect active-slip --q 0.1,0.5248 --dq 1,-1)
 monopod_cli_test(inspect_set 2 "monopod: K = -1 \\(N/m\\), should be > 0" inspect springy-dip --preset icra2021 --set K=-1 --base fixed --q 0,0,0)
 add_test(NAME cli:registry_list_and_set
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out} -P ${CMAKE_CURRENT_SOURCE_DIR}/registry_cli.cmake)

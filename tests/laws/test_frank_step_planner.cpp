@@ -9,7 +9,7 @@
 //     states and reference steps, with a finite plan inside the search box.
 //   - the stance rows in closed form (FrankStepPredictor::stance_rows) equal the model's 6x6
 //     H and C on the (theta, phi) rows and (theta, phi, L) columns to 1e-12, and a prediction
-//     with them equals the one with the 6x6 model (with_full_model_stance) to round-off
+//     with them equals the one with the 6x6 model (with_reference_paths) to round-off
 //     (1e-12 m in S, 1e-12 rad in the angles) over the grid of plans.
 #include <doctest/doctest.h>
 
@@ -115,7 +115,7 @@ TEST_CASE("step predictor: the closed-form stance rows are the model's, and pred
               CHECK(a(1) == dph);
             }
   // predictions over the planner's grid from one flight state, both ways
-  const auto full = pred.with_full_model_stance();
+  const auto full = pred.with_reference_paths();
   Vec6 q, v;
   q << 0.0, 0.01, 0.05, -0.01, r.l0, 0.0;
   v << 0.35, 1.8, 0.3, 0.2, 0.0, 0.0;

@@ -1,7 +1,8 @@
 // The active SLIP (robots/active_slip.hpp, eqs. 1-2):
 //   - it satisfies the robot model concept;
 //   - H and C - tau_p against finite differences of the Lagrangian written independently in
-//     Cartesian coordinates (T = m |p'|^2 / 2, V = m g p_y + k (L - l0)^2 / 2), 1e-6;
+//     Cartesian coordinates (T = m |p'|^2 / 2, V = m g p_y + k (L - l0)^2 / 2): H to 1e-12
+//     (T is quadratic in v), C - tau_p to 1e-6;
 //   - with the actuator off (La = 0) the stance conserves T + V (RK4 at 1e-4 s: drift below
 //     1e-9 of the energy), and a vertical stance (theta = theta' = 0) is the closed-form
 //     oscillation L(t) = L* + (L(0) - L*) cos(w t) + L'(0)/w sin(w t), L* = l0 - m g / k, w^2 = k/m;
@@ -60,7 +61,9 @@ TEST_CASE("active SLIP: H and C - tau_p from finite differences of the Lagrangia
   const robots::ActiveSlipParams p;
   const Slip s{p};
   const Lagrangian lag{p};
-  const double h = 1e-5;
+  // v-differences with a large step (T is quadratic in v: central differences are exact for
+  // it up to round-off), q-differences with 1e-5
+  const double hv = 0.5, h = 1e-5;
   for (double th : {-0.3, 0.0, 0.2})
     for (double L : {0.45, 0.543})
       for (double dth : {-1.5, 0.7})
@@ -69,13 +72,12 @@ TEST_CASE("active SLIP: H and C - tau_p from finite differences of the Lagrangia
           const auto H = s.mass_matrix(q);
           const Vec2 rhs = s.bias(q, v) - s.passive_forces(q, v);
           for (int i = 0; i < 2; ++i) {
-            const Vec2 ei = Vec2::Unit(i) * h;
-            // d/dv_i T: central differences (T is quadratic in v: exact up to round-off)
-            const auto dTdv = [&](const Vec2& qq, const Vec2& vv) { return (lag.T(qq, vv + ei) - lag.T(qq, vv - ei)) / (2 * h); };
+            const Vec2 ei = Vec2::Unit(i) * h, vi = Vec2::Unit(i) * hv;
+            const auto dTdv = [&](const Vec2& qq, const Vec2& vv) { return (lag.T(qq, vv + vi) - lag.T(qq, vv - vi)) / (2 * hv); };
             for (int j = 0; j < 2; ++j) {
-              const Vec2 ej = Vec2::Unit(j) * h;
-              const double Hij = (dTdv(q, v + ej) - dTdv(q, v - ej)) / (2 * h);
-              CHECK(std::abs(H(i, j) - Hij) < 1e-6);
+              const Vec2 vj = Vec2::Unit(j) * hv;
+              const double Hij = (dTdv(q, v + vj) - dTdv(q, v - vj)) / (2 * hv);
+              CHECK(std::abs(H(i, j) - Hij) < 1e-12);
             }
             // C_i - tau_p,i = sum_j d^2 T/(dv_i dq_j) v_j - dT/dq_i + dV/dq_i
             double mixed = 0;
@@ -99,14 +101,15 @@ TEST_CASE("active SLIP: the actuator off conserves T + V; the vertical stance is
   {
     Vec2 q{-0.15, p.l0}, v{1.3, -1.1};
     const double E0 = robots::mechanical_energy(s, q, v);
-    double drift = 0;
+    double drift = 0, Lmin = q(1);
     for (int k = 0; k < 30; ++k) {
       rk4(s, 0.01, 1e-4, q, v, off);
       drift = std::max(drift, std::abs(robots::mechanical_energy(s, q, v) - E0));
+      Lmin = std::min(Lmin, q(1));
     }
-    MESSAGE("energy " << E0 << " J, largest drift over 0.3 s " << drift << " J");
+    MESSAGE("energy " << E0 << " J, largest drift over 0.3 s " << drift << " J, leg down to " << Lmin << " m");
     CHECK(drift < 1e-9 * std::abs(E0));
-    CHECK(q(1) < p.l0);  // it did compress
+    CHECK(Lmin < p.l0 - 0.02);  // it did compress
   }
   {
     const double L0 = p.l0, dL0 = -1.4, w = s.omega(), Ls = p.l0 - p.m * p.g / p.k;
