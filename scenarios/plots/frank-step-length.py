@@ -37,12 +37,12 @@ def fig3(d):
         return
     deg = 180.0 / math.pi
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    a1.plot(s["t"], [x * deg for x in s["theta_numerical"]], "b-", lw=2, label="numerical SLIP (RK4, eq. 2)")
+    a1.plot(s["t"], [x * deg for x in s["theta_numerical"]], "b-", lw=2, label="active SLIP model, eqs. 1-2 under eq. 13 (RK4)")
     for n, st in ((0, "k:"), (1, "g--"), (2, "r-.")):
         a1.plot(s["t"], [x * deg for x in s[f"theta_series{n}"]], st, label=f"series, order {n} (eq. 12)")
     a1.set_ylabel("leg angle theta [deg]")
     a1.legend(fontsize=8)
-    a1.set_title("SLIP stance: perturbation series vs numerical integration")
+    a1.set_title("SLIP stance: perturbation series vs the active SLIP model")
     for n, st in ((0, "k:"), (1, "g--"), (2, "r-.")):
         a2.semilogy(s["t"], [max(1e-9, abs(x - y) * deg) for x, y in zip(s[f"theta_series{n}"], s["theta_numerical"])],
                     st, label=f"order {n}")
