@@ -4,6 +4,7 @@
 // plant and the coordinate-lock dynamics it uses.
 #pragma once
 
+#include <monopod/robots/active_slip.hpp>
 #include <monopod/robots/contact_plant.hpp>
 #include <monopod/robots/dip_fixed_model.hpp>
 #include <monopod/robots/dip_signals.hpp>

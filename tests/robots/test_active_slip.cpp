@@ -94,7 +94,7 @@ TEST_CASE("active SLIP: H and C - tau_p from finite differences of the Lagrangia
         }
 }
 
-TEST_CASE("active SLIP: the actuator off conserves T + V; the vertical stance is the closed-form oscillation") {
+TEST_CASE("active SLIP: the actuator off conserves T + V, and the vertical stance is the closed-form oscillation") {
   const robots::ActiveSlipParams p;
   const Slip s{p};
   const auto off = [](double, const Vec2&, const Vec2&) { return 0.0; };
