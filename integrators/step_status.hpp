@@ -49,6 +49,7 @@ constexpr std::array<std::string_view, 5> monopod_choice_names(StepStatus) noexc
 // Jacobians formed (user-supplied or finite-difference).
 struct StepStats {
   long accepted = 0, rejected = 0, rhs_evals = 0, jacobian_evals = 0, newton_iterations = 0;
+  long lu_factorizations = 0;  // implicit steppers: iteration matrices factored
 };
 
 // Options of the adaptive steppers (DormandPrince54, BogackiShampine32, ImplicitTrapezoidal).

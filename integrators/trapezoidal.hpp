@@ -36,6 +36,12 @@
 // components unchanged to O(h). Accept when its weighted RMS <= 1; h_new = h * clamp(0.9
 // err^(-1/3), 0.2, 5), with h kept when the ratio is in [1, 1.2] so M need not be refactored
 // (as RADAU5), and no growth right after a rejection. A failed Newton solve halves h.
+// A step that would leave more than one step before t_limit is shortened to divide the
+// rest evenly (h = remaining / ceil(remaining / 1.01 h), TrapezoidalOptions::divide_evenly):
+// the interval ends without a short last step, and h repeats from step to step and from
+// one call's t_limit to the next (a closed loop's controller ticks), so M is factored again
+// only when the error control changes h. M factored for h_lu serves a step of h while
+// |h - h_lu| <= lu_reuse_ratio h_lu (default: the rounding of remaining / n).
 //
 // API difference from Rk4: the fixed-h step is step_fixed(f, t, x, h) and step(f, t, x,
 // t_limit) is adaptive, exactly as in the embedded RK pairs (the two share one signature,
@@ -61,6 +67,17 @@ namespace monopod::integrators {
 struct TrapezoidalOptions {
   int newton_max_iterations = 7;  // per solve (RADAU5's default)
   int max_substep_halvings = 10;  // step_fixed: smallest sub-step is h / 2^10
+  // The iteration matrix I - (h_lu/2) J factored for h_lu is reused for a step of h while
+  // |h - h_lu| <= lu_reuse_ratio * h_lu: simplified Newton with a slightly wrong h, which
+  // converges to the same x1, at a rate of about |h - h_lu| / h_lu per iteration on the
+  // stiff components. The default accepts the rounding differences of evenly divided
+  // intervals (remaining / n from step to step); 0 refactors whenever h changes.
+  double lu_reuse_ratio = 1e-6;
+  // step(): a step that would leave more than one step to t_limit is shortened so that
+  // the remaining interval is divided into equal steps (h = remaining / ceil(remaining /
+  // h)): no short last step before t_limit, and the same h from step to step (and from
+  // one controller tick to the next), so the factored matrix is reused.
+  bool divide_evenly = true;
 
   void validate() const {
     if (newton_max_iterations < 1)
@@ -70,6 +87,9 @@ struct TrapezoidalOptions {
       throw std::invalid_argument("max_substep_halvings = " +
                                   std::to_string(max_substep_halvings) +
                                   ", should be in [0, 30]");
+    if (!(lu_reuse_ratio >= 0.0 && lu_reuse_ratio <= 0.5))
+      throw std::invalid_argument("lu_reuse_ratio = " + std::to_string(lu_reuse_ratio) +
+                                  ", should be in [0, 0.5]");
   }
 };
 
@@ -85,6 +105,7 @@ class ImplicitTrapezoidal {
 
   static constexpr double safety = 0.9, fac_min = 0.2, fac_max = 5.0;
   static constexpr double hold_low = 1.0, hold_high = 1.2;
+  static constexpr int max_even_steps = 64;  // divide_evenly: only over at most this many steps
 
   explicit ImplicitTrapezoidal(AdaptiveOptions options = {}, TrapezoidalOptions newton = {})
       : opts_{options}, nopts_{newton} {
@@ -117,6 +138,11 @@ class ImplicitTrapezoidal {
       if (S(1.01) * h >= remaining && remaining <= S(opts_.h_max)) {
         h_try = remaining;
         clipped = true;
+      } else if (nopts_.divide_evenly && remaining <= S(max_even_steps) * h) {
+        using std::ceil;
+        const S n = ceil(remaining / (S(1.01) * h));
+        h_try = remaining / n;
+        clipped = h_try < h;
       }
       if (t + h_try == t) return StepStatus::step_size_underflow;
 
@@ -128,7 +154,7 @@ class ImplicitTrapezoidal {
         if (!ok) err = S(std::numeric_limits<double>::infinity());
       }
       if (ok && err <= S(1)) {
-        accept(t, x, clipped ? t_limit : t + h_try);
+        accept(t, x, clipped && h_try == remaining ? t_limit : t + h_try);
         using std::cbrt;
         using std::max;
         using std::min;
@@ -281,10 +307,16 @@ class ImplicitTrapezoidal {
     lu_valid_ = false;
   }
 
+  [[nodiscard]] bool lu_fits(S h) const {
+    using std::abs;
+    return h == h_lu_ || abs(h - h_lu_) <= S(nopts_.lu_reuse_ratio) * h_lu_;
+  }
+
   bool factor(S h) {
     M_ = matrix::Identity() - (h / S(2)) * J_;
     if (!M_.allFinite()) return false;
     lu_.compute(M_);
+    ++stats_.lu_factorizations;
     lu_valid_ = true;
     h_lu_ = h;
     return true;
@@ -295,7 +327,7 @@ class ImplicitTrapezoidal {
   Solve solve(F& f, S t, const vector& x, S h) {
     if (!jac_valid_) evaluate_jacobian(f, t, x);
     for (int pass = 0; pass < 2; ++pass) {
-      if (!lu_valid_ || h_lu_ != h) {
+      if (!lu_valid_ || !lu_fits(h)) {
         if (!factor(h)) {
           if (jac_fresh_) return Solve::failed;
           evaluate_jacobian(f, t, x);

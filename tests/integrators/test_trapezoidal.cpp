@@ -5,6 +5,7 @@
 // member is detected and used.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -143,4 +144,94 @@ TEST_CASE("trapezoidal fixed step: Newton failure leaves the state and reports i
   CHECK(st == mi::StepStatus::newton_failed);
   CHECK(t == 0.0);
   CHECK(x[0] == 1.0);
+}
+
+namespace {
+// x' = A x, A = [[-d, w], [-w, -d]]: x(t) = e^{-d t} (cos w t, -sin w t) from x(0) = (1, 0).
+struct DampedRotation {
+  double d = 10.0, w = 300.0;
+  using Vec2 = Eigen::Vector2d;
+  void operator()(double, const Vec2& x, Vec2& dx) const {
+    dx[0] = -d * x[0] + w * x[1];
+    dx[1] = -w * x[0] - d * x[1];
+  }
+  [[nodiscard]] Vec2 exact(double t) const {
+    return std::exp(-d * t) * Vec2(std::cos(w * t), -std::sin(w * t));
+  }
+};
+}  // namespace
+
+TEST_CASE("trapezoidal with a kept factorisation across step sizes: still order 2") {
+  // Steps alternate between h and 1.04 h; with lu_reuse_ratio = 0.05 the matrix factored
+  // at the first step serves every step (simplified Newton with a slightly wrong h), and
+  // the result is still the trapezoidal rule's: the error falls 4x when h halves.
+  const DampedRotation f{1.0, 5.0};
+  mi::TrapezoidalOptions n;
+  n.lu_reuse_ratio = 0.05;
+  const auto run = [&](double h, long& lus, double& t) {
+    mi::ImplicitTrapezoidal<2> tr{{}, n};
+    t = 0.0;
+    Eigen::Vector2d x(1.0, 0.0);
+    for (int k = 0; t < 2.0; ++k) REQUIRE(tr.step_fixed(f, t, x, k % 2 == 0 ? h : 1.04 * h) == mi::StepStatus::ok);
+    lus = tr.stats().lu_factorizations;
+    return (x - f.exact(t)).norm();
+  };
+  long lu1 = 0, lu2 = 0;
+  double t1 = 0.0, t2 = 0.0;
+  const double e1 = run(1e-2, lu1, t1), e2 = run(0.5e-2, lu2, t2);
+  MESSAGE("errors " << e1 << " at t = " << t1 << ", " << e2 << " at t = " << t2 << "; factorisations " << lu1 << ", " << lu2);
+  CHECK(lu1 == 1);
+  CHECK(lu2 == 1);
+  // Compare at (nearly) the same time: both runs stop within one step after t = 2.
+  const double ratio = e1 / e2 * std::exp(-(t2 - t1));
+  CHECK(ratio > 3.5);
+  CHECK(ratio < 4.5);
+
+  // With lu_reuse_ratio = 0 every change of h refactors.
+  n.lu_reuse_ratio = 0.0;
+  long lu0 = 0;
+  double t0 = 0.0;
+  const double e0 = run(1e-2, lu0, t0);
+  CHECK(lu0 > 100);
+  CHECK(std::abs(e0 - e1) < 1e-3 * e1);  // same rule, same answer to the Newton tolerance
+}
+
+TEST_CASE("trapezoidal divides each interval evenly: the factorisation is kept across intervals") {
+  // The closed loop's pattern: advance to the end of each 1 ms interval, reset() at each
+  // (the input may jump there). h ~ 0.1 ms is set by the error: without the even division
+  // each interval ends in a short step and h changes twice per interval.
+  const DampedRotation f{};
+  mi::AdaptiveOptions o;
+  o.rtol = 1e-6;
+  o.atol = 1e-9;
+  const auto run = [&](bool even, mi::StepStats& st) {
+    mi::TrapezoidalOptions n;
+    n.divide_evenly = even;
+    mi::ImplicitTrapezoidal<2> tr{o, n};
+    double t = 0.0, worst = 0.0;
+    Eigen::Vector2d x(1.0, 0.0);
+    for (int k = 1; k <= 100; ++k) {
+      tr.reset();
+      REQUIRE(tr.advance_to(f, t, x, k * 1e-3) == mi::StepStatus::ok);
+      CHECK(t == k * 1e-3);
+      worst = std::max(worst, (x - f.exact(t)).norm());
+    }
+    st = tr.stats();
+    return worst;
+  };
+  mi::StepStats even{}, plain{};
+  const double e_even = run(true, even), e_plain = run(false, plain);
+  MESSAGE("even: error " << e_even << ", accepted " << even.accepted << ", rejected " << even.rejected
+                         << ", factorisations " << even.lu_factorizations << "; plain: error " << e_plain
+                         << ", accepted " << plain.accepted << ", rejected " << plain.rejected
+                         << ", factorisations " << plain.lu_factorizations);
+  // Both are the trapezoidal rule at the same tolerance: the global (phase) error after
+  // ~2200 steps of h w ~ 0.014, (h w)^3 / 12 each, is ~5e-4; the two agree to 20 %.
+  CHECK(e_even < 1e-3);
+  CHECK(e_plain < 1e-3);
+  CHECK(std::abs(e_even - e_plain) < 0.2 * e_plain);
+  // About as many steps as without the division (the error, not the interval, sets h),
+  // and fewer than half the factorisations (what is left: h changed by the error control).
+  CHECK(even.accepted + even.rejected <= 1.05 * static_cast<double>(plain.accepted + plain.rejected));
+  CHECK(2 * even.lu_factorizations < plain.lu_factorizations);
 }
