@@ -1,4 +1,5 @@
-// BM_SpringyDipDynamics: H (mass_matrix) and C (bias) of the floating-base springy robot;
+// BM_SpringyDipDynamics: H and C of the floating-base springy robot, through
+// mass_matrix_and_bias(q, dq) (one trigonometry for both, as a caller needing both uses it);
 // BM_MuJoCoForward: mj_forward on the same model (MuJoCo's contact disabled), which is
 // where MuJoCo forms the same H (qM) and C (qfrc_bias). Both cycle through the same 1024
 // random states. mj_forward does more than H and C (it also factorises qM and solves for
@@ -31,10 +32,9 @@ static void BM_SpringyDipDynamics(benchmark::State& state) {
   for (auto _ : state) {
     const auto& s = xs[i];
     i = (i + 1) & (kStates - 1);
-    auto H = robot.mass_matrix(s.q);
-    auto C = robot.bias(s.q, s.dq);
-    benchmark::DoNotOptimize(H);
-    benchmark::DoNotOptimize(C);
+    auto HC = robot.mass_matrix_and_bias(s.q, s.dq);
+    benchmark::DoNotOptimize(HC.H);
+    benchmark::DoNotOptimize(HC.C);
   }
   allocs.report(state);
 }

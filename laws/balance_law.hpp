@@ -81,10 +81,14 @@ struct BalanceLawOptions {
 };
 
 // Plant coefficients of qa' = Y1 L + Y2 L'' from the eq. (7) matrix, with the safety test.
+// Besides Y1, Y2 and Tc, the quantities the law needs from them, computed with a short
+// chain of divisions: inv_Y1 = 1/Y1 (for kq = -a0/Y1 and a0 Y2/Y1 = a0 Y2 inv_Y1), and
+// lambda4 = -1/Tc = -sqrt(-Y1/Y2) (in parallel with Tc = sqrt(-Y2 inv_Y1), not after it).
 template <class S>
 struct PlantYs {
   S Y1, Y2, Tc;
   bool safe;
+  S inv_Y1 = S(0), lambda4 = S(0);
 };
 template <Angle A, class S>
 [[nodiscard]] PlantYs<S> plant_ys(const Eigen::Matrix<S, 4, 4>& H, const S& g,
@@ -99,10 +103,17 @@ template <Angle A, class S>
   p.Y1 = y.Y1;
   p.Y2 = y.Y2;
   if (!(abs(p.Y1) > S(0)) || !detail::finite(p.Y1) || !detail::finite(p.Y2)) return p;  // Y1 -> 0: Tc -> infinity
-  const S tc2 = -p.Y2 / p.Y1;
+  const S inv_Y1 = S(1) / p.Y1;
+  const S tc2 = -p.Y2 * inv_Y1;
   p.safe = detail::finite(tc2) && detail::finite(p.Y1) && tc2 >= o.tc_min * o.tc_min &&
            tc2 <= o.tc_max * o.tc_max;
-  p.Tc = p.safe ? S(sqrt(tc2)) : S(0);
+  if (p.safe) {
+    p.Tc = S(sqrt(tc2));
+    p.inv_Y1 = inv_Y1;
+    p.lambda4 = -S(sqrt(-p.Y1 / p.Y2));  // -1/Tc; Y2 != 0 since tc2 > 0
+  } else {
+    p.Tc = S(0);
+  }
   return p;
 }
 
@@ -180,17 +191,21 @@ struct BalanceLaw {
     e.L(2) = -g * m.H.row(0).template tail<3>().dot(m.dq);
     e.qa = A == Angle::relative ? m.q3 : S(m.q1 + m.q3);
     e.ys = plant_ys<A>(m.H, g, opt_);
-    S Y1 = s.Y1, Y2 = s.Y2, Tc = s.Tc;
+    S Y2 = s.Y2, Tc = s.Tc, inv_Y1, lambda4;
     if (e.ys.safe) {
-      Y1 = e.ys.Y1;
       Y2 = e.ys.Y2;
       Tc = e.ys.Tc;
+      inv_Y1 = e.ys.inv_Y1;
+      lambda4 = e.ys.lambda4;
     } else {
       e.fault |= Fault::singular_configuration;
+      inv_Y1 = S(1) / s.Y1;
+      lambda4 = S(-1) / Tc;
     }
     e.Tc = Tc;
-    const auto a = with_fourth_root(S(-1) / Tc);
-    e.gains = balance_gains(a, Y1, Y2);
+    const auto a = with_fourth_root(lambda4);
+    // Eq. (17)-(18) as balance_gains(a, Y1, Y2) gives them, with 1/Y1 multiplied in.
+    e.gains = BalanceGains<S>{-a.a3, -a.a2 + a.a0 * (Y2 * inv_Y1), -a.a1, -a.a0 * inv_Y1};
     e.Lddd = balance_lddd(e.gains, e.L(0), e.L(1), e.L(2), e.qa, u);
     if (!detail::finite(e.Lddd) || !detail::all_finite(e.L)) {
       e.Lddd = S(0);

@@ -34,7 +34,10 @@
 // constant cost per tick (block-wise prefix and suffix compositions, the suffixes built in
 // the background, no O(N) flip on any tick) and without inverses, so rounding does not
 // accumulate over ticks. update() is one table lookup, one exp and one expm1, plus about 10
-// multiply-adds whatever N; output() one lookup pair and one exp. State: 5 N scalars.
+// multiply-adds whatever N; output() one lookup pair and one exp, except at the window's
+// front t_{k+1} (a tick start), where y is the stored y(t_{k+1}) (the first interval's
+// coefficients were computed when its far sample was appended): one exp/expm1 pair per
+// tick for a sampled controller. State: 5 N scalars.
 // The composition is the O(N) backward sweep's, reassociated: the outputs agree with the
 // sweep to rounding (tests/laws/test_preview_window.cpp keeps the sweep as the reference).
 //
@@ -58,6 +61,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -343,7 +347,9 @@ struct PreviewFilter {
   [[nodiscard]] S value_at(const state& s, double t) const noexcept {
     const double h = monopod::value_of(h_);
     double tau = t - s.t_front;  // position inside the first interval
-    if (tau < 0.0) tau = 0.0;
+    // At the window's front (the tick start, up to the rounding of t) the step is the
+    // stored first interval: y0, with no exp or expm1.
+    if (tau <= 8.0 * std::numeric_limits<double>::epsilon() * std::abs(s.t_front)) return s.y0;
     if (tau > h) tau = h;
     const S w0 = sample(s, 0);
     const S w1 = sample(s, 1);

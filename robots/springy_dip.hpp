@@ -182,6 +182,17 @@ class SpringyDip {
   // Independent of x, y, dx, dy (translation of the whole robot creates no such terms).
   [[nodiscard]] Vec5 bias(const Vec5& q, const Vec5& dq) const { return bias_of(trig(q(i1), q(i2), q(i3)), dq); }
 
+  // H(q) and C(q, dq) together, from one trigonometry (two sincos instead of four): what a
+  // caller that needs both should use. The same values as mass_matrix(q) and bias(q, dq).
+  struct MassMatrixAndBias {
+    Mat5 H;
+    Vec5 C;
+  };
+  [[nodiscard]] MassMatrixAndBias mass_matrix_and_bias(const Vec5& q, const Vec5& dq) const {
+    const Trig t = trig(q(i1), q(i2), q(i3));
+    return {mass_matrix_of(t), bias_of(t, dq)};
+  }
+
   // ddq from H ddq + C = (fx, fy, 0, tau_s, tau3), 5. tau3 [N m] is the hip torque,
   // foot_force [N] the ground force on the foot point (zero in flight). Solved by a
   // fixed-size LDL^T on the Schur complement of the foot block (detail::floating_solve):

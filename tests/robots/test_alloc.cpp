@@ -21,6 +21,7 @@ TEST_CASE("SpringyDip hot paths do not allocate") {
   double sink = 0;
   CHECK_NO_ALLOC(sink += r.mass_matrix(q).sum(););
   CHECK_NO_ALLOC(sink += r.bias(q, dq).sum(););
+  CHECK_NO_ALLOC(const auto hc = r.mass_matrix_and_bias(q, dq); sink += hc.H.sum() + hc.C.sum(););
   CHECK_NO_ALLOC(sink += r.forward_dynamics(q, dq, 1.0, Eigen::Vector2d(0.0, 30.0)).sum(););
   CHECK_NO_ALLOC(const auto fd = r.fixed_dynamics(qf, dqf); sink += fd.H.sum() + fd.C.sum(););
   CHECK_NO_ALLOC(sink += r.forward_dynamics_fixed(qf, dqf, 1.0).sum(););

@@ -229,3 +229,11 @@ TEST_CASE("fixed_dynamics' cx is the CoM x relative to the foot, and H(y, q1) = 
     CHECK(r.mass_matrix(s.q)(1, 2) == doctest::Approx(r.total_mass() * cx).epsilon(1e-12).scale(1.0));
   });
 }
+
+TEST_CASE("mass_matrix_and_bias equals mass_matrix and bias exactly (one trigonometry)") {
+  for_random_cases(50, [](const SpringyDip<double>& robot, const State& s) {
+    const auto hc = robot.mass_matrix_and_bias(s.q, s.dq);
+    CHECK(hc.H == robot.mass_matrix(s.q));
+    CHECK(hc.C == robot.bias(s.q, s.dq));
+  });
+}
