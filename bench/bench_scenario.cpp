@@ -1,5 +1,6 @@
-// Whole-run benchmarks, counters per run: real_time_factor (simulated s per wall s),
-// accepted and rejected steps, rhs_evals (each one a plant + controller evaluation).
+// Whole-run benchmarks, counters per run: real_time_factor (simulated s per CPU s),
+// accepted and rejected steps, rhs_evals (each one a plant + controller evaluation); the
+// scenario also newton_iterations, jacobian_evals and lu_factorizations.
 //
 // BM_ScenarioSpringyLeg: the springy-leg scenario, monopod::scenarios::
 //   simulate_springy_leg() of scenarios/springy_leg.hpp, timed whole (landing,
@@ -97,6 +98,9 @@ static void BM_ScenarioSpringyLeg(benchmark::State& state) {
       total.accepted += p->steps.accepted;
       total.rejected += p->steps.rejected;
       total.rhs_evals += p->steps.rhs_evals;
+      total.newton_iterations += p->steps.newton_iterations;
+      total.jacobian_evals += p->steps.jacobian_evals;
+      total.lu_factorizations += p->steps.lu_factorizations;
       failed |= (static_cast<unsigned>(p->faults) & static_cast<unsigned>(Fault::integrator_failure)) != 0u;
     }
     benchmark::DoNotOptimize(r.springy.rows());
@@ -104,6 +108,9 @@ static void BM_ScenarioSpringyLeg(benchmark::State& state) {
   allocs.report(state);
   set_counters(state, simulated, total);
   state.counters["simulated_s"] = simulated;
+  state.counters["newton_iterations"] = static_cast<double>(total.newton_iterations);
+  state.counters["jacobian_evals"] = static_cast<double>(total.jacobian_evals);
+  state.counters["lu_factorizations"] = static_cast<double>(total.lu_factorizations);
   if (failed) state.SkipWithError("an integrator failed in the scenario");
 }
 BENCHMARK(BM_ScenarioSpringyLeg)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -14,9 +14,11 @@
 // re-evaluated when Newton fails with a stale J (MATLAB ode15s/ode23t policy), at the start
 // of the step after a solve that needed 4 or more iterations with a stale J, after reset(),
 // and on the first step.
-//   Predictor: x1^0 = x0 + h M^-1 f0 (one linearly implicit step: stable and already of
-//   order 2 for autonomous f with exact J, so Newton usually stops after one or two
-//   iterations even for h |lambda| >> 1).
+//   Predictor: when the step continues the last accepted step (x is its end point, also
+//   across a reset() that kept x), that step's cubic Hermite interpolant extrapolated to
+//   t0 + h (TrapezoidalOptions::extrapolate_predictor); else x1^0 = x0 + h M^-1 f0 (one
+//   linearly implicit step: stable and already of order 2 for autonomous f with exact J,
+//   so Newton usually stops after one or two iterations even for h |lambda| >> 1).
 //   Stopping rule (HNW II, IV.8 (8.10)-(8.12)): with the rate theta_k = |dx_k| / |dx_{k-1}|
 //   and eta_k = theta_k / (1 - theta_k) (eta_0 = max(eta of the last solve, eps)^0.8), stop
 //   when eta_k |dx_k| <= kappa, kappa = max(10 eps / rtol, min(0.03, sqrt(rtol))), in the
@@ -78,6 +80,11 @@ struct TrapezoidalOptions {
   // h)): no short last step before t_limit, and the same h from step to step (and from
   // one controller tick to the next), so the factored matrix is reused.
   bool divide_evenly = true;
+  // Newton's starting point when the step continues the last accepted one (x is its end
+  // point): that step's cubic Hermite interpolant extrapolated to t + h (O(h^4) for smooth
+  // solutions, as RADAU5 extrapolates its collocation polynomial). Otherwise, and with
+  // false, the linearly implicit step x + h M^-1 f0.
+  bool extrapolate_predictor = true;
 
   void validate() const {
     if (newton_max_iterations < 1)
@@ -345,8 +352,19 @@ class ImplicitTrapezoidal {
   template <class F>
   bool newton(F& f, S t, const vector& x, S h) {
     const S t1 = t + h;
-    dx_ = lu_.solve(h * f0_);
-    x1_ = x + dx_;
+    if (nopts_.extrapolate_predictor && record_.valid && record_.t1 == t && record_.t1 > record_.t0 &&
+        record_.x1 == x) {
+      // The last step's cubic Hermite one step ahead, as an increment from x (h00 + h01 = 1):
+      // x1 = x + (h01 - 1)(x1p - x0p) + hp (h10 f0p + h11 f1p), so a component that the
+      // last step left constant (zero slopes) stays exactly constant.
+      const S hp = record_.t1 - record_.t0;
+      const S th = (t1 - record_.t0) / hp, om = S(1) - th;
+      const S h01m1 = th * th * (S(3) - S(2) * th) - S(1), h10 = th * om * om, h11 = -th * th * om;
+      x1_ = x + h01m1 * (record_.x1 - record_.x0) + (hp * h10) * record_.f0 + (hp * h11) * record_.f1;
+    } else {
+      dx_ = lu_.solve(h * f0_);
+      x1_ = x + dx_;
+    }
     if (!x1_.allFinite()) return false;
     using std::max;
     using std::pow;

@@ -198,7 +198,8 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
                                                          all.rejected - result.landing.steps.rejected,
                                                          all.rhs_evals - result.landing.steps.rhs_evals,
                                                          all.jacobian_evals - result.landing.steps.jacobian_evals,
-                                                         all.newton_iterations - result.landing.steps.newton_iterations};
+                                                         all.newton_iterations - result.landing.steps.newton_iterations,
+                                                         all.lu_factorizations - result.landing.steps.lu_factorizations};
   if (!tracked) return result;
 
   // ---- tracking, rigid leg: joint 2 locked at the static balance of the springy robot

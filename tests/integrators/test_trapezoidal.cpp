@@ -235,3 +235,41 @@ TEST_CASE("trapezoidal divides each interval evenly: the factorisation is kept a
   CHECK(even.accepted + even.rejected <= 1.05 * static_cast<double>(plain.accepted + plain.rejected));
   CHECK(2 * even.lu_factorizations < plain.lu_factorizations);
 }
+
+TEST_CASE("trapezoidal: Newton from the last step's extrapolated interpolant gives the same solution") {
+  // A nonlinear pendulum, x'' = -w^2 sin x from 1 rad (on a linear autonomous problem the
+  // linearly implicit predictor is already the trapezoidal solution).
+  struct Pendulum {
+    double w = 300.0;
+    void operator()(double, const Eigen::Vector2d& x, Eigen::Vector2d& dx) const {
+      dx[0] = x[1];
+      dx[1] = -w * w * std::sin(x[0]);
+    }
+  } f;
+  mi::AdaptiveOptions o;
+  o.rtol = 1e-6;
+  o.atol = 1e-9;
+  const auto run = [&](bool extrapolate, mi::StepStats& st) {
+    mi::TrapezoidalOptions n;
+    n.extrapolate_predictor = extrapolate;
+    mi::ImplicitTrapezoidal<2> tr{o, n};
+    double t = 0.0;
+    Eigen::Vector2d x(1.0, 0.0);
+    for (int k = 1; k <= 100; ++k) {
+      tr.reset();  // keeps x, so the next step still continues the last one
+      REQUIRE(tr.advance_to(f, t, x, k * 1e-3) == mi::StepStatus::ok);
+    }
+    st = tr.stats();
+    return x;
+  };
+  mi::StepStats with{}, without{};
+  const Eigen::Vector2d x_with = run(true, with), x_without = run(false, without);
+  MESSAGE("extrapolated: x " << x_with.transpose() << ", Newton iterations " << with.newton_iterations << " for "
+                             << with.accepted + with.rejected << " steps; linearly implicit: x " << x_without.transpose()
+                             << ", " << without.newton_iterations << " for " << without.accepted + without.rejected);
+  // The same rule and tolerance: the same steps and the same solution to within the Newton
+  // tolerance's effect. (The predictor pays where Newton otherwise needs many iterations,
+  // as in the springy-leg run: bench/README.md; on this smooth problem it takes ~7 % more.)
+  CHECK(with.accepted == without.accepted);
+  CHECK((x_with - x_without).norm() < 1e-6 * x_without.norm());
+}

@@ -243,7 +243,10 @@ TEST_CASE("FixedModelEvaluation: non-finite or implausible joints are not evalua
   CHECK_FALSE(get<sig::dip_model>(b).valid);
 }
 
-TEST_CASE("BalanceLaw: its gains equal eq. (17)-(18) from characteristic_coefficients, bit for bit") {
+// The law multiplies 1/Y1 in and takes lambda4 = -sqrt(-Y1/Y2) (a shorter chain of
+// divisions than -a0/Y1, a0 Y2/Y1 and -1/Tc): the gains agree with the reference formulas
+// to rounding (a few units in the last place), no longer bit for bit.
+TEST_CASE("BalanceLaw: its gains equal eq. (17)-(18) from characteristic_coefficients, to rounding") {
   const auto& robot = icra_robot();
   const laws::BalancePoles<double> poles{-20.0, -7.0, -9.5};
   const laws::BalanceLaw<double, Angle::relative> law(robot, poles);
@@ -254,9 +257,10 @@ TEST_CASE("BalanceLaw: its gains equal eq. (17)-(18) from characteristic_coeffic
     REQUIRE(e.ys.safe);
     const auto a = laws::characteristic_coefficients(poles.lambda1, poles.lambda2, poles.lambda3, -1.0 / e.Tc);
     const auto k = laws::balance_gains(a, e.ys.Y1, e.ys.Y2);
-    CHECK(e.gains.kdd == k.kdd);
-    CHECK(e.gains.kd == k.kd);
-    CHECK(e.gains.kL == k.kL);
-    CHECK(e.gains.kq == k.kq);
+    const double ulps = 8 * std::numeric_limits<double>::epsilon();
+    CHECK(e.gains.kdd == doctest::Approx(k.kdd).epsilon(ulps));
+    CHECK(e.gains.kd == doctest::Approx(k.kd).epsilon(ulps));
+    CHECK(e.gains.kL == doctest::Approx(k.kL).epsilon(ulps));
+    CHECK(e.gains.kq == doctest::Approx(k.kq).epsilon(ulps));
   }
 }
