@@ -117,6 +117,31 @@ class ActiveSlip {
     using std::cos;
     return L_lin + S(p_.m / p_.k) * (S(p_.g) * cos(q(itheta)) - q(iL) * v(itheta) * v(itheta));
   }
+  // The stance integrated by classical RK4 over [t0, t0 + T] in n equal steps, with the
+  // actuator's travel La(t, q, v) [m] given; visit(i, t, q, v) before each step and after the
+  // last (i = 0..n). The reference the SLIP series and figures are checked against (the
+  // planner integrates its own stance model).
+  template <class Input, class Visit>
+  void integrate_stance(double t0, double T, int n, Vec2& q, Vec2& v, Input&& La, Visit&& visit) const {
+    const double h = T / n;
+    const auto f = [&](double tt, const Vec2& a, const Vec2& b, Vec2& da, Vec2& db) {
+      da = b;
+      db = stance_acceleration(a, b, La(tt, a, b));
+    };
+    for (int i = 0; i < n; ++i) {
+      const double t = t0 + i * h;
+      visit(i, t, q, v);
+      Vec2 k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v;
+      f(t, q, v, k1q, k1v);
+      f(t + h / 2, q + h / 2 * k1q, v + h / 2 * k1v, k2q, k2v);
+      f(t + h / 2, q + h / 2 * k2q, v + h / 2 * k2v, k3q, k3v);
+      f(t + h, q + h * k3q, v + h * k3v, k4q, k4v);
+      q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
+      v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+    }
+    visit(n, t0 + T, q, v);
+  }
+
   // The leg force along the leg [N] (positive pushes the mass away from the foot): take-off
   // when it reaches zero.
   [[nodiscard]] S leg_force(const Vec2& q, const S& La) const { return S(p_.k) * (S(p_.l0) + La - q(iL)); }

@@ -263,25 +263,11 @@ inline robots::ActiveSlip<double> slip_model(const FrankStepLengthParams& o) {
 template <class Visit>
 void slip_model_stance(const robots::ActiveSlip<double>& model, const laws::SlipLegProfile& prof, double th0,
                        double dth0, double Ltd, double T, int n, Visit&& visit) {
-  using V2 = Eigen::Vector2d;
-  V2 q{th0, model.params().l0}, v{dth0, Ltd};
-  const double h = T / n;
-  const auto f = [&](double tt, const V2& a, const V2& b, V2& da, V2& db) {
-    da = b;
-    db = model.stance_acceleration(a, b, model.slip_input(a, b, prof.linear_part(tt)));
+  Eigen::Vector2d q{th0, model.params().l0}, v{dth0, Ltd};
+  const auto La = [&](double t, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return model.slip_input(a, b, prof.linear_part(t));
   };
-  double t = 0;
-  for (int i = 0; i < n; ++i, t = i * h) {
-    visit(i, t, q, v);
-    V2 k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v;
-    f(t, q, v, k1q, k1v);
-    f(t + h / 2, q + h / 2 * k1q, v + h / 2 * k1v, k2q, k2v);
-    f(t + h / 2, q + h / 2 * k2q, v + h / 2 * k2v, k3q, k3v);
-    f(t + h, q + h * k3q, v + h * k3v, k4q, k4v);
-    q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
-    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-  }
-  visit(n, T, q, v);
+  model.integrate_stance(0.0, T, n, q, v, La, visit);
 }
 
 // Fig. 3: the SLIP series against the active SLIP model's numerical stance over a grid of

@@ -17,6 +17,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <monopod/bus.hpp>
@@ -126,8 +127,14 @@ class Logger {
     for (int i = 0; i < Sig::size; ++i) {
       const part p = part_of<Sig>(i);
       std::string name = p.name;
-      if (!declared && Sig::size > 1) name += "_" + std::to_string(i);
-      names.push_back(name + " [" + p.unit + "]");
+      if (!declared && Sig::size > 1) {  // appended piece by piece: "_" + to_string(i) makes GCC 12
+        name += '_';                      // warn falsely (-Wrestrict)
+        name += std::to_string(i);
+      }
+      name += " [";
+      name += p.unit;
+      name += ']';
+      names.push_back(std::move(name));
     }
   }
 

@@ -308,7 +308,7 @@ TEST_CASE("a robot that cannot balance over the command's range is refused with 
   auto p = monopod::robots::presets::icra2021();
   p.K = 1e-9;  // the spring cannot hold the robot up: Tc^2 = -Y2/Y1 is not positive
   const monopod::robots::SpringyDip<double> robot{p};
-  CHECK_THROWS_WITH_AS(monopod::laws::balanced_tc_table(robot, monopod::robots::Angle::relative, -1.3, 1.3),
+  CHECK_THROWS_WITH_AS((void)monopod::laws::balanced_tc_table(robot, monopod::robots::Angle::relative, -1.3, 1.3),
                        doctest::Contains("the robot cannot balance over the command's range qa in [-1.3, 1.3] rad"),
                        std::invalid_argument);
 }

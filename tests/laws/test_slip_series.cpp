@@ -70,21 +70,12 @@ struct ModelStance {
   }
   void advance(double T, double h = 2e-5) {
     const int n = static_cast<int>(std::ceil(T / h));
-    const double hh = T / n;
-    const auto f = [&](double tt, const Eigen::Vector2d& a, const Eigen::Vector2d& b, Eigen::Vector2d& da,
-                       Eigen::Vector2d& db) {
-      da = b;
-      db = model.stance_acceleration(a, b, model.slip_input(a, b, v_eps * tt));
+    const auto La = [&](double tt, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+      return model.slip_input(a, b, v_eps * tt);
     };
-    for (int i = 0; i < n; ++i, t += hh) {
-      Eigen::Vector2d k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v;
-      f(t, q, dq, k1q, k1v);
-      f(t + hh / 2, q + hh / 2 * k1q, dq + hh / 2 * k1v, k2q, k2v);
-      f(t + hh / 2, q + hh / 2 * k2q, dq + hh / 2 * k2v, k3q, k3v);
-      f(t + hh, q + hh * k3q, dq + hh * k3v, k4q, k4v);
-      q += hh / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
-      dq += hh / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-    }
+    const auto nothing = [](int, double, const Eigen::Vector2d&, const Eigen::Vector2d&) {};
+    model.integrate_stance(t, T, n, q, dq, La, nothing);
+    t += T;
   }
 };
 }  // namespace

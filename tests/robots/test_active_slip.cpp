@@ -36,24 +36,11 @@ struct Lagrangian {
   }
 };
 
-// RK4 of the stance at a constant or state-dependent input La(t, q, v).
+// RK4 of the stance at a constant or state-dependent input La(t, q, v), steps of about h.
 template <class Input>
 void rk4(const Slip& s, double T, double h, Vec2& q, Vec2& v, Input&& La) {
-  const int n = static_cast<int>(std::lround(T / h));
-  double t = 0;
-  const auto f = [&](double tt, const Vec2& a, const Vec2& b, Vec2& da, Vec2& db) {
-    da = b;
-    db = s.stance_acceleration(a, b, La(tt, a, b));
-  };
-  for (int i = 0; i < n; ++i, t += h) {
-    Vec2 k1q, k1v, k2q, k2v, k3q, k3v, k4q, k4v;
-    f(t, q, v, k1q, k1v);
-    f(t + h / 2, q + h / 2 * k1q, v + h / 2 * k1v, k2q, k2v);
-    f(t + h / 2, q + h / 2 * k2q, v + h / 2 * k2v, k3q, k3v);
-    f(t + h, q + h * k3q, v + h * k3v, k4q, k4v);
-    q += h / 6 * (k1q + 2 * k2q + 2 * k3q + k4q);
-    v += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
-  }
+  const auto nothing = [](int, double, const Vec2&, const Vec2&) {};
+  s.integrate_stance(0.0, T, static_cast<int>(std::lround(T / h)), q, v, La, nothing);
 }
 }  // namespace
 

@@ -70,7 +70,7 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
       a->fraction = a->cells > 0 ? static_cast<double>(a->survived) / a->cells : 0.0;
     }
   // Integrator faults in single cells are map entries (the cell counts as down), not a failed map.
-  if (!files) return {s, Status::ok};
+  if (!files) return {s, Status::ok, std::nullopt, {}};
   sim::write_whole_file(out / "landing_map.csv", [&](std::ostream& f) { f << csv.str(); });
   s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   std::printf("hosm-landing-map: cells up at t = %.3g s (of %ld), area in mm x m/s\n", p.horizon, s.hosm.cells);
@@ -80,7 +80,7 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
   for (const auto& [name, k] : names)
     std::printf("  %-9s %4ld  %-10.3g   %4ld  %.3g\n", name, acc[0][k]->survived, acc[0][k]->area_mm_m_per_s,
                 acc[1][k]->survived, acc[1][k]->area_mm_m_per_s);
-  return {s, Status::ok};
+  return {s, Status::ok, std::nullopt, {}};
 }
 
 }  // namespace monopod
