@@ -204,8 +204,7 @@ struct BalanceLaw {
     }
     e.Tc = Tc;
     const auto a = with_fourth_root(lambda4);
-    // Eq. (17)-(18) as balance_gains(a, Y1, Y2) gives them, with 1/Y1 multiplied in.
-    e.gains = BalanceGains<S>{-a.a3, -a.a2 + a.a0 * (Y2 * inv_Y1), -a.a1, -a.a0 * inv_Y1};
+    e.gains = balance_gains_inverse(a, inv_Y1, Y2);
     e.Lddd = balance_lddd(e.gains, e.L(0), e.L(1), e.L(2), e.qa, u);
     if (!detail::finite(e.Lddd) || !detail::all_finite(e.L)) {
       e.Lddd = S(0);

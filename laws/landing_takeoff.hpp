@@ -119,8 +119,7 @@ struct TakeoffSpinNull {
     Eigen::Matrix<double, 5, 1> q5, v5;
     q5 << foot(0), foot(1), q;
     v5 << 0.0, 0.0, dq;
-    const Eigen::Matrix<double, 5, 5> H = robot.mass_matrix(q5);
-    const Eigen::Matrix<double, 5, 1> C = robot.bias(q5, v5);
+    const auto [H, C] = robot.mass_matrix_and_bias(q5, v5);  // one trigonometry for both
     Eigen::Matrix3d A;
     A << H.block<2, 3>(0, 2), H.block<1, 3>(Robot::i1, 2);
     const Eigen::Vector3d rhs(f(0) - C(0), f(1) - C(1), -C(Robot::i1));

@@ -57,13 +57,19 @@ struct BalanceGains {
   S kdd, kd, kL, kq;
 };
 
-// Eq. (17) for the plant qa' = Y1 L + Y2 L''. Y1 must be non-zero (checked by the caller:
-// BalanceLaw flags a singular configuration and holds the last safe Y1, Y2).
+// Eq. (17) for the plant qa' = Y1 L + Y2 L'', from 1/Y1 (the balance law computes it once
+// per evaluation). Y1 must be non-zero (checked by the caller: BalanceLaw flags a singular
+// configuration and holds the last safe Y1, Y2).
+template <class S>
+[[nodiscard]] constexpr BalanceGains<S> balance_gains_inverse(const CharPoly<S>& a, const S& inv_Y1,
+                                                              const S& Y2) noexcept {
+  return {-a.a3, -a.a2 + a.a0 * (Y2 * inv_Y1), -a.a1, -a.a0 * inv_Y1};
+}
+// The same from Y1.
 template <class S>
 [[nodiscard]] constexpr BalanceGains<S> balance_gains(const CharPoly<S>& a, const S& Y1,
                                                       const S& Y2) noexcept {
-  const S kq = -a.a0 / Y1;
-  return {-a.a3, -a.a2 + a.a0 * Y2 / Y1, -a.a1, kq};
+  return balance_gains_inverse(a, S(1) / Y1, Y2);
 }
 
 // Eq. (16).

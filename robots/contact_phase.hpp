@@ -29,6 +29,8 @@
 #pragma once
 
 #include <string_view>
+#include <stdexcept>
+#include <string>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -80,7 +82,10 @@ class ContactPhasePlant {
 
   // rebound_dof: the spring coordinate whose rate splits a landing stance (-1: no rebound phase).
   explicit ContactPhasePlant(Inner inner, int rebound_dof = -1) : inner_(std::move(inner)), rebound_dof_(rebound_dof) {
-    if (rebound_dof_ >= model_type::nv) rebound_dof_ = -1;
+    if (rebound_dof_ < -1 || rebound_dof_ >= model_type::nv)
+      throw std::invalid_argument("ContactPhasePlant: rebound_dof = " + std::to_string(rebound_dof_) +
+                                  ", should be -1 (no rebound phase) or a velocity index in [0, " +
+                                  std::to_string(model_type::nv) + ")");
   }
 
   const Inner& inner() const noexcept { return inner_; }
