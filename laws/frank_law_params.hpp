@@ -23,6 +23,9 @@ struct HipPflParams {
     (double, u_tilde, 0.0, "rad/s^2", any, "constant input u~ of eq. (19)"),
     (double, k_phi, 60.0, "1/s^2", non_negative, "body-angle feedback in u~ (0: eq. 19 as printed)"),
     (double, k_dphi, 6.0, "1/s", non_negative, "body-rate feedback in u~"),
+    (double, k_iphi, 30.0, "1/s^3", non_negative,
+     "body-angle integral action in u~0 (BodyTrim: frank-hopping; 0: none)"),
+    (double, u_trim_max, 30.0, "rad/s^2", positive, "bound of the integral's u~0 (anti-windup)"),
     (double, mu, 0.05, "m/s", positive, "Coulomb smoothing width of the controller's model (atan)"))
 };
 

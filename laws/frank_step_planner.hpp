@@ -40,10 +40,10 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <string_view>
+#include <ctime>
 
 #include <Eigen/Core>
 
@@ -57,11 +57,9 @@
 
 namespace monopod {
 namespace tag {
-MONOPOD_SIGNAL_TAG(u_tilde, "rad/s^2", "the hip law's constant input u~ (eq. 19), chosen per hop");
 MONOPOD_SIGNAL_TAG(planner_status, "-", "step planner fault bits");
 }
 namespace sig {
-using u_tilde = signal<tag::u_tilde, 1>;
 using planner_status = fault_signal<tag::planner_status>;
 }
 }  // namespace monopod
@@ -350,8 +348,40 @@ class FrankStepPredictor {
 class FrankStepPlanner {
  public:
   using Vec6 = FrankStepPredictor::Vec6;
+  using Touchdown = FrankStepPredictor::Touchdown;
+  static constexpr int max_pairs = 12 * 12;  // grid_La0 x grid_ts at their bounds
   explicit FrankStepPlanner(const FrankStepPredictor& pred) : pred_{pred} {}
   const FrankStepPredictor& predictor() const noexcept { return pred_; }
+
+  // Which step of the algorithm chose the plan.
+  enum class PlanStep : int {
+    none = 0,               // no plan (nothing could be predicted)
+    grid_curve = 1,         // iv: the grid point on S = S_r (within step_band) closest to y_r, as it is
+    grid_refined = 2,       // iv, then v: refined along S's gradient onto S = S_r, body kept at phi_target
+    grid_closest = 3,       // iv found no point within step_band: the filter-passing point closest to S_r, refined
+    grid_nelder_mead = 4,   // search = grid: the grid's pick refined by Nelder-Mead (penalised filter)
+    fallback = 5,           // no grid point passed the body filter: Nelder-Mead from the smallest excess
+  };
+
+  // One grid node (La0, t_s) of search = root: the u~ that puts phi_TD at the target, and what
+  // the prediction says there.
+  struct Node {
+    bool ok = false;          // predicted, and |phi_TD| < phi_thresh
+    bool converged = false;   // |phi_TD - target| < root_tolerance
+    double u = 0, S = NAN, apex = NAN, phi = NAN;
+  };
+
+  // Step ii without a reference (search = root): the flight to TD_(i+1), then, over the
+  // (La0, t_s) grid, u~ solved for phi_TD = phi_target. The feasible range [S_min, S_max] is
+  // over the nodes that pass the body filter.
+  struct Survey {
+    Touchdown td;
+    double theta_td = 0, phi_target = 0;
+    std::array<Node, max_pairs> nodes{};
+    int feasible = 0, evaluations = 0;
+    double S_min = NAN, S_max = NAN;
+    bool ok = false;          // the flight was predicted
+  };
 
   struct Result {
     SlipPlan plan;
@@ -359,18 +389,232 @@ class FrankStepPlanner {
     FrankStepPredictor::Prediction prediction;
     SlipPlan grid_plan;            // step iv's pick
     double grid_S = NAN;
+    double S_min = NAN, S_max = NAN;  // the feasible range at this take-off (search = root; NaN: none)
+    int feasible = 0;              // grid nodes in it
+    double phi_target = 0;         // rad, the body angle step ii solved u~ for
+    PlanStep step = PlanStep::none;
     int evaluations = 0, iterations = 0;
     bool filtered_empty = false;   // no grid point passed the body filter
     bool ok = false;
   };
 
-  // Steps i-v from a flight state (q, v) for the reference step length S_r.
-  Result plan(const Vec6& q, const Vec6& v, double S_r) const {
+  // Steps i-v from a flight state (q, v) for the reference step length S_r. `u_start` warm-
+  // starts the first secant (the last plan's u~); `phi_target` is step ii's body target.
+  Result plan(const Vec6& q, const Vec6& v, double S_r, double u_start = 0.0, double phi_target = 0.0) const {
+    if (pred_.params().search == PlannerSearch::grid) {
+      Result res;
+      res.theta_td = pred_.touchdown_angle(q, v);
+      const auto td = pred_.flight(q, v, res.theta_td);
+      if (td.ok) plan_grid(td, S_r, res);
+      return res;
+    }
+    Survey sv;
+    survey(q, v, u_start, phi_target, sv);
+    return choose(sv, S_r);
+  }
+
+  // Step i and ii of search = root (see Survey). Bounded: grid_La0 grid_ts root_iterations
+  // predictions at most.
+  void survey(const Vec6& q, const Vec6& v, double u_start, double phi_target, Survey& sv) const {
+    const auto& p = pred_.params();
+    sv = Survey{};
+    sv.phi_target = phi_target;
+    sv.theta_td = pred_.touchdown_angle(q, v);
+    sv.td = pred_.flight(q, v, sv.theta_td);
+    if (!sv.td.ok) return;
+    sv.ok = true;
+    double u_row = std::clamp(u_start, -p.u_tilde_max, p.u_tilde_max);
+    for (int i = 0; i < p.grid_La0; ++i) {
+      double u_warm = u_row;
+      for (int j = 0; j < p.grid_ts; ++j) {
+        Node& n = sv.nodes[static_cast<std::size_t>(i * p.grid_ts + j)];
+        n = solve_u(sv.td, lerp(p.La0_min, p.La0_max, i, p.grid_La0), lerp(p.ts_min, p.ts_max, j, p.grid_ts), u_warm,
+                    phi_target, sv.evaluations);
+        if (!std::isfinite(n.S)) continue;
+        u_warm = n.u;  // the neighbour's root starts the next solve
+        if (j == 0) u_row = n.u;
+        if (!n.ok) continue;
+        ++sv.feasible;
+        sv.S_min = sv.feasible == 1 ? n.S : std::min(sv.S_min, n.S);
+        sv.S_max = sv.feasible == 1 ? n.S : std::max(sv.S_max, n.S);
+      }
+    }
+  }
+
+  // Steps iii-v of search = root for the reference S_r from a survey: iii every node passes the
+  // filter by construction (those whose secant could not reach it are out); iv among the nodes
+  // within step_band of S_r the one whose apex is closest to y_r, none: the node closest to S_r;
+  // v secant steps from it along the grid's S gradient (normalised coordinates) onto S = S_r, u~
+  // re-solved at each step so that the body target holds; no node: the Nelder-Mead fallback.
+  Result choose(const Survey& sv, double S_r) const {
     const auto& p = pred_.params();
     Result res;
-    res.theta_td = pred_.touchdown_angle(q, v);
-    const auto td = pred_.flight(q, v, res.theta_td);
-    if (!td.ok) return res;
+    res.theta_td = sv.theta_td;
+    res.evaluations = sv.evaluations;
+    res.S_min = sv.S_min;
+    res.S_max = sv.S_max;
+    res.feasible = sv.feasible;
+    res.phi_target = sv.phi_target;
+    if (!sv.ok) return res;
+    res.filtered_empty = sv.feasible == 0;
+    if (sv.feasible == 0) {
+      plan_grid(sv.td, S_r, res);
+      res.step = res.ok ? PlanStep::fallback : PlanStep::none;
+      return res;
+    }
+    const auto at = [&](int i, int j) -> const Node& { return sv.nodes[static_cast<std::size_t>(i * p.grid_ts + j)]; };
+    int bi = -1, bj = -1, ci = -1, cj = -1;
+    double best_curve = INFINITY, best_any = INFINITY;
+    for (int i = 0; i < p.grid_La0; ++i)
+      for (int j = 0; j < p.grid_ts; ++j) {
+        const Node& n = at(i, j);
+        if (!n.ok) continue;
+        const double dS = std::abs(n.S - S_r);
+        if (dS <= p.step_band && std::abs(n.apex - p.y_r) < best_curve) {
+          best_curve = std::abs(n.apex - p.y_r);
+          bi = i;
+          bj = j;
+        }
+        if (dS < best_any) {
+          best_any = dS;
+          ci = i;
+          cj = j;
+        }
+      }
+    const bool on_curve = bi >= 0;
+    if (!on_curve) {
+      bi = ci;
+      bj = cj;
+    }
+    const Node& n0 = at(bi, bj);
+    res.grid_plan = SlipPlan{lerp(p.La0_min, p.La0_max, bi, p.grid_La0), lerp(p.ts_min, p.ts_max, bj, p.grid_ts), n0.u};
+    res.grid_S = n0.S;
+    res.plan = res.grid_plan;
+    res.step = on_curve ? PlanStep::grid_curve : PlanStep::grid_closest;
+    // v: the gradient of S over the grid at the pick, in box-normalised coordinates
+    // (a = (La0 - La0_min)/(La0_max - La0_min), b likewise for t_s), from the feasible
+    // neighbours (central where both are, one-sided otherwise).
+    const auto slope = [&](int di, int dj, int steps) {
+      const int i0 = bi - di, i1 = bi + di, j0 = bj - dj, j1 = bj + dj;
+      const bool lo = i0 >= 0 && j0 >= 0 && at(i0, j0).ok, hi = i1 < p.grid_La0 && j1 < p.grid_ts && at(i1, j1).ok;
+      const double h = 1.0 / (steps - 1);
+      if (lo && hi) return (at(i1, j1).S - at(i0, j0).S) / (2 * h);
+      if (hi) return (at(i1, j1).S - n0.S) / h;
+      if (lo) return (n0.S - at(i0, j0).S) / h;
+      return 0.0;
+    };
+    const double ga = slope(1, 0, p.grid_La0), gb = slope(0, 1, p.grid_ts);
+    const double gn = std::hypot(ga, gb);
+    double a = (res.plan.La0 - p.La0_min) / (p.La0_max - p.La0_min), b = (res.plan.ts - p.ts_min) / (p.ts_max - p.ts_min);
+    double S = n0.S, u = n0.u;
+    if (gn > 0 && p.refine_iterations > 0 && std::abs(S - S_r) > p.step_tolerance) {
+      const double da = ga / gn, db = gb / gn;  // unit direction of S's ascent
+      // S(t) along (a, b) + t (da, db): secant in t, started by the gradient's Newton step.
+      double t0 = 0, S0 = S, slope_t = gn;
+      const double a0 = a, b0 = b;
+      // the t range that keeps the point in the box
+      double t_lo = -INFINITY, t_hi = INFINITY;
+      const auto limit = [&](double x, double d) {
+        if (d > 0) {
+          t_lo = std::max(t_lo, -x / d);
+          t_hi = std::min(t_hi, (1 - x) / d);
+        } else if (d < 0) {
+          t_lo = std::max(t_lo, (1 - x) / d);
+          t_hi = std::min(t_hi, -x / d);
+        }
+      };
+      limit(a0, da);
+      limit(b0, db);
+      for (int it = 0; it < p.refine_iterations; ++it) {
+        ++res.iterations;
+        const double t1 = std::clamp(t0 + (S_r - S0) / slope_t, t_lo, t_hi);
+        if (t1 == t0) break;
+        const double a1 = a0 + t1 * da, b1 = b0 + t1 * db;
+        const Node n1 = solve_u(sv.td, p.La0_min + a1 * (p.La0_max - p.La0_min), p.ts_min + b1 * (p.ts_max - p.ts_min), u,
+                                sv.phi_target, res.evaluations);
+        if (!n1.ok) break;  // left the filter's reach: keep the last good point
+        const bool better = std::abs(n1.S - S_r) < std::abs(S - S_r);
+        if (better) {
+          a = a1;
+          b = b1;
+          S = n1.S;
+          u = n1.u;
+          res.step = on_curve ? PlanStep::grid_refined : PlanStep::grid_closest;
+        }
+        if (std::abs(n1.S - S_r) < p.step_tolerance) break;
+        if (n1.S != S0) slope_t = (n1.S - S0) / (t1 - t0);
+        if (!(std::abs(slope_t) > 1e-9)) break;
+        t0 = t1;
+        S0 = n1.S;
+      }
+    }
+    res.plan = SlipPlan{p.La0_min + a * (p.La0_max - p.La0_min), p.ts_min + b * (p.ts_max - p.ts_min), u};
+    res.prediction = pred_.predict(sv.td, res.plan);
+    ++res.evaluations;
+    res.ok = res.prediction.ok;
+    if (!res.ok) res.step = PlanStep::none;
+    return res;
+  }
+
+  // The most predictions one plan() call can make (search = root), for the tests' bound.
+  int evaluation_bound() const {
+    const auto& p = pred_.params();
+    const int grid_fallback = p.grid_La0 * p.grid_ts * p.grid_u + 4 + 5 * p.nm_iterations + 1;
+    if (p.search == PlannerSearch::grid) return grid_fallback;
+    const int root = p.grid_La0 * p.grid_ts * p.root_iterations + p.refine_iterations * p.root_iterations + 1;
+    return std::max(root, p.grid_La0 * p.grid_ts * p.root_iterations + grid_fallback);
+  }
+
+  // u~ for phi_TD = target at (La0, t_s): a secant from u_start and u_start + 1 rad/s^2,
+  // clamped to the box, at most root_iterations predictions; the best point seen is returned.
+  Node solve_u(const Touchdown& td, double La0, double ts, double u_start, double target, int& evaluations) const {
+    const auto& p = pred_.params();
+    Node best;
+    SlipPlan s{La0, ts, 0.0};
+    const SlipLegProfile prof{pred_.robot().params().l0, pred_.profile_params(), td.v(robots::Frank<double>::iL), s};
+    const double T = pred_.takeoff_time(prof);
+    if (!std::isfinite(T)) return best;
+    double best_err = INFINITY;
+    const auto eval = [&](double u, double& f) {
+      s.u_tilde = u;
+      const auto pr = pred_.predict(td, s, prof, T);
+      ++evaluations;
+      if (!pr.ok) return false;
+      f = pr.phi_td - target;
+      if (std::abs(f) < best_err) {
+        best_err = std::abs(f);
+        best.u = u;
+        best.S = pr.S;
+        best.apex = pr.apex;
+        best.phi = pr.phi_td;
+      }
+      return true;
+    };
+    double u0 = std::clamp(u_start, -p.u_tilde_max, p.u_tilde_max);
+    double u1 = u0 + 1.0 <= p.u_tilde_max ? u0 + 1.0 : u0 - 1.0;
+    double f0 = 0, f1 = 0;
+    if (eval(u0, f0) && std::abs(f0) >= p.root_tolerance && eval(u1, f1)) {
+      for (int k = 2; k < p.root_iterations && std::abs(f1) >= p.root_tolerance; ++k) {
+        if (f1 == f0) break;
+        const double u2 = std::clamp(u1 - f1 * (u1 - u0) / (f1 - f0), -p.u_tilde_max, p.u_tilde_max);
+        if (u2 == u1) break;  // the root is beyond the bound
+        double f2 = 0;
+        if (!eval(u2, f2)) break;
+        u0 = u1;
+        f0 = f1;
+        u1 = u2;
+        f1 = f2;
+      }
+    }
+    best.converged = best_err < p.root_tolerance;
+    best.ok = std::isfinite(best.S) && std::abs(best.phi) < p.phi_thresh;
+    return best;
+  }
+
+  // search = grid: steps ii-v with u~ sampled on grid_u points, then Nelder-Mead on eq. (23)
+  // with the filter as a penalty (also the fallback of search = root when no point passes).
+  void plan_grid(const FrankStepPredictor::Touchdown& td, double S_r, Result& res) const {
+    const auto& p = pred_.params();
     // ii-iv: the grid.
     double best_curve = INFINITY, best_any = INFINITY;
     SlipPlan pick_curve, pick_any;
@@ -411,7 +655,7 @@ class FrankStepPlanner {
       }
     res.filtered_empty = !have_filtered;
     res.grid_plan = have_curve ? pick_curve : have_filtered ? pick_any : pick_fallback;
-    if (!std::isfinite(best_fallback)) return res;  // nothing predicted
+    if (!std::isfinite(best_fallback)) return;  // nothing predicted
     // v: Nelder-Mead on J in normalised coordinates.
     const double lo[3] = {p.La0_min, p.ts_min, -p.u_tilde_max}, hi[3] = {p.La0_max, p.ts_max, p.u_tilde_max};
     const double steps[3] = {0.5 / (p.grid_La0 - 1), 0.5 / (p.grid_ts - 1), 0.5 / (p.grid_u - 1)};
@@ -499,7 +743,7 @@ class FrankStepPlanner {
     res.prediction = pred_.predict(td, res.plan);
     ++res.evaluations;
     res.ok = res.prediction.ok;
-    return res;
+    res.step = res.ok ? (have_curve || have_filtered ? PlanStep::grid_nelder_mead : PlanStep::fallback) : PlanStep::none;
   }
 
  private:
@@ -507,14 +751,34 @@ class FrankStepPlanner {
   FrankStepPredictor pred_;
 };
 
-// The reference step lengths, cycled, each held for hops_per_reference hops.
+// The reference step lengths (Section V: "changed every 3 hops, and chosen from a set of
+// feasible step lengths"), each held for hops_per_reference hops. rule = feasible: at each
+// period's first take-off, S_r = S_min + f (S_max - S_min) over the planner's feasible range
+// there (FrankStepPlanner::Survey), f cycling through `fractions`; the range empty at a
+// period's start keeps the last reference (the fixed list's entry before the first). rule =
+// fixed: the list `steps`, cycled.
 struct StepSequence {
-  std::array<double, 6> steps{0.2, 0.2, 0.2, 0.2, 0.2, 0.2};
+  static constexpr int capacity = 8;
+  std::array<double, capacity> steps{0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2};
   int count = 1, hops_per_reference = 3;
+  bool feasible_rule = false;
+  std::array<double, capacity> fractions{0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
+  int fraction_count = 1;
   double at(int hop) const {
     return steps[static_cast<std::size_t>((hop / std::max(1, hops_per_reference)) % std::max(1, count))];
   }
+  double fraction(int hop) const {
+    return fractions[static_cast<std::size_t>((hop / std::max(1, hops_per_reference)) % std::max(1, fraction_count))];
+  }
+  bool period_start(int hop) const { return hop % std::max(1, hops_per_reference) == 0; }
 };
+
+// The calling thread's CPU time [ns] (what the planner's 1 ms budget is stated in).
+inline std::int64_t thread_cpu_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
 
 class StepPlannerBlock {
  public:
@@ -524,14 +788,21 @@ class StepPlannerBlock {
   static constexpr bool direct_feedthrough = true;
   static constexpr std::string_view name = "step_planner";
   using Vec6 = FrankStepPredictor::Vec6;
+  static constexpr int bias_capacity = 20;  // StepPlannerParams::bias_hops' bound
   struct state {
     SlipPlan plan;
     double theta_td = 0;
     bool was_stance = false;
     int plans = 0;              // take-offs planned so far
+    int touchdowns = 0;         // touchdowns seen (first stance tick)
     double S_ref = NAN;         // the reference of the last plan
+    double phi_target = 0;      // rad, the body target of the last plan
     FrankStepPlanner::Result last;
-    std::int64_t last_ns = 0;   // wall time of the last planner call (measured)
+    std::int64_t last_ns = 0;   // CPU time of the last planner call (measured; nothing depends on it)
+    // the predicted phi at the touchdown ending each planned hop, by touchdown number % 4
+    std::array<double, 4> pending_phi{NAN, NAN, NAN, NAN};
+    std::array<double, bias_capacity> phi_errors{};  // achieved - predicted phi_TD [rad], ring
+    int phi_error_count = 0;
   };
 
   StepPlannerBlock(const FrankStepPredictor& pred, const StepSequence& seq, bool enabled = true)
@@ -566,23 +837,51 @@ class StepPlannerBlock {
     get<sig::theta_td>(out) = s.theta_td;
   }
 
+  // The body target of the next plan: minus the mean of the last bias_hops prediction errors
+  // of phi_TD (achieved - predicted), kept within half the filter's band; 0 without history.
+  double phi_target(const state& s) const {
+    const auto& p = planner_.predictor().params();
+    const int n = std::min({s.phi_error_count, p.bias_hops, bias_capacity});
+    if (n == 0) return 0.0;
+    double sum = 0;
+    for (int k = 0; k < n; ++k)
+      sum += s.phi_errors[static_cast<std::size_t>((s.phi_error_count - 1 - k) % bias_capacity)];
+    return std::clamp(-sum / n, -0.5 * p.phi_thresh, 0.5 * p.phi_thresh);
+  }
+
   template <class In>
   void update(state& s, const In& in, double, double) const {
     if (any(input_fault(get<sig::stance>(in)))) return;  // a bad mode flag is no mode change
     const bool stance = get<sig::stance>(in) != 0.0;
+    const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);
+    const bool bad = any(input_faults(q, v));
+    if (stance && !s.was_stance) {  // a touchdown: the body angle against its prediction
+      ++s.touchdowns;
+      double& pending = s.pending_phi[static_cast<std::size_t>(s.touchdowns % 4)];
+      if (std::isfinite(pending) && !bad) {
+        s.phi_errors[static_cast<std::size_t>(s.phi_error_count % bias_capacity)] =
+            q(robots::Frank<double>::iphi) - pending;
+        ++s.phi_error_count;
+      }
+      pending = NAN;
+    }
     if (!stance && s.was_stance) {
-      const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);
-      s.S_ref = seq_.at(s.plans);
-      if (!any(input_faults(q, v))) {  // else: no new plan, the last one kept
+      if (!bad) {  // else: no new plan, the last one kept
         if (enabled_) {
-          const auto t0 = std::chrono::steady_clock::now();
-          s.last = planner_.plan(q, v, s.S_ref);
-          s.last_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
-          if (s.last.ok) s.plan = s.last.plan;
+          const auto t0 = thread_cpu_ns();
+          plan(s, q, v);
+          s.last_ns = thread_cpu_ns() - t0;
+          if (s.last.ok) {
+            s.plan = s.last.plan;
+            s.pending_phi[static_cast<std::size_t>((s.touchdowns + 2) % 4)] = s.last.prediction.phi_td;
+          }
           s.theta_td = s.last.theta_td;
         } else {
+          s.S_ref = seq_.at(s.plans);
           s.theta_td = planner_.predictor().touchdown_angle(q, v);
         }
+      } else if (!seq_.feasible_rule) {
+        s.S_ref = seq_.at(s.plans);
       }
       ++s.plans;
     }
@@ -590,31 +889,27 @@ class StepPlannerBlock {
   }
 
  private:
+  // One take-off: the reference by the sequence's rule, then the plan.
+  void plan(state& s, const Vec6& q, const Vec6& v) const {
+    s.phi_target = phi_target(s);
+    const bool root = planner_.predictor().params().search == PlannerSearch::root;
+    if (!seq_.feasible_rule || !root) {
+      s.S_ref = seq_.at(s.plans);
+      s.last = planner_.plan(q, v, s.S_ref, s.plan.u_tilde, s.phi_target);
+      return;
+    }
+    FrankStepPlanner::Survey sv;
+    planner_.survey(q, v, s.plan.u_tilde, s.phi_target, sv);
+    if (seq_.period_start(s.plans) || !std::isfinite(s.S_ref)) {
+      if (sv.feasible > 0) s.S_ref = sv.S_min + seq_.fraction(s.plans) * (sv.S_max - sv.S_min);
+      else if (!std::isfinite(s.S_ref)) s.S_ref = seq_.at(0);
+    }
+    s.last = planner_.choose(sv, s.S_ref);
+  }
+
   FrankStepPlanner planner_;
   StepSequence seq_;
   bool enabled_ = true;
-};
-
-class PlannedHip {
- public:
-  using scalar = double;
-  using inputs = signals<sig::q<6>, sig::dq<6>, sig::u_tilde>;
-  using outputs = signals<sig::hip_input, sig::hip_status>;
-  static constexpr bool direct_feedthrough = true;
-  static constexpr std::string_view name = "planned_hip";
-  struct state {};
-  using Vec6 = Eigen::Matrix<double, 6, 1>;
-
-  PlannedHip(const robots::FrankParams& robot, const HipPflParams& p) : hip_{robot, p} {}
-  state initial_state() const { return {}; }
-  template <class In, class Out>
-  void output(const state&, const In& in, Out& out, double) const {
-    get<sig::hip_status>(out) =
-        hip_.hip_input(get<sig::q<6>>(in), get<sig::dq<6>>(in), get<sig::u_tilde>(in), get<sig::hip_input>(out));
-  }
-
- private:
-  HipPfl hip_;
 };
 
 }  // namespace monopod::laws

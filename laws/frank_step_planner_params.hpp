@@ -9,6 +9,12 @@
 
 namespace monopod::laws {
 
+// How step ii searches u~: `root` solves, for each (La0, t_s) of the grid, for the u~ that
+// puts the body upright at the next touchdown (phi_TD = phi_target, a bounded secant), so that
+// every grid point lies inside the body filter's band; `grid` samples u~ on grid_u points
+// (the paper's grid read literally; its band can be narrower than the grid's spacing).
+MONOPOD_CHOICES(PlannerSearch, root, grid)
+
 // The stance leg profile of the active SLIP (eq. 1 with the nonlinear terms cancelled,
 // Piovan & Byl): L'' = -omega^2 (L - l0 - L_lin(t)), L_lin piecewise linear: from 0 at
 // touchdown at +-v_max to La0, held until t_s, then at +v_max up to La_max.
@@ -31,11 +37,22 @@ struct StepPlannerParams {
     (double, ts_min, 0.03, "s", in(0.0, 0.3), "lower bound of the switch time t_s"),
     (double, ts_max, 0.20, "s", in(0.0, 0.3), "upper bound of t_s"),
     (double, u_tilde_max, 12.0, "rad/s^2", in(0.0, 200.0), "bound of |u~| (eq. 19)"),
+    (PlannerSearch, search, PlannerSearch::root, "", any,
+     "step ii's search over u~: root (u~ solved per (La0, t_s) for phi_TD = 0) or grid (grid_u samples)"),
     (int, grid_La0, 5, "-", in(2, 12), "coarse grid points over La0 (step ii)"),
     (int, grid_ts, 4, "-", in(2, 12), "coarse grid points over t_s"),
-    (int, grid_u, 5, "-", in(2, 12), "coarse grid points over u~"),
+    (int, grid_u, 5, "-", in(2, 12), "coarse grid points over u~ (search = grid)"),
+    (int, root_iterations, 8, "-", in(2, 30), "predictions per secant solve of u~ for phi_TD = 0 (search = root)"),
+    (double, root_tolerance, 1e-5, "rad", positive, "the secant stops when |phi_TD - target| is below this"),
+    (int, refine_iterations, 6, "-", in(0, 30),
+     "step v (search = root): secant steps along the grid's S gradient towards S = S_r, u~ re-solved at each"),
+    (double, step_tolerance, 1e-4, "m", positive, "step v stops when |S - S_r| is below this"),
     (double, step_band, 0.01, "m", positive, "grid points within this of S_r form the step-length curve (step iv)"),
-    (int, nm_iterations, 40, "-", in(0, 400), "Nelder-Mead iteration bound (step v; 0: grid only)"),
+    (int, nm_iterations, 40, "-", in(0, 400),
+     "Nelder-Mead iteration bound (step v of search = grid, and the fallback when no point passes the filter)"),
+    (int, bias_hops, 3, "-", in(0, 20),
+     "body-angle bias correction: phi_target = -(mean of achieved - predicted phi_TD over the last bias_hops hops); 0: "
+     "off"),
     (bool, paper_stance, false, "", any,
      "stance predicted as the paper does (theta: eq. 12 series + eq. 20; phi: eq. 21); false: the leg and body rows of "
      "the model integrated along the planned L(t) (RK4, stance_steps)"),

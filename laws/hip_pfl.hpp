@@ -34,6 +34,7 @@
 //   direct feedthrough: yes.  No state.  No allocation.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <string_view>
 
@@ -143,6 +144,69 @@ class HipPfl {
  private:
   HipPflParams p_;
   FrankStanceJets jets_;
+};
+
+// Eq. (19) with u~0 from a signal (a planner's per-hop value, or BodyTrim's integral).
+//   in  sig::q<6>, sig::dq<6>, sig::u_tilde [rad/s^2];  out sig::hip_input, sig::hip_status
+//   (as HipPfl's). direct feedthrough: yes. No state.
+class PlannedHip {
+ public:
+  using scalar = double;
+  using inputs = signals<sig::q<6>, sig::dq<6>, sig::u_tilde>;
+  using outputs = signals<sig::hip_input, sig::hip_status>;
+  static constexpr bool direct_feedthrough = true;
+  static constexpr std::string_view name = "planned_hip";
+  struct state {};
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+  PlannedHip(const robots::FrankParams& robot, const HipPflParams& p) : hip_{robot, p} {}
+  state initial_state() const { return {}; }
+  template <class In, class Out>
+  void output(const state&, const In& in, Out& out, double) const {
+    get<sig::hip_status>(out) =
+        hip_.hip_input(get<sig::q<6>>(in), get<sig::dq<6>>(in), get<sig::u_tilde>(in), get<sig::hip_input>(out));
+  }
+
+ private:
+  HipPfl hip_;
+};
+
+
+// BodyTrim: integral action on the body angle, the part of u~0 that takes out a steady lean:
+//     u~0(t_k+1) = clamp(u~0(t_k) + k_iphi phi(t_k) dt, +-u_trim_max),   u~ = u~0 + k_phi phi + k_dphi phi'
+// (phi from the vertical, clockwise positive: a positive lean raises u~, which with the hip
+// law's Omega_phi/Omega_theta < 0 pushes the body back, as k_phi does). Integrated every tick,
+// in flight as in stance, so that the mean of phi over the hop goes to zero; it acts in stance
+// only (u~ enters the stance hip law). Not in the paper (docs/modeling.md "frank-hopping").
+//   in  sig::q<6> [m, m, rad, rad, m, m];  out sig::u_tilde [rad/s^2], sig::trim_status
+//   (nonfinite_input / implausible_input of q: the integral is held and u~0 output).
+//   state: u~0 [rad/s^2]. direct feedthrough: no (u~0 is state). No allocation.
+class BodyTrim {
+ public:
+  using scalar = double;
+  using inputs = signals<sig::q<6>>;
+  using outputs = signals<sig::u_tilde, sig::trim_status>;
+  static constexpr bool direct_feedthrough = false;
+  static constexpr std::string_view name = "body_trim";
+  struct state {
+    double u0 = 0;  // rad/s^2
+  };
+  BodyTrim(const HipPflParams& p) : p_{p} { params::validate(p_); }
+  state initial_state() const { return {p_.u_tilde}; }
+  template <class In, class Out>
+  void output(const state& s, const In& in, Out& out, double) const {
+    get<sig::trim_status>(out) = input_faults(get<sig::q<6>>(in));
+    get<sig::u_tilde>(out) = s.u0;
+  }
+  template <class In>
+  void update(state& s, const In& in, double, double dt) const {
+    const auto& q = get<sig::q<6>>(in);
+    if (any(input_faults(q))) return;
+    s.u0 = std::clamp(s.u0 + p_.k_iphi * q(robots::Frank<double>::iphi) * dt, -p_.u_trim_max, p_.u_trim_max);
+  }
+
+ private:
+  HipPflParams p_;
 };
 
 }  // namespace monopod::laws

@@ -38,6 +38,8 @@ MONOPOD_SIGNAL_PARTS(leg_state, "m, m/s, m/s^2, m/s^3", "leg length and its firs
                      {"L'", "m/s"}, {"L''", "m/s^2"}, {"L'''", "m/s^3"});
 MONOPOD_SIGNAL_TAG(v_leg, "m/s^4", "commanded leg-length jounce v_L");
 MONOPOD_SIGNAL_TAG(theta_td, "rad", "commanded touchdown leg angle");
+MONOPOD_SIGNAL_TAG(u_tilde, "rad/s^2", "the hip law's input u~ (eq. 19): a planner's per-hop value, or a body trim");
+MONOPOD_SIGNAL_TAG(trim_status, "-", "body trim fault bits");
 MONOPOD_SIGNAL_TAG(hopfl_status, "-", "HOPFL fault bits");
 MONOPOD_SIGNAL_TAG(leg_ref_status, "-", "leg-length reference fault bits");
 MONOPOD_SIGNAL_TAG(hip_status, "-", "hip PFL fault bits");
@@ -70,6 +72,8 @@ using leg_ref = signal<tag::leg_ref, 5>;
 using leg_state = signal<tag::leg_state, 4>;
 using v_leg = signal<tag::v_leg, 1>;
 using theta_td = signal<tag::theta_td, 1>;
+using u_tilde = signal<tag::u_tilde, 1>;
+using trim_status = fault_signal<tag::trim_status>;
 using hopfl_status = fault_signal<tag::hopfl_status>;
 using leg_ref_status = fault_signal<tag::leg_ref_status>;
 using hip_status = fault_signal<tag::hip_status>;

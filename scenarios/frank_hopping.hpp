@@ -38,7 +38,7 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 // The hopping controller: every law evaluates every time; FrankCurrents picks by mode.
 inline auto controller(const FrankHoppingParams& o, const laws::RaibertParams& raibert) {
-  return laws::LegLengthReference{o.robot, o.reference} | laws::HipPfl{o.robot, o.hip} |
+  return laws::LegLengthReference{o.robot, o.reference} | laws::BodyTrim{o.hip} | laws::PlannedHip{o.robot, o.hip} |
          laws::Hopfl{o.robot, o.hopfl} | laws::RaibertTouchdown{o.robot, raibert} |
          laws::FrankFlightLaw{o.robot, o.flight} | laws::FrankCurrents{o.robot.umax};
 }
@@ -323,13 +323,14 @@ inline HopRunSummary summarize_run(const frank_hopping_detail::RunResult& r, con
   }
   if (ns > 0) s.stance_time_mean_s = st / ns;
   if (nf > 0) s.flight_time_mean_s = ft / nf;
-  double e2 = 0, phimax = 0, work = 0, fmin = 1e300, ratio = 0, stop = -1e300;
+  double e2 = 0, phimax = 0, phisum = 0, work = 0, fmin = 1e300, ratio = 0, stop = -1e300;
   long n_stance = 0, n = 0, n_sat = 0;
   for (const auto& w : r.rows) {
     if (w.t < t_from || w.t >= t_to) continue;
     ++n;
     if (w.saturated) ++n_sat;
     phimax = std::max(phimax, std::abs(w.q(F::iphi)));
+    phisum += w.q(F::iphi);
     work += w.power * o.tick;
     if (w.mode == robots::frank_stance) {
       const double e = w.L_ref - w.q(F::iL);
@@ -348,6 +349,7 @@ inline HopRunSummary summarize_run(const frank_hopping_detail::RunResult& r, con
   }
   if (stop > -1e300) s.max_stop_force_N = stop;
   s.body_angle_max_deg = phimax * 180.0 / std::numbers::pi;
+  if (n > 0) s.body_angle_mean_deg = phisum / n * 180.0 / std::numbers::pi;
   s.current_saturated_fraction = n > 0 ? static_cast<double>(n_sat) / n : 0.0;
   s.energy_per_hop_J = work / m;
   double loss = 0;
@@ -367,6 +369,9 @@ inline FrankHoppingSummary summarize(const frank_hopping_detail::FrankHoppingRes
   s.constant_angle = summarize_run(res.constant_angle, o);
   s.raibert_gain = o.K_raibert;
   s.hops = s.in_place.hops + s.forward.hops;
+  s.forward_speed_mean_mps = s.forward.forward_speed_mean_mps;
+  s.forward_body_angle_mean_deg = s.forward.body_angle_mean_deg;
+  s.forward_touchdown_angle_mean_deg = s.forward.touchdown_angle_mean_deg;
   if (s.forward.forward_speed_mean_mps && s.constant_angle.hops > 0) {
     const double v0 = frank_hopping_detail::summarize_run_speeds(res.forward, o.measured_hops);
     s.constant_angle_start_speed_mps = v0;

@@ -36,8 +36,11 @@ using frank_hopping_detail::X;
 
 inline laws::StepSequence sequence(const FrankStepLengthParams& o) {
   laws::StepSequence s;
-  s.steps = {o.step_1, o.step_2, o.step_3, o.step_4, o.step_1, o.step_1};
-  s.count = 4;
+  for (int i = 0; i < o.reference_steps.count; ++i) s.steps[static_cast<std::size_t>(i)] = o.reference_steps[i];
+  s.count = o.reference_steps.count;
+  for (int i = 0; i < o.reference_fractions.count; ++i) s.fractions[static_cast<std::size_t>(i)] = o.reference_fractions[i];
+  s.fraction_count = o.reference_fractions.count;
+  s.feasible_rule = o.reference_rule == StepReferenceRule::feasible;
   s.hops_per_reference = o.hops_per_reference;
   return s;
 }
@@ -66,7 +69,7 @@ struct PlanRow {
   Vec6 q = Vec6::Zero(), v = Vec6::Zero();  // the planning state
   double S_ref = NAN;
   laws::FrankStepPlanner::Result result;
-  std::int64_t ns = 0;        // wall time (measured)
+  std::int64_t ns = 0;        // CPU time (measured)
 };
 struct RunResult {
   std::vector<Row> rows;
@@ -172,12 +175,21 @@ inline StepRunSummary summarize_steps(const std::vector<EventRow>& events, const
     StepHopRecord h;
     h.touchdown_s = td[k]->t;
     h.step_ref_m = seq.at(static_cast<int>(k) - 1);
+    if (plans && k - 1 < plans->size() && std::isfinite((*plans)[k - 1].S_ref)) h.step_ref_m = (*plans)[k - 1].S_ref;
     h.step_m = td[k + 1]->x_after(F::ix) - td[k]->x_after(F::ix);
     h.error_pct = 100.0 * std::abs(h.step_m - h.step_ref_m) / h.step_ref_m;
     h.speed_mps = h.step_m / (td[k + 1]->t - td[k]->t);
     h.phi_td_deg = td[k + 1]->x_after(F::iphi) * 180.0 / std::numbers::pi;
     if (plans && k - 1 < plans->size()) {
       const auto& p = (*plans)[k - 1];
+      h.planner_cpu_us = static_cast<double>(p.ns) * 1e-3;
+      h.plan_step = static_cast<int>(p.result.step);
+      h.phi_target_deg = p.result.phi_target * 180.0 / std::numbers::pi;
+      if (p.result.feasible > 0) {
+        h.step_range_min_m = p.result.S_min;
+        h.step_range_max_m = p.result.S_max;
+        h.reference_feasible = h.step_ref_m >= p.result.S_min && h.step_ref_m <= p.result.S_max;
+      }
       if (p.result.ok) {
         h.step_predicted_m = p.result.prediction.S;
         h.phi_td_predicted_deg = p.result.prediction.phi_td * 180.0 / std::numbers::pi;
@@ -202,6 +214,39 @@ inline StepRunSummary summarize_steps(const std::vector<EventRow>& events, const
     s.step_length_error_mean_pct = sum / m;
     s.step_length_error_max_pct = mx;
     s.speed_mean_mps = sv / m;
+    if (plans) {
+      double fsum = 0, fmax = 0, pe = -1, bsum = 0, bmax = 0;
+      int nf = 0, nb = 0, niv = 0, nfb = 0;
+      for (int k = o.warmup_hops; k < s.hops; ++k) {
+        const auto& h = s.hop_list[static_cast<std::size_t>(k)];
+        if (h.reference_feasible) {
+          ++nf;
+          fsum += h.error_pct;
+          fmax = std::max(fmax, h.error_pct);
+        }
+        if (std::isfinite(h.step_predicted_m)) pe = std::max(pe, 100.0 * std::abs(h.step_m - h.step_predicted_m) / h.step_ref_m);
+        if (std::isfinite(h.phi_td_predicted_deg)) {
+          const double e = h.phi_td_deg - h.phi_td_predicted_deg;
+          ++nb;
+          bsum += e;
+          bmax = std::max(bmax, std::abs(e));
+        }
+        if (h.plan_step == 1 || h.plan_step == 2) ++niv;
+        if (h.plan_step == 5) ++nfb;
+      }
+      s.reference_feasible_fraction = static_cast<double>(nf) / m;
+      if (nf > 0) {
+        s.step_length_error_feasible_mean_pct = fsum / nf;
+        s.step_length_error_feasible_max_pct = fmax;
+      }
+      if (pe >= 0) s.prediction_error_max_pct = pe;
+      if (nb > 0) {
+        s.body_angle_prediction_error_mean_deg = bsum / nb;
+        s.body_angle_prediction_error_max_deg = bmax;
+      }
+      s.grid_step_iv_fraction = static_cast<double>(niv) / m;
+      s.fallback_fraction = static_cast<double>(nfb) / m;
+    }
     const double t_from = s.hop_list[static_cast<std::size_t>(o.warmup_hops)].touchdown_s;
     double phimax = 0;
     long n = 0, n_sat = 0;
@@ -308,13 +353,25 @@ inline SlipGridError slip_series_grid_error(const FrankStepLengthParams& o) {
 
 struct FrankStepLengthResult {
   RunResult planned;
+  RunResult paper_planned;  // planner.paper_stance = true
+  bool paper_ran = false;
   frank_hopping_detail::RunResult raibert;
   bool raibert_ran = false;
 };
 
+// The same run with the planner on the paper's stance approximations.
+inline FrankStepLengthParams paper_planner_params(FrankStepLengthParams o) {
+  o.planner.paper_stance = true;
+  return o;
+}
+
 inline FrankStepLengthResult simulate_frank_step_length(const FrankStepLengthParams& o) {
   FrankStepLengthResult r;
   r.planned = run_planned(o);
+  if (o.paper_planner_variant && !o.planner.paper_stance) {
+    r.paper_planned = run_planned(paper_planner_params(o));
+    r.paper_ran = true;
+  }
   if (o.raibert_variant) {
     r.raibert = run_raibert(o);
     r.raibert_ran = true;
@@ -387,18 +444,22 @@ inline FrankStepLengthSummary summarize(const frank_step_detail::FrankStepLength
   using namespace frank_step_detail;
   FrankStepLengthSummary s;
   s.planned = summarize_steps(r.planned.events, r.planned.rows, &r.planned.plans, r.planned.fell, o);
+  if (r.paper_ran)
+    s.paper_planned =
+        summarize_steps(r.paper_planned.events, r.paper_planned.rows, &r.paper_planned.plans, r.paper_planned.fell, o);
   if (r.raibert_ran) s.raibert = summarize_raibert(r.raibert, o);
   s.hops = s.planned.measured_hops;
   s.step_length_error_mean_pct = s.planned.step_length_error_mean_pct;
   s.step_length_error_max_pct = s.planned.step_length_error_max_pct;
+  s.step_length_error_feasible_mean_pct = s.planned.step_length_error_feasible_mean_pct;
+  s.step_length_error_feasible_max_pct = s.planned.step_length_error_feasible_max_pct;
+  s.reference_feasible_fraction = s.planned.reference_feasible_fraction;
+  s.body_angle_prediction_error_mean_deg = s.planned.body_angle_prediction_error_mean_deg;
+  s.body_angle_prediction_error_max_deg = s.planned.body_angle_prediction_error_max_deg;
+  s.grid_step_iv_fraction = s.planned.grid_step_iv_fraction;
   s.body_angle_max_deg = s.planned.body_angle_max_deg;
   s.current_saturated_fraction = s.planned.current_saturated_fraction;
-  double pe = -1;
-  for (int k = o.warmup_hops; k < s.planned.hops; ++k) {
-    const auto& h = s.planned.hop_list[static_cast<std::size_t>(k)];
-    if (std::isfinite(h.step_predicted_m)) pe = std::max(pe, 100.0 * std::abs(h.step_m - h.step_predicted_m) / h.step_ref_m);
-  }
-  if (pe >= 0) s.prediction_error_max_pct = pe;
+  s.prediction_error_max_pct = s.planned.prediction_error_max_pct;
   const auto g = slip_series_grid_error(o);
   if (g.points > 0) {
     s.slip_approx_max_error = g.max_error_rad * 180.0 / std::numbers::pi;

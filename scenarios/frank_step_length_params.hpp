@@ -22,6 +22,7 @@ inline laws::HipPflParams step_length_hip_defaults() {
   p.u_tilde = 0.0;
   p.k_phi = 0.0;
   p.k_dphi = 0.0;
+  p.k_iphi = 0.0;
   return p;
 }
 // A stiffer leg-angle servo than frank-hopping's: the planner assumes the touchdown angle is
@@ -33,10 +34,14 @@ inline laws::FlightLawParams step_length_flight_defaults() {
   return p;
 }
 
+// How the reference step lengths are chosen: `feasible` (Section V: "chosen from a set of
+// feasible step lengths"), at each period's first take-off a fraction of the planner's
+// feasible range there; `fixed`, the list reference_steps chosen before the run.
+MONOPOD_CHOICES(StepReferenceRule, feasible, fixed)
+
 // FRANK dropped from drop_height hops `hops` hops under the step-length planner (Section V):
-// the reference step length cycles through step_1..step_4, each held for hops_per_reference
-// hops; the first warmup_hops hops (speeding up from rest) are left out of the error
-// figures. Then the same robot, from the same drop, under Raibert's touchdown law alone
+// the reference step length changes every hops_per_reference hops, by reference_rule; the
+// first warmup_hops hops (speeding up from rest) are left out of the error figures. Then the same robot, from the same drop, under Raibert's touchdown law alone
 // (frank-hopping's controller: its leg reference and hip PFL with body feedback), for the
 // same hops, its step lengths compared with the same references.
 struct FrankStepLengthParams {
@@ -44,10 +49,15 @@ struct FrankStepLengthParams {
     (int, hops, 36, "-", in(2, 1000), "hops under the planner (touchdown to touchdown), warm-up included"),
     (int, warmup_hops, 3, "-", in(0, 100), "first hops left out of the error figures (speeding up from rest)"),
     (int, hops_per_reference, 3, "-", in(1, 100), "hops each reference step length is held"),
-    (double, step_1, 0.20, "m", in(0.01, 1.0), "reference step length 1"),
-    (double, step_2, 0.24, "m", in(0.01, 1.0), "reference step length 2"),
-    (double, step_3, 0.17, "m", in(0.01, 1.0), "reference step length 3"),
-    (double, step_4, 0.22, "m", in(0.01, 1.0), "reference step length 4"),
+    (StepReferenceRule, reference_rule, StepReferenceRule::feasible, "", any,
+     "feasible: S_r = S_min + f (S_max - S_min) over the planner's feasible range at each period's first take-off; "
+     "fixed: reference_steps"),
+    (params::NumberList, reference_fractions, (params::NumberList{0.25, 0.75, 0.5}), "-", in(0.0, 1.0),
+     "the fractions f of the feasible range, cycled (reference_rule = feasible)"),
+    (params::NumberList, reference_steps, (params::NumberList{0.20, 0.24, 0.17, 0.22}), "m", in(0.01, 1.0),
+     "the reference step lengths, cycled (reference_rule = fixed)"),
+    (bool, paper_planner_variant, true, "", any,
+     "also run the planner on the paper's stance approximations (planner.paper_stance = true) over the same hops"),
     (bool, raibert_variant, true, "", any, "also run Raibert's touchdown law alone over the same hops"),
     (double, drop_height, 0.1, "m", positive, "foot height of the initial drop (at rest, leg vertical)"),
     (double, tick, 1e-3, "s", positive, "controller period (continuous law, Dormand-Prince 5(4))"),
@@ -68,6 +78,14 @@ struct StepHopRecord {
     (double, step_ref_m, NAN, "m", any, "reference step length S_r"),
     (double, step_m, NAN, "m", any, "achieved step length (foot travel to the next touchdown)"),
     (double, step_predicted_m, NAN, "m", any, "the planner's predicted step length (null: no plan)"),
+    (double, step_range_min_m, NAN, "m", any, "smallest step of the plans passing the body filter at the take-off before (null: none)"),
+    (double, step_range_max_m, NAN, "m", any, "largest such step"),
+    (bool, reference_feasible, false, "", any, "S_r inside [step_range_min_m, step_range_max_m]"),
+    (int, plan_step, 0, "-", any,
+     "what chose the plan: 1 grid point on S = S_r (iv), 2 refined onto it (iv + v), 3 closest grid point refined, 4 "
+     "grid + Nelder-Mead (search = grid), 5 fallback (no point passed the filter), 0 none"),
+    (double, planner_cpu_us, NAN, "us", any, "CPU time of the planner call (measured)"),
+    (double, phi_target_deg, NAN, "deg", any, "the body angle the plan aimed at (the bias correction's target)"),
     (double, error_pct, NAN, "%", any, "100 |step - S_r| / S_r"),
     (double, La0_m, NAN, "m", any, "planned La0"),
     (double, ts_s, NAN, "s", any, "planned t_s"),
@@ -85,6 +103,15 @@ struct StepRunSummary {
     (bool, fell, false, "", any, "the run stopped: body past 60 deg or hip below 0.25 m"),
     (opt, step_length_error_mean_pct, {}, "%", any, "mean 100 |S - S_r| / S_r over the measured hops"),
     (opt, step_length_error_max_pct, {}, "%", any, "largest 100 |S - S_r| / S_r"),
+    (opt, step_length_error_feasible_mean_pct, {}, "%", any, "mean error over the measured hops whose S_r was feasible"),
+    (opt, step_length_error_feasible_max_pct, {}, "%", any, "largest error over those hops"),
+    (opt, reference_feasible_fraction, {}, "-", any, "measured hops whose S_r was inside the feasible range"),
+    (opt, prediction_error_max_pct, {}, "%", any, "largest 100 |S - S_predicted| / S_r over the measured hops"),
+    (opt, body_angle_prediction_error_mean_deg, {}, "deg", any,
+     "mean of phi_TD achieved - predicted over the measured hops (the bias)"),
+    (opt, body_angle_prediction_error_max_deg, {}, "deg", any, "largest |phi_TD achieved - predicted|"),
+    (opt, grid_step_iv_fraction, {}, "-", any, "measured hops whose plan came from step iv (plan_step 1 or 2)"),
+    (opt, fallback_fraction, {}, "-", any, "measured hops whose plan came from the fallback (no point passed the filter)"),
     (opt, body_angle_max_deg, {}, "deg", any, "largest |phi| over the measured hops"),
     (opt, current_saturated_fraction, {}, "-", any, "fraction of ticks with a current clipped to umax"),
     (opt, speed_mean_mps, {}, "m/s", any, "mean step length / hop period"),
@@ -95,8 +122,14 @@ struct FrankStepLengthSummary {
   using opt = std::optional<double>;
   MONOPOD_PARAMS(FrankStepLengthSummary,
     (int, hops, 0, "-", any, "measured hops of the planner run"),
-    (opt, step_length_error_mean_pct, {}, "%", any, "planner run: mean step-length error"),
+    (opt, step_length_error_mean_pct, {}, "%", any, "planner run: mean step-length error (achieved vs reference)"),
     (opt, step_length_error_max_pct, {}, "%", any, "planner run: largest step-length error"),
+    (opt, step_length_error_feasible_mean_pct, {}, "%", any, "planner run: mean error over hops whose S_r was feasible"),
+    (opt, step_length_error_feasible_max_pct, {}, "%", any, "planner run: largest error over those hops"),
+    (opt, reference_feasible_fraction, {}, "-", any, "planner run: measured hops whose S_r was feasible"),
+    (opt, body_angle_prediction_error_mean_deg, {}, "deg", any, "planner run: mean phi_TD achieved - predicted"),
+    (opt, body_angle_prediction_error_max_deg, {}, "deg", any, "planner run: largest |phi_TD achieved - predicted|"),
+    (opt, grid_step_iv_fraction, {}, "-", any, "planner run: measured hops planned by step iv"),
     (opt, body_angle_max_deg, {}, "deg", any, "planner run: largest |phi|"),
     (opt, current_saturated_fraction, {}, "-", any, "planner run: ticks with a clipped current"),
     (opt, prediction_error_max_pct, {}, "%", any, "largest 100 |S - S_predicted| / S_r: the approximations' share"),
@@ -112,9 +145,11 @@ struct FrankStepLengthSummary {
      "the planner's stance model (model rows along L(t)): largest theta or phi error at take-off"),
     (opt, planner_calls, {}, "-", any, "planner calls (one per take-off)"),
     (opt, planner_evaluations_max, {}, "-", any, "most predictions in one call (grid + Nelder-Mead)"),
-    (opt, planner_time_max_us, {}, "us", any, "worst planner wall time over the take-offs (measured)"),
-    (opt, planner_time_median_us, {}, "us", any, "median planner wall time (measured)"),
+    (opt, planner_time_max_us, {}, "us", any, "worst planner CPU time over the take-offs (measured)"),
+    (opt, planner_time_median_us, {}, "us", any, "median planner CPU time (measured)"),
     (StepRunSummary, planned, {}, "", any, "under the step-length planner"),
+    (StepRunSummary, paper_planned, {}, "", any,
+     "under the same planner on the paper's stance approximations (eqs. 12, 20, 21; paper_planner_variant)"),
     (StepRunSummary, raibert, {}, "", any, "under Raibert's touchdown law alone"),
     (unsigned, faults, 0u, "-", any, "monopod::Fault bits raised"),
     (opt, wall_time_s, {}, "s", any, "wall time of the runs"))

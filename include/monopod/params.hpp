@@ -24,7 +24,8 @@
 //
 // Field types: floating point or any scalar S convertible from double (dual numbers:
 // read through value()/real()), integers, bool, std::optional<number> (summaries: absent
-// figures), enums declared with MONOPOD_CHOICES (typed choices with names), and nested
+// figures), enums declared with MONOPOD_CHOICES (typed choices with names), short lists of
+// numbers (NumberList: "0.3,0.7,0.45", each entry within the field's bound), and nested
 // reflected structs. Reflection runs only in set-up code (parsing, validation, output),
 // never in the hot loop. Field tuple: (type, name, default, unit, bound, description);
 // bound is one of the functions in monopod::params::bounds (written without namespace).
@@ -34,6 +35,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <initializer_list>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -153,6 +155,27 @@ template <class T>
 struct is_optional : std::false_type {};
 template <class T>
 struct is_optional<std::optional<T>> : std::true_type {};
+// A short list of numbers, fixed capacity (no allocation: usable in the hot loop): text
+// "0.3,0.7,0.45" (brackets and spaces allowed: "[0.3, 0.7]"), a JSON or TOML array, each
+// entry checked against the field's bound by validate. 1 to capacity entries.
+struct NumberList {
+  static constexpr int capacity = 8;
+  std::array<double, capacity> values{};
+  int count = 0;
+  NumberList() = default;
+  NumberList(std::initializer_list<double> v) {
+    for (const double x : v)
+      if (count < capacity) values[static_cast<std::size_t>(count++)] = x;
+  }
+  double operator[](int i) const { return values[static_cast<std::size_t>(i)]; }
+  bool operator==(const NumberList& o) const {
+    if (count != o.count) return false;
+    for (int i = 0; i < count; ++i)
+      if (values[static_cast<std::size_t>(i)] != o.values[static_cast<std::size_t>(i)]) return false;
+    return true;
+  }
+};
+
 template <class T>
 struct is_list : std::false_type {};
 template <class T, class A>
@@ -224,7 +247,7 @@ void for_each_field(T& p, F&& f) {
 
 // The field kinds, for typed text and typed config values. `list` (a std::vector of
 // reflected sets: every flight interval, every event) is for summaries: written, never set.
-enum class Kind { number, integer, boolean, choice, optional_number, nested, list };
+enum class Kind { number, integer, boolean, choice, optional_number, nested, list, numbers };
 template <class V>
 constexpr Kind kind_of() {
   if constexpr (Reflected<V>) return Kind::nested;
@@ -233,6 +256,7 @@ constexpr Kind kind_of() {
   else if constexpr (std::is_integral_v<V>) return Kind::integer;
   else if constexpr (is_optional<V>::value) return Kind::optional_number;
   else if constexpr (is_list<V>::value) return Kind::list;
+  else if constexpr (std::is_same_v<V, NumberList>) return Kind::numbers;
   else return Kind::number;
 }
 
@@ -268,7 +292,14 @@ std::string value_text(const V& v) {
   else if constexpr (k == Kind::optional_number) return v ? format_number(monopod::value_of(*v)) : "null";
   else if constexpr (k == Kind::number) return format_number(monopod::value_of(v));
   else if constexpr (k == Kind::list) return "[" + std::to_string(v.size()) + " entries]";
-  else static_assert(k != Kind::nested, "value_text of a nested set");
+  else if constexpr (k == Kind::numbers) {
+    std::string t;
+    for (int i = 0; i < v.count; ++i) {
+      if (i) t += ',';
+      t += format_number(v[i]);
+    }
+    return t;
+  } else static_assert(k != Kind::nested, "value_text of a nested set");
 }
 
 // What a leaf accepts, for messages: "a finite number", "true or false", "one of a, b".
@@ -279,6 +310,8 @@ std::string accepted_values() {
   else if constexpr (k == Kind::choice) return "one of " + choice_list<V>();
   else if constexpr (k == Kind::integer) return "an integer";
   else if constexpr (k == Kind::list) return "nothing (a list of results, not settable)";
+  else if constexpr (k == Kind::numbers)
+    return "a comma-separated list of 1 to " + std::to_string(NumberList::capacity) + " finite numbers";
   else return "a finite number";
 }
 
@@ -299,6 +332,29 @@ std::optional<V> parse_value(std::string_view text) {
     return v;
   } else if constexpr (k == Kind::list) {
     return std::nullopt;
+  } else if constexpr (k == Kind::numbers) {
+    std::string_view t = text;
+    const auto trim = [](std::string_view& x) {
+      while (!x.empty() && (x.front() == ' ' || x.front() == '\t')) x.remove_prefix(1);
+      while (!x.empty() && (x.back() == ' ' || x.back() == '\t')) x.remove_suffix(1);
+    };
+    trim(t);
+    if (t.size() >= 2 && t.front() == '[' && t.back() == ']') t = t.substr(1, t.size() - 2);
+    NumberList out;
+    while (true) {
+      const auto comma = t.find(',');
+      std::string_view item = t.substr(0, comma);
+      trim(item);
+      double x = 0.0;
+      const auto r = std::from_chars(item.data(), item.data() + item.size(), x);
+      if (item.empty() || r.ec != std::errc{} || r.ptr != item.data() + item.size() || !std::isfinite(x) ||
+          out.count == NumberList::capacity)
+        return std::nullopt;
+      out.values[static_cast<std::size_t>(out.count++)] = x;
+      if (comma == std::string_view::npos) break;
+      t.remove_prefix(comma + 1);
+    }
+    return out;
   } else {
     double v = 0.0;
     const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -347,7 +403,8 @@ std::vector<Leaf> leaves(const T& p) {
     using V = std::remove_cvref_t<decltype(v)>;
     constexpr Kind k = kind_of<V>();
     out.push_back({path, value_text(v), info.unit, info.description,
-                   (k == Kind::number || k == Kind::integer) ? info.bound.text() : accepted_values<V>(),
+                   (k == Kind::number || k == Kind::integer || k == Kind::numbers) ? info.bound.text()
+                                                                                    : accepted_values<V>(),
                    accepted_values<V>()});
   });
   return out;
@@ -488,6 +545,12 @@ void validate(const T& p, const Names& names) {
       check_number(names, name, monopod::value_of(v), info);
     } else if constexpr (k == Kind::integer) {
       if (!info.bound.contains(static_cast<double>(v))) reject(names, name, std::to_string(v), info.unit, info.bound.text());
+    } else if constexpr (k == Kind::numbers) {
+      if (v.count < 1 || v.count > NumberList::capacity)
+        reject(names, name, value_text(v), info.unit, accepted_values<V>());
+      for (int i = 0; i < v.count; ++i)
+        if (!info.bound.contains(v[i]))
+          reject(names, name, value_text(v), info.unit, "a list of entries each " + info.bound.text());
     } else if constexpr (k == Kind::choice) {
       if (static_cast<std::size_t>(v) >= monopod_choice_names(v).size())
         reject(names, name, std::to_string(static_cast<long>(v)), "", accepted_values<V>());

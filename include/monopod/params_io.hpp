@@ -69,6 +69,14 @@ std::string set_value(T& p, std::string_view name, const Scalar& value) {
       else reject();
     } else if constexpr (k == Kind::list) {
       reject();
+    } else if constexpr (k == Kind::numbers) {
+      // a JSON or TOML array arrives as its text; one number is a list of one
+      std::optional<V> parsed;
+      if (const auto* s = std::get_if<std::string>(&value)) parsed = parse_value<V>(*s);
+      else if (const auto* d = std::get_if<double>(&value)) parsed = parse_value<V>(format_number(*d));
+      else if (const auto* i = std::get_if<std::int64_t>(&value)) parsed = parse_value<V>(std::to_string(*i));
+      if (parsed) v = *parsed;
+      else reject();
     } else {
       if constexpr (k == Kind::optional_number) {
         if (std::holds_alternative<std::monostate>(value)) {
@@ -100,6 +108,9 @@ nlohmann::ordered_json to_json(const T& p) {
     else if constexpr (k == Kind::list) {
       slot = nlohmann::ordered_json::array();
       for (const auto& e : v) slot.push_back(to_json(e));
+    } else if constexpr (k == Kind::numbers) {
+      slot = nlohmann::ordered_json::array();
+      for (int i = 0; i < v.count; ++i) slot.push_back(v[i]);
     } else if constexpr (k == Kind::choice) slot = std::string(choice_name(v));
     else if constexpr (k == Kind::boolean || k == Kind::integer) slot = v;
     else if constexpr (k == Kind::optional_number) slot = v ? nlohmann::ordered_json(monopod::value_of(*v)) : nlohmann::ordered_json(nullptr);
@@ -209,6 +220,10 @@ void to_toml(const T& p, const std::string& prefix, std::ostringstream& os) {
       os << name << " = \"" << choice_name(v) << '"' << toml_comment(info, choice_list<V>(" | "));
     } else if constexpr (k == Kind::boolean || k == Kind::integer) {
       os << name << " = " << value_text(v) << toml_comment(info);
+    } else if constexpr (k == Kind::numbers) {
+      os << name << " = [";
+      for (int i = 0; i < v.count; ++i) os << (i ? ", " : "") << toml_number(v[i]);
+      os << ']' << toml_comment(info);
     } else if constexpr (k == Kind::optional_number) {
       if (v) os << name << " = " << toml_number(monopod::value_of(*v)) << toml_comment(info);
       else os << "# " << name << " is absent" << toml_comment(info);

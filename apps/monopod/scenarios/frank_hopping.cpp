@@ -72,13 +72,13 @@ scenarios::Outcome<scenarios::FrankHoppingSummary> scenarios::FrankHopping::run(
       {"in place: leg-length tracking RMS", "(not reported)", s.in_place.leg_length_tracking_rms_m, "m", "", false},
       {"forward: hops", "(>= 20 asked)", opt(s.forward.hops), "", "", false},
       {"forward: speed mean", "xr' = " + monopod::params::format_number(o.xr_dot) + " m/s commanded", s.forward.forward_speed_mean_mps, "m/s",
-       "with a fixed theta0 = -3 deg, eq. (22) regulates to the speed whose neutral angle is theta0: not 0.4 m/s on "
-       "our model (it lies between -3.9 and -5 deg)",
-       true},
+       "", true},
+      {"forward: body angle mean", "(not reported)", s.forward.body_angle_mean_deg, "deg", "", false},
+      {"forward: touchdown angle mean", "(not reported)", s.forward.touchdown_angle_mean_deg, "deg", "", false},
       {"forward: step length mean", "(not reported)", s.forward.step_length_mean_m, "m", "", false},
       {"forward: body angle max", "(not reported)", s.forward.body_angle_max_deg, "deg", "", false},
       {"forward: current saturated fraction", "(not reported)", s.forward.current_saturated_fraction, "", "", false},
-      {"constant angle: ran away at hop", "runs away (SEED-NOTES)", s.constant_angle_runaway_hop, "",
+      {"constant angle: ran away at hop", "(not in the paper)", s.constant_angle_runaway_hop, "",
        "null: it did not run away", true},
   };
   std::optional<Failure> failure;

@@ -37,16 +37,27 @@ void write_log(const RunResult& r, const std::filesystem::path& file) {
   });
 }
 
+// A CSV field: empty for a figure that does not apply (no plan, no range), never "nan".
+std::string field(double x) {
+  if (!std::isfinite(x)) return "";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", x);
+  return b;
+}
+
 void write_hops(const scenarios::StepRunSummary& s, const std::filesystem::path& file) {
   sim::write_whole_file(file, [&](std::ostream& f) {
-    f << "hop [-],touchdown [s],step_ref [m],step [m],step_predicted [m],error [%],La0 [m],ts [s],u_tilde [rad/s^2],"
-         "phi_td [deg],phi_td_predicted [deg],speed [m/s]\n";
-    f.precision(10);
+    f << "hop [-],touchdown [s],step_ref [m],step_range_min [m],step_range_max [m],reference_feasible [-],"
+         "step_predicted [m],step [m],error [%],La0 [m],ts [s],u_tilde [rad/s^2],phi_td_target [deg],"
+         "phi_td_predicted [deg],phi_td [deg],plan_step [-],planner_cpu [us],speed [m/s]\n";
     int k = 0;
     for (const auto& h : s.hop_list)
-      f << k++ << ',' << h.touchdown_s << ',' << h.step_ref_m << ',' << h.step_m << ',' << h.step_predicted_m << ','
-        << h.error_pct << ',' << h.La0_m << ',' << h.ts_s << ',' << h.u_tilde << ',' << h.phi_td_deg << ','
-        << h.phi_td_predicted_deg << ',' << h.speed_mps << '\n';
+      f << k++ << ',' << field(h.touchdown_s) << ',' << field(h.step_ref_m) << ',' << field(h.step_range_min_m) << ','
+        << field(h.step_range_max_m) << ',' << (h.reference_feasible ? 1 : 0) << ',' << field(h.step_predicted_m) << ','
+        << field(h.step_m) << ',' << field(h.error_pct) << ',' << field(h.La0_m) << ',' << field(h.ts_s) << ','
+        << field(h.u_tilde) << ',' << field(h.phi_target_deg) << ',' << field(h.phi_td_predicted_deg) << ','
+        << field(h.phi_td_deg) << ',' << h.plan_step << ',' << field(h.planner_cpu_us) << ',' << field(h.speed_mps)
+        << '\n';
   });
 }
 
@@ -155,6 +166,7 @@ scenarios::Outcome<scenarios::FrankStepLengthSummary> scenarios::FrankStepLength
     write_log(r.planned, out / "log.csv");
     frank_hopping_detail::write_events_csv<EventRow>(out / "events.csv", {{"", &r.planned.events}});
     write_hops(s.planned, out / "hops.csv");
+    if (r.paper_ran) write_hops(s.paper_planned, out / "paper_planner_hops.csv");
     if (r.raibert_ran) write_hops(s.raibert, out / "raibert_hops.csv");
     write_slip_series(o, out / "slip_series.csv");
     write_approx(r.planned, o, out / "approx.csv");
@@ -162,12 +174,21 @@ scenarios::Outcome<scenarios::FrankStepLengthSummary> scenarios::FrankStepLength
   using opt = std::optional<double>;
   std::vector<FigureRow> rows = {
       {"planner: measured hops", "30 (Fig. 5)", opt(s.hops), "", "", false},
-      {"planner: step-length error mean", "1.4 %", s.step_length_error_mean_pct, "%",
-       "the predictions are within prediction_error_max_pct of what happens; the rest is references outside the "
-       "reachable set under eq. (22) and the 1.5 deg body filter (docs/modeling.md)",
-       true},
+      {"planner: step-length error mean", "1.4 %", s.step_length_error_mean_pct, "%", "", true},
       {"planner: step-length error max", "3.5 %", s.step_length_error_max_pct, "%", "", true},
+      {"planner: references inside the feasible range", "all (chosen from it)", s.reference_feasible_fraction, "", "",
+       false},
+      {"planner: step-length error mean, feasible references", "(not in the paper)",
+       s.step_length_error_feasible_mean_pct, "%", "", false},
+      {"planner: hops planned by step iv", "(not in the paper)", s.grid_step_iv_fraction, "", "", false},
       {"planner: prediction error max (approximations)", "(not reported)", s.prediction_error_max_pct, "%", "", true},
+      {"planner: body angle at touchdown, achieved - predicted, mean", "(not reported)",
+       s.body_angle_prediction_error_mean_deg, "deg", "", false},
+      {"paper's approximations as the planner's model: step-length error mean", "1.4 %",
+       s.paper_planned.step_length_error_mean_pct, "%",
+       s.paper_planned.fell ? "fell after " + std::to_string(s.paper_planned.hops) + " hops" : std::string(), false},
+      {"paper's approximations as the planner's model: step-length error max", "3.5 %",
+       s.paper_planned.step_length_error_max_pct, "%", "", false},
       {"planner: body angle max", "small, well behaved (Fig. 5)", s.body_angle_max_deg, "deg", "", false},
       {"planner: current saturated fraction", "(not reported)", s.current_saturated_fraction, "", "", false},
       {"SLIP series vs numerical SLIP (theta at take-off)", "\"quite well\" (Fig. 3)", s.slip_approx_max_error, "deg", "", false},
