@@ -507,12 +507,10 @@ class FrankStepPlanner {
     const double gn = std::hypot(ga, gb);
     double a = (res.plan.La0 - p.La0_min) / (p.La0_max - p.La0_min), b = (res.plan.ts - p.ts_min) / (p.ts_max - p.ts_min);
     double S = n0.S, u = n0.u;
-    if (gn > 0 && p.refine_iterations > 0 && std::abs(S - S_r) > p.step_tolerance) {
-      const double da = ga / gn, db = gb / gn;  // unit direction of S's ascent
-      // S(t) along (a, b) + t (da, db): secant in t, started by the gradient's Newton step.
-      double t0 = 0, S0 = S, slope_t = gn;
-      const double a0 = a, b0 = b;
-      // the t range that keeps the point in the box
+    // A secant in t along (a, b) + t (da, db) inside the box, started by the slope's Newton
+    // step; the best point kept. Returns whether it stopped at the box's edge.
+    int budget = p.refine_iterations;
+    const auto line = [&](double da, double db, double slope_t) {
       double t_lo = -INFINITY, t_hi = INFINITY;
       const auto limit = [&](double x, double d) {
         if (d > 0) {
@@ -523,29 +521,41 @@ class FrankStepPlanner {
           t_hi = std::min(t_hi, -x / d);
         }
       };
+      const double a0 = a, b0 = b;
       limit(a0, da);
       limit(b0, db);
-      for (int it = 0; it < p.refine_iterations; ++it) {
+      double t0 = 0, S0 = S;
+      bool edge = false;
+      while (budget > 0 && std::abs(S - S_r) > p.step_tolerance && std::abs(slope_t) > 1e-9) {
+        --budget;
         ++res.iterations;
-        const double t1 = std::clamp(t0 + (S_r - S0) / slope_t, t_lo, t_hi);
+        const double t_want = t0 + (S_r - S0) / slope_t;
+        const double t1 = std::clamp(t_want, t_lo, t_hi);
+        edge = t1 != t_want;
         if (t1 == t0) break;
         const double a1 = a0 + t1 * da, b1 = b0 + t1 * db;
         const Node n1 = solve_u(sv.td, p.La0_min + a1 * (p.La0_max - p.La0_min), p.ts_min + b1 * (p.ts_max - p.ts_min), u,
                                 sv.phi_target, res.evaluations);
-        if (!n1.ok) break;  // left the filter's reach: keep the last good point
-        const bool better = std::abs(n1.S - S_r) < std::abs(S - S_r);
-        if (better) {
+        if (!n1.ok) return false;  // left the filter's reach: keep the last good point
+        if (std::abs(n1.S - S_r) < std::abs(S - S_r)) {
           a = a1;
           b = b1;
           S = n1.S;
           u = n1.u;
           res.step = on_curve ? PlanStep::grid_refined : PlanStep::grid_closest;
         }
-        if (std::abs(n1.S - S_r) < p.step_tolerance) break;
         if (n1.S != S0) slope_t = (n1.S - S0) / (t1 - t0);
-        if (!(std::abs(slope_t) > 1e-9)) break;
         t0 = t1;
         S0 = n1.S;
+      }
+      return edge;
+    };
+    if (gn > 0 && std::abs(S - S_r) > p.step_tolerance) {
+      // along the gradient; stopped at the box's edge, along the coordinate still free
+      if (line(ga / gn, gb / gn, gn) && std::abs(S - S_r) > p.step_tolerance) {
+        const bool a_free = a > 1e-12 && a < 1 - 1e-12, b_free = b > 1e-12 && b < 1 - 1e-12;
+        if (a_free && !b_free && std::abs(ga) > 0) line(1.0, 0.0, ga);
+        else if (b_free && !a_free && std::abs(gb) > 0) line(0.0, 1.0, gb);
       }
     }
     res.plan = SlipPlan{p.La0_min + a * (p.La0_max - p.La0_min), p.ts_min + b * (p.ts_max - p.ts_min), u};

@@ -44,8 +44,9 @@ struct StepPlannerParams {
     (int, grid_u, 5, "-", in(2, 12), "coarse grid points over u~ (search = grid)"),
     (int, root_iterations, 8, "-", in(2, 30), "predictions per secant solve of u~ for phi_TD = 0 (search = root)"),
     (double, root_tolerance, 1e-5, "rad", positive, "the secant stops when |phi_TD - target| is below this"),
-    (int, refine_iterations, 6, "-", in(0, 30),
-     "step v (search = root): secant steps along the grid's S gradient towards S = S_r, u~ re-solved at each"),
+    (int, refine_iterations, 8, "-", in(0, 30),
+     "step v (search = root): secant steps along the grid's S gradient towards S = S_r (then along the free "
+     "coordinate if the box stops it), u~ re-solved at each"),
     (double, step_tolerance, 1e-4, "m", positive, "step v stops when |S - S_r| is below this"),
     (double, step_band, 0.01, "m", positive, "grid points within this of S_r form the step-length curve (step iv)"),
     (int, nm_iterations, 40, "-", in(0, 400),

@@ -24,7 +24,7 @@ def read_csv(path):
         vals = []
         for r in rows:
             try:
-                vals.append(float(r[k]))
+                vals.append(float(r[k]) if r[k] != "" else math.nan)  # empty: not applicable
             except ValueError:
                 vals.append(r[k])
         out[k.split(" [")[0]] = vals  # "step [m]" is read as step
@@ -86,7 +86,9 @@ def fig5(d):
     with open(os.path.join(d, "summary.json")) as f:
         s = json.load(f)
     warm = s["parameters"]["warmup_hops"]
-    fig, (a1, a2, a3) = plt.subplots(3, 1, figsize=(8, 8))
+    fig, (a1, a2, a3) = plt.subplots(3, 1, figsize=(8, 9))
+    a1.fill_between(h["hop"], h["step_range_min"], h["step_range_max"], step="mid", color="tab:green", alpha=0.15,
+                    label="feasible range at the take-off before (body filter passed)")
     a1.step(h["hop"], h["step_ref"], "k-", where="mid", label="reference S_r")
     a1.plot(h["hop"], h["step"], "bo-", ms=4, label="achieved (planner)")
     a1.plot(h["hop"], h["step_predicted"], "g^", ms=4, label="planner's prediction")
@@ -107,10 +109,16 @@ def fig5(d):
     a2.set_ylabel("error [%]")
     a2.set_xlabel("hop")
     a2.legend(fontsize=7)
-    deg = 180.0 / math.pi
-    a3.plot(log["t"], [x * deg for x in log["phi"]], "b-", lw=1)
-    a3.set_ylabel("body angle phi [deg]")
-    a3.set_xlabel("t [s]")
+    a3.plot(h["hop"], h["phi_td"], "bo-", ms=4, label="achieved")
+    a3.plot(h["hop"], h["phi_td_predicted"], "g^", ms=4, label="predicted at the take-off before")
+    a3.plot(h["hop"], h["phi_td_target"], "k_", ms=8, label="target (bias correction)")
+    thr = s["parameters"]["planner"]["phi_thresh"] * 180.0 / math.pi
+    a3.axhline(thr, color="r", lw=0.8, ls="--", label="body filter +-phi_thresh")
+    a3.axhline(-thr, color="r", lw=0.8, ls="--")
+    a3.axvspan(-0.5, warm - 0.5, color="0.9", zorder=0)
+    a3.set_ylabel("body angle at touchdown [deg]")
+    a3.set_xlabel("hop")
+    a3.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(d, "fig5_step_length.png"), dpi=120)
     plt.close(fig)

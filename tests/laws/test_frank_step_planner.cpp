@@ -5,8 +5,16 @@
 //     h = c2 phi' - c1 theta' is the model's angular momentum about the CoM in flight with
 //     theta = phi (where the small-angle step is exact), to 1e-12.
 //   - the planner returns within its bounds (Nelder-Mead iterations <= nm_iterations,
-//     predictions <= grid + 4 + 5 nm_iterations + 1) from every state of a grid of take-off
-//     states and reference steps, with a finite plan inside the search box.
+//     predictions <= FrankStepPlanner::evaluation_bound) from every state of a grid of
+//     take-off states and reference steps, with a finite plan inside the search box.
+//   - search = root: each node's u~ puts the predicted phi_TD on the target to root_tolerance
+//     where a root exists in the box (checked against a scan of u~ for a sign change), every
+//     node in the feasible range passes the filter, a reference inside the range is met to
+//     step_tolerance with the filter passed, and the plan comes from step iv; with search =
+//     grid (the paper's grid read literally, u~ on 5 points) no grid point passes the filter
+//     from the same state (what kept step iv from running).
+//   - the reference rule: at a period's first take-off S_r = S_min + f (S_max - S_min), held
+//     over the period; the fractions cycle.
 //   - the stance rows in closed form (FrankStepPredictor::stance_rows) equal the model's 6x6
 //     H and C on the (theta, phi) rows and (theta, phi, L) columns to 1e-12, and a prediction
 //     with them equals the one with the 6x6 model (with_reference_paths) to round-off
@@ -15,7 +23,9 @@
 
 #include <cmath>
 
+#include <monopod/bus.hpp>
 #include <monopod/laws/frank_step_planner.hpp>
+#include <vector>
 
 using namespace monopod;
 using F = robots::Frank<double>;
@@ -44,10 +54,11 @@ TEST_CASE("eq. (16): constants from our model, the printed c2, c1's signs, momen
 TEST_CASE("step planner: bounded iterations and predictions over a grid of take-off states") {
   const robots::FrankParams r;
   laws::StepPlannerParams p;
-  const laws::HipPflParams hip{0.0, 0.0, 0.0, 0.05};
+  laws::HipPflParams hip;  // eq. (19) as printed: no body feedback
+  hip.k_phi = hip.k_dphi = hip.k_iphi = 0.0;
   const laws::FrankStepPredictor pred{r, laws::SlipProfileParams{}, p, hip};
   const laws::FrankStepPlanner planner{pred};
-  const int bound = p.grid_La0 * p.grid_ts * p.grid_u + 4 + 5 * p.nm_iterations + 1;
+  const int bound = planner.evaluation_bound();
   int n = 0, ok = 0;
   for (double vx : {0.0, 0.3, 0.6})
     for (double vy : {1.5, 2.0})
@@ -76,7 +87,8 @@ TEST_CASE("step planner: bounded iterations and predictions over a grid of take-
 
 TEST_CASE("step predictor: the closed-form stance rows are the model's, and predict the same") {
   const robots::FrankParams r;
-  const laws::HipPflParams hip{0.0, 0.0, 0.0, 0.05};
+  laws::HipPflParams hip;  // eq. (19) as printed: no body feedback
+  hip.k_phi = hip.k_dphi = hip.k_iphi = 0.0;
   const laws::StepPlannerParams p;
   const laws::FrankStepPredictor pred{r, laws::SlipProfileParams{}, p, hip};
   const F robot{r};
@@ -141,4 +153,165 @@ TEST_CASE("step predictor: the closed-form stance rows are the model's, and pred
   CHECK(n > 50);
   CHECK(worst_S < 1e-12);
   CHECK(worst_angle < 1e-12);
+}
+
+namespace {
+laws::HipPflParams printed_hip() {
+  laws::HipPflParams hip;
+  hip.k_phi = hip.k_dphi = hip.k_iphi = 0.0;
+  return hip;
+}
+// The planning state (first flight tick) of the 12th take-off of the default frank-step-length
+// run, foot moved to x = 0.
+void takeoff_state(Vec6& q, Vec6& v) {
+  q << 0.0, 0.00150448, 0.0564894, -0.00795587, 0.543, 0.0316748;
+  v << 0.177271, 1.89681, 0.396604, -0.174252, 0.0, 0.594192;
+}
+}  // namespace
+
+TEST_CASE("step planner, search = root: u~ solved for an upright body, the feasible range, step iv") {
+  const robots::FrankParams r;
+  laws::StepPlannerParams p;
+  const laws::FrankStepPredictor pred{r, laws::SlipProfileParams{}, p, printed_hip()};
+  const laws::FrankStepPlanner planner{pred};
+  Vec6 q, v;
+  takeoff_state(q, v);
+  laws::FrankStepPlanner::Survey sv;
+  planner.survey(q, v, 0.0, 0.0, sv);
+  REQUIRE(sv.ok);
+  CHECK(sv.evaluations <= p.grid_La0 * p.grid_ts * p.root_iterations);
+  int roots = 0;
+  for (int i = 0; i < p.grid_La0; ++i)
+    for (int j = 0; j < p.grid_ts; ++j) {
+      const auto& n = sv.nodes[static_cast<std::size_t>(i * p.grid_ts + j)];
+      const double La0 = p.La0_min + (p.La0_max - p.La0_min) * i / (p.grid_La0 - 1);
+      const double ts = p.ts_min + (p.ts_max - p.ts_min) * j / (p.grid_ts - 1);
+      // a root exists in the box where phi_TD - 0 changes sign over a scan of u~
+      bool sign_change = false;
+      double last = NAN;
+      for (int k = 0; k <= 48; ++k) {
+        const double u = -p.u_tilde_max + 2 * p.u_tilde_max * k / 48.0;
+        const auto pr = pred.predict(sv.td, laws::SlipPlan{La0, ts, u});
+        if (!pr.ok) continue;
+        if (std::isfinite(last) && (last < 0) != (pr.phi_td < 0)) sign_change = true;
+        last = pr.phi_td;
+      }
+      if (sign_change) {
+        CHECK(n.converged);
+        ++roots;
+      }
+      if (n.converged) {
+        const auto pr = pred.predict(sv.td, laws::SlipPlan{La0, ts, n.u});
+        CHECK(std::abs(pr.phi_td) < p.root_tolerance);
+        CHECK(pr.S == doctest::Approx(n.S).epsilon(1e-12));
+      }
+      if (n.ok) {
+        CHECK(std::abs(n.phi) < p.phi_thresh);
+        CHECK(n.S >= sv.S_min);
+        CHECK(n.S <= sv.S_max);
+      }
+    }
+  MESSAGE(roots << " of " << p.grid_La0 * p.grid_ts << " nodes have a root; feasible range [" << sv.S_min << ", "
+                << sv.S_max << "] m over " << sv.feasible << " nodes");
+  REQUIRE(sv.feasible >= 4);
+  REQUIRE(sv.S_max > sv.S_min + 0.02);
+  for (double f : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+    const double S_r = sv.S_min + f * (sv.S_max - sv.S_min);
+    const auto res = planner.choose(sv, S_r);
+    REQUIRE(res.ok);
+    MESSAGE("f = " << f << ": S_r " << S_r << ", predicted " << res.prediction.S << ", step " << static_cast<int>(res.step));
+    CHECK(std::abs(res.prediction.S - S_r) < 10 * p.step_tolerance);
+    CHECK(std::abs(res.prediction.phi_td) < p.phi_thresh);
+    CHECK((res.step == laws::FrankStepPlanner::PlanStep::grid_curve ||
+           res.step == laws::FrankStepPlanner::PlanStep::grid_refined ||
+           res.step == laws::FrankStepPlanner::PlanStep::grid_closest));
+    CHECK(res.evaluations <= planner.evaluation_bound());
+  }
+  // The paper's grid read literally (u~ on 5 points over +-12 rad/s^2): from the same state no
+  // point passes the 1.5 deg filter, so step iv cannot run.
+  laws::StepPlannerParams pg = p;
+  pg.search = laws::PlannerSearch::grid;
+  const laws::FrankStepPlanner grid_planner{laws::FrankStepPredictor{r, laws::SlipProfileParams{}, pg, printed_hip()}};
+  int grid_pass = 0, grid_points = 0;
+  for (int i = 0; i < pg.grid_La0; ++i)
+    for (int j = 0; j < pg.grid_ts; ++j)
+      for (int k = 0; k < pg.grid_u; ++k) {
+        const laws::SlipPlan s{pg.La0_min + (pg.La0_max - pg.La0_min) * i / (pg.grid_La0 - 1),
+                               pg.ts_min + (pg.ts_max - pg.ts_min) * j / (pg.grid_ts - 1),
+                               -pg.u_tilde_max + 2 * pg.u_tilde_max * k / (pg.grid_u - 1)};
+        const auto pr = grid_planner.predictor().predict(sv.td, s);
+        ++grid_points;
+        if (pr.ok && std::abs(pr.phi_td) < pg.phi_thresh) ++grid_pass;
+      }
+  MESSAGE("search = grid: " << grid_pass << " of " << grid_points << " grid points pass the filter; search = root: "
+                            << sv.feasible << " of " << p.grid_La0 * p.grid_ts << " (La0, t_s) nodes");
+  CHECK(grid_pass < sv.feasible);
+}
+
+TEST_CASE("step planner block: references from the feasible range, held over a period, fractions cycled") {
+  const robots::FrankParams r;
+  laws::StepPlannerParams p;
+  p.bias_hops = 0;  // the body target stays 0: the ranges below are the block's
+  const laws::FrankStepPredictor pred{r, laws::SlipProfileParams{}, p, printed_hip()};
+  laws::StepSequence seq;
+  seq.feasible_rule = true;
+  seq.hops_per_reference = 2;
+  seq.fractions = {0.2, 0.8};
+  seq.fraction_count = 2;
+  const laws::StepPlannerBlock block{pred, seq};
+  const laws::FrankStepPlanner& planner = block.planner();
+  auto s = block.initial_state();
+  Vec6 q, v;
+  takeoff_state(q, v);
+  const auto make_bus = [](const Vec6& qq, const Vec6& vv, double stance) {
+    bus_of<double, laws::StepPlannerBlock::inputs> b{};
+    get<sig::q<6>>(b) = qq;
+    get<sig::dq<6>>(b) = vv;
+    get<sig::stance>(b) = stance;
+    get<sig::mode_clock>(b) << 0.0, -1.0;
+    return b;
+  };
+  std::vector<double> refs, lo, hi;
+  for (int hop = 0; hop < 5; ++hop) {
+    Vec6 qh = q, vh = v;
+    vh(0) += 0.02 * hop;  // another take-off state each hop
+    // stance then flight: the take-off tick plans
+    const auto bus_stance = make_bus(qh, vh, 1.0);
+    block.update(s, bus_stance, 0.0, 1e-3);
+    const auto bus_flight = make_bus(qh, vh, 0.0);
+    block.update(s, bus_flight, 0.0, 1e-3);
+    refs.push_back(s.S_ref);
+    laws::FrankStepPlanner::Survey sv;
+    planner.survey(qh, vh, 0.0, 0.0, sv);
+    lo.push_back(sv.S_min);
+    hi.push_back(sv.S_max);
+  }
+  REQUIRE(s.plans == 5);
+  // periods: hops {0, 1} f = 0.2 from hop 0's range, {2, 3} f = 0.8 from hop 2's, {4} f = 0.2
+  CHECK(refs[0] == doctest::Approx(lo[0] + 0.2 * (hi[0] - lo[0])).epsilon(1e-3));
+  CHECK(refs[1] == refs[0]);
+  CHECK(refs[2] == doctest::Approx(lo[2] + 0.8 * (hi[2] - lo[2])).epsilon(1e-3));
+  CHECK(refs[3] == refs[2]);
+  CHECK(refs[4] == doctest::Approx(lo[4] + 0.2 * (hi[4] - lo[4])).epsilon(1e-3));
+}
+
+TEST_CASE("BodyTrim: integral of the body angle into u~0, bounded, held on a bad input") {
+  laws::HipPflParams p;
+  p.k_iphi = 30.0;
+  p.u_trim_max = 5.0;
+  const laws::BodyTrim trim{p};
+  auto s = trim.initial_state();
+  bus_of<double, laws::BodyTrim::inputs> b{};
+  get<sig::q<6>>(b) << 0.0, 0.0, 0.0, 0.1, 0.543, 0.0;  // leaning forward (+phi) by 0.1 rad
+  for (int k = 0; k < 100; ++k) trim.update(s, b, 0.0, 1e-3);
+  CHECK(s.u0 == doctest::Approx(30.0 * 0.1 * 0.1).epsilon(1e-12));  // k_iphi phi t
+  for (int k = 0; k < 10000; ++k) trim.update(s, b, 0.0, 1e-3);
+  CHECK(s.u0 == 5.0);  // anti-windup bound
+  get<sig::q<6>>(b)(3) = NAN;
+  trim.update(s, b, 0.0, 1e-3);
+  CHECK(s.u0 == 5.0);
+  bus_of<double, laws::BodyTrim::outputs> out{};
+  trim.output(s, b, out, 0.0);
+  CHECK(get<sig::u_tilde>(out) == 5.0);
+  CHECK(any(get<sig::trim_status>(out)));
 }

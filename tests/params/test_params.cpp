@@ -184,3 +184,37 @@ TEST_CASE("JSON: nested objects, null for an absent optional, flat leaf names ac
   CHECK(message_of([&] { params::from_json(flat, nlohmann::json::parse(R"({"steps": "many"})"), "x.json"); }) ==
         "x.json: steps = \"many\", should be an integer");
 }
+
+namespace {
+struct WithList {
+  MONOPOD_PARAMS(WithList,
+    (params::NumberList, fractions, (params::NumberList{0.25, 0.75}), "-", in(0.0, 1.0), "fractions, cycled"))
+};
+}  // namespace
+
+TEST_CASE("NumberList: text, bounds per entry, JSON and TOML arrays, clear refusals") {
+  WithList w;
+  CHECK(params::get(w, "fractions") == "0.25,0.75");
+  params::set(w, "fractions", "0.3,0.7,0.45,0.6");
+  REQUIRE(w.fractions.count == 4);
+  CHECK(w.fractions[2] == 0.45);
+  params::set(w, "fractions", "[0.1, 0.9]");
+  CHECK(w.fractions == (params::NumberList{0.1, 0.9}));
+  CHECK_THROWS_WITH_AS(params::set(w, "fractions", "0.3,,0.7"),
+                       "malformed value '0.3,,0.7' for fractions, should be a comma-separated list of 1 to 8 finite numbers",
+                       std::invalid_argument);
+  CHECK_THROWS_AS(params::set(w, "fractions", "1,2,3,4,5,6,7,8,9"), std::invalid_argument);
+  CHECK_THROWS_AS(params::set(w, "fractions", "nan"), std::invalid_argument);
+  params::set(w, "fractions", "0.5,1.5");
+  CHECK_THROWS_WITH_AS(params::validate(w), "fractions = 0.5,1.5, should be a list of entries each in [0, 1]",
+                       std::invalid_argument);
+  params::set(w, "fractions", "0.2,0.4");
+  const auto j = params::to_json(w);
+  CHECK(j["fractions"].dump() == "[0.2,0.4]");
+  WithList back;
+  params::from_json(back, nlohmann::json::parse(j.dump()));
+  CHECK(back.fractions == w.fractions);
+  WithList from_toml;
+  params::apply_entries(from_toml, params::read_toml(params::to_toml(w), "t.toml"));
+  CHECK(from_toml.fractions == w.fractions);
+}
