@@ -59,6 +59,8 @@ void catalog(F&& f) {
   f(entry<laws::SampledTorque<double>>{"SampledTorque", "laws/sampled_torque.hpp", "the 1 kHz sampled torque"});
   f(entry<laws::Hopfl>{"Hopfl", "laws/hopfl.hpp", "FRANK's leg-length feedback linearisation"});
   f(entry<laws::HipPfl>{"HipPfl", "laws/hip_pfl.hpp", "FRANK's hip partial feedback linearisation"});
+  f(entry<laws::PlannedHip>{"PlannedHip", "laws/hip_pfl.hpp", "eq. (19) with u~ from a signal"});
+  f(entry<laws::BodyTrim>{"BodyTrim", "laws/hip_pfl.hpp", "integral action on the body angle into u~"});
   f(entry<laws::LegLengthReference>{"LegLengthReference", "laws/leg_length_reference.hpp",
                                     "FRANK's leg-length reference"});
   f(entry<laws::RaibertTouchdown>{"RaibertTouchdown", "laws/raibert_touchdown.hpp", "touchdown leg angle"});

@@ -12,9 +12,11 @@
 //   - currents clipped in under 1 % of the ticks (measured 0.05-0.13 %: one tick per touchdown).
 //   - the model's assumptions hold along the run: ground force > 0 in stance, stop force < 0
 //     in flight, friction needed |fx/fy| < 0.5.
-//   - forward: the speed must be rising past 0.3 m/s by hop 10 (eq. 22 converges at about
-//     0.84 m/s with theta0 = -3 deg and K = 0.25, docs/modeling.md; the first hops are 0.27,
-//     0.16, 0.41, ...), the body within 20 deg (measured 12.6 deg at 0.84 m/s).
+//   - forward: the speed must be past 0.3 m/s by hop 10 (eq. 22 with the body held upright
+//     converges at about 0.46 m/s with theta0 = -3 deg and K = 0.25, docs/modeling.md; the
+//     first hops are 0.27, 0.15, 0.51, ...), the body within 5 deg (measured 2.7 deg) and its
+//     mean within 2 deg of upright over the measured hops (BodyTrim's integral action; measured
+//     -0.12 deg over the last 20 of 30 hops; without it the body leaned +11 deg).
 //   - constant touchdown angle (K = 0): it must run away within 6 hops (measured: hop 2).
 #include <doctest/doctest.h>
 
@@ -55,7 +57,11 @@ TEST_CASE("frank-hopping: in place, forward and the constant-angle runaway, with
   REQUIRE(fw.hops == 10);
   CHECK_FALSE(fw.fell);
   CHECK(fw.hop_list.back().speed_mps > 0.3);
-  CHECK(*fw.body_angle_max_deg < 20.0);
+  CHECK(*fw.body_angle_max_deg < 5.0);
+  REQUIRE(fw.body_angle_mean_deg);
+  CHECK(std::abs(*fw.body_angle_mean_deg) < 2.0);
+  REQUIRE(s.forward_speed_mean_mps);
+  REQUIRE(s.forward_touchdown_angle_mean_deg);
   REQUIRE(s.constant_angle_runaway_hop);
   CHECK(*s.constant_angle_runaway_hop <= 6);
   // Every hop is one located touchdown and one take-off, alternating.

@@ -10,6 +10,10 @@
 //     series' theta are reported, not bounded (several degrees: they neglect the L''
 //     coupling, docs/modeling.md);
 //   - the planner's bounds: every call within its prediction bound;
+//   - the reference rule (feasible): every measured reference inside the feasible range at
+//     its period's first take-off, step iv planning every measured hop, the step error below
+//     5 % mean (measured 1.8 % on the full default run, 36 hops), and the summary's figures
+//     present;
 //   - the SLIP series against the active SLIP model's numerical stance (robots/active_slip.hpp
 //     under eq. 13's input) over the touchdown grid within 2 deg of leg angle at take-off
 //     (measured 0.74 deg, order 1: the small-angle step at -14 deg), the model's leg length on
@@ -27,7 +31,8 @@ using namespace monopod;
 TEST_CASE("frank-step-length: the planner in the loop, shortened") {
   scenarios::FrankStepLengthParams o;
   o.hops = 10;
-  o.warmup_hops = 2;
+  o.warmup_hops = 3;
+  o.paper_planner_variant = false;
   const auto r = scenarios::simulate_frank_step_length(o);
   const auto s = scenarios::summarize(r, o);
   MESSAGE("step error mean " << s.step_length_error_mean_pct.value_or(NAN) << " %, max "
@@ -49,9 +54,27 @@ TEST_CASE("frank-step-length: the planner in the loop, shortened") {
                       << s.stance_theta_approx_max_error.value_or(NAN) << " deg");
   REQUIRE(s.slip_approx_max_error);
   CHECK(*s.slip_approx_max_error < 2.0);
-  const auto& p = o.planner;
-  const int bound = p.grid_La0 * p.grid_ts * p.grid_u + 4 + 5 * p.nm_iterations + 1;
+  const int bound = laws::FrankStepPlanner{scenarios::frank_step_detail::predictor(o)}.evaluation_bound();
   for (const auto& pl : r.planned.plans) CHECK(pl.result.evaluations <= bound);
+  REQUIRE(s.step_length_error_mean_pct);
+  CHECK(*s.step_length_error_mean_pct < 5.0);
+  REQUIRE(s.grid_step_iv_fraction);
+  CHECK(*s.grid_step_iv_fraction == 1.0);
+  REQUIRE(s.reference_feasible_fraction);
+  CHECK(*s.reference_feasible_fraction > 0.5);
+  CHECK(s.body_angle_prediction_error_mean_deg);
+  CHECK(s.body_angle_prediction_error_max_deg);
+  // the reference of each period: a fraction of the range at its first take-off
+  const auto& hl = s.planned.hop_list;
+  for (std::size_t k = static_cast<std::size_t>(o.warmup_hops); k < hl.size(); ++k) {
+    const auto& h = hl[k];
+    // hop_list[k] is planned by the k-th plan (the take-off before its stance)
+    if (k % static_cast<std::size_t>(o.hops_per_reference) != 0) continue;
+    REQUIRE(std::isfinite(h.step_range_min_m));
+    const int f = static_cast<int>(k / static_cast<std::size_t>(o.hops_per_reference)) % o.reference_fractions.count;
+    CHECK(h.step_ref_m == doctest::Approx(h.step_range_min_m + o.reference_fractions[f] * (h.step_range_max_m - h.step_range_min_m)));
+    CHECK(h.reference_feasible);
+  }
   CHECK(r.raibert_ran);
   CHECK(s.raibert.hops == o.hops);
   CHECK(s.raibert.step_length_error_mean_pct);

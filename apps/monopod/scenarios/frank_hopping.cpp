@@ -72,7 +72,7 @@ scenarios::Outcome<scenarios::FrankHoppingSummary> scenarios::FrankHopping::run(
       {"in place: leg-length tracking RMS", "(not reported)", s.in_place.leg_length_tracking_rms_m, "m", "", false},
       {"forward: hops", "(>= 20 asked)", opt(s.forward.hops), "", "", false},
       {"forward: speed mean", "xr' = " + monopod::params::format_number(o.xr_dot) + " m/s commanded", s.forward.forward_speed_mean_mps, "m/s",
-       "", true},
+       "body upright; eq. (22) reads the flight hip speed, above the hop average (docs/modeling.md)", true},
       {"forward: body angle mean", "(not reported)", s.forward.body_angle_mean_deg, "deg", "", false},
       {"forward: touchdown angle mean", "(not reported)", s.forward.touchdown_angle_mean_deg, "deg", "", false},
       {"forward: step length mean", "(not reported)", s.forward.step_length_mean_m, "m", "", false},
