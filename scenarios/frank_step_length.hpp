@@ -182,7 +182,7 @@ inline StepRunSummary summarize_steps(const std::vector<EventRow>& events, const
     h.phi_td_deg = td[k + 1]->x_after(F::iphi) * 180.0 / std::numbers::pi;
     if (plans && k - 1 < plans->size()) {
       const auto& p = (*plans)[k - 1];
-      h.planner_cpu_us = static_cast<double>(p.ns) * 1e-3;
+      h.planner_time_cpu_us = static_cast<double>(p.ns) * 1e-3;
       h.plan_step = static_cast<int>(p.result.step);
       h.phi_target_deg = p.result.phi_target * 180.0 / std::numbers::pi;
       if (p.result.feasible > 0) {

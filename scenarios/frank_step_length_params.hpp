@@ -84,7 +84,8 @@ struct StepHopRecord {
     (int, plan_step, 0, "-", any,
      "what chose the plan: 1 grid point on S = S_r (iv), 2 refined onto it (iv + v), 3 closest grid point refined, 4 "
      "grid + Nelder-Mead (search = grid), 5 fallback (no point passed the filter), 0 none"),
-    (double, planner_cpu_us, NAN, "us", any, "CPU time of the planner call (measured)"),
+    (double, planner_time_cpu_us, NAN, "us", any,
+     "CPU time of the planner call (measured; also in planner_times.csv; null in sweeps)"),
     (double, phi_target_deg, NAN, "deg", any, "the body angle the plan aimed at (the bias correction's target)"),
     (double, error_pct, NAN, "%", any, "100 |step - S_r| / S_r"),
     (double, La0_m, NAN, "m", any, "planned La0"),

@@ -2,7 +2,8 @@
 # (every CSV log, events, summary.json), and every CSV's header names each column with its
 # unit ("q2 [m]", "mode [-]"). The only figures allowed to differ are the wall
 # clock's: summary fields named wall_time_s and real_time_factor, and frank-step-length's
-# planner_time_*_us (measured, not computed), removed before comparing. -DCLI=<monopod> -DOUT=<scratch dir>
+# planner_time_*_us (measured, not computed), removed before comparing, and files named
+# *_times.csv (frank-step-length's planner_times.csv: measured CPU times), not compared. -DCLI=<monopod> -DOUT=<scratch dir>
 execute_process(COMMAND ${CLI} list RESULT_VARIABLE rc OUTPUT_VARIABLE listing)
 string(REPLACE "\n" ";" lines "${listing}")
 set(scenarios "")
@@ -24,6 +25,8 @@ foreach(s IN LISTS scenarios)
   endforeach()
   file(GLOB files RELATIVE ${OUT}/${s}/a ${OUT}/${s}/a/*.csv ${OUT}/${s}/a/*.json)
   file(GLOB files_b RELATIVE ${OUT}/${s}/b ${OUT}/${s}/b/*.csv ${OUT}/${s}/b/*.json)
+  list(FILTER files EXCLUDE REGEX "_times\\.csv$")
+  list(FILTER files_b EXCLUDE REGEX "_times\\.csv$")
   if(NOT files STREQUAL files_b)
     message(FATAL_ERROR "determinism: ${s} wrote different files: ${files} vs ${files_b}")
   endif()

@@ -45,18 +45,27 @@ std::string field(double x) {
   return b;
 }
 
+// The planner's measured CPU time per call: its own file, since it differs run to run.
+void write_planner_times(const scenarios::StepRunSummary& s, const std::filesystem::path& file) {
+  sim::write_whole_file(file, [&](std::ostream& f) {
+    f << "hop [-],planner_cpu [us]\n";
+    int k = 0;
+    for (const auto& h : s.hop_list) f << k++ << ',' << field(h.planner_time_cpu_us) << '\n';
+  });
+}
+
 void write_hops(const scenarios::StepRunSummary& s, const std::filesystem::path& file) {
   sim::write_whole_file(file, [&](std::ostream& f) {
     f << "hop [-],touchdown [s],step_ref [m],step_range_min [m],step_range_max [m],reference_feasible [-],"
          "step_predicted [m],step [m],error [%],La0 [m],ts [s],u_tilde [rad/s^2],phi_td_target [deg],"
-         "phi_td_predicted [deg],phi_td [deg],plan_step [-],planner_cpu [us],speed [m/s]\n";
+         "phi_td_predicted [deg],phi_td [deg],plan_step [-],speed [m/s]\n";
     int k = 0;
     for (const auto& h : s.hop_list)
       f << k++ << ',' << field(h.touchdown_s) << ',' << field(h.step_ref_m) << ',' << field(h.step_range_min_m) << ','
         << field(h.step_range_max_m) << ',' << (h.reference_feasible ? 1 : 0) << ',' << field(h.step_predicted_m) << ','
         << field(h.step_m) << ',' << field(h.error_pct) << ',' << field(h.La0_m) << ',' << field(h.ts_s) << ','
         << field(h.u_tilde) << ',' << field(h.phi_target_deg) << ',' << field(h.phi_td_predicted_deg) << ','
-        << field(h.phi_td_deg) << ',' << h.plan_step << ',' << field(h.planner_cpu_us) << ',' << field(h.speed_mps)
+        << field(h.phi_td_deg) << ',' << h.plan_step << ',' << field(h.speed_mps)
         << '\n';
   });
 }
@@ -155,6 +164,9 @@ scenarios::Outcome<scenarios::FrankStepLengthSummary> scenarios::FrankStepLength
   const auto r = scenarios::simulate_frank_step_length(o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   auto s = scenarios::summarize(r, o);
+  if (!files)  // measured, not computed: left out of sweeps' rows
+    for (auto* run : {&s.planned, &s.paper_planned})
+      for (auto& h : run->hop_list) h.planner_time_cpu_us = NAN;
   if (files) {
     // measured, not computed: left out of sweeps' rows and of the determinism comparison
     s.wall_time_s = wall;
@@ -166,6 +178,7 @@ scenarios::Outcome<scenarios::FrankStepLengthSummary> scenarios::FrankStepLength
     write_log(r.planned, out / "log.csv");
     frank_hopping_detail::write_events_csv<EventRow>(out / "events.csv", {{"", &r.planned.events}});
     write_hops(s.planned, out / "hops.csv");
+    write_planner_times(s.planned, out / "planner_times.csv");
     if (r.paper_ran) write_hops(s.paper_planned, out / "paper_planner_hops.csv");
     if (r.raibert_ran) write_hops(s.raibert, out / "raibert_hops.csv");
     write_slip_series(o, out / "slip_series.csv");
