@@ -43,13 +43,9 @@ static laws::FrankStepPredictor bench_predictor(const scenarios::FrankStepLength
   return reference ? pred.with_reference_paths() : pred;
 }
 
-// This thread's CPU time [us] (CLOCK_THREAD_CPUTIME_ID): a call's own work, without the
-// time other processes take the core for (the wall time above includes it).
-static double thread_cpu_us() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return 1e6 * static_cast<double>(ts.tv_sec) + 1e-3 * static_cast<double>(ts.tv_nsec);
-}
+// This thread's CPU time [us] (laws::thread_cpu_ns, what the planner block reports): a call's
+// own work, without the time other processes take the core for (the wall time includes it).
+static double thread_cpu_us() { return 1e-3 * static_cast<double>(laws::thread_cpu_ns()); }
 
 static void BM_FrankStepPlanner(benchmark::State& state) {
   const auto& rec = recorded();

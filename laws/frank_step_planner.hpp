@@ -42,8 +42,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <string_view>
 #include <ctime>
+#include <string_view>
 
 #include <Eigen/Core>
 
@@ -571,8 +571,9 @@ class FrankStepPlanner {
     const auto& p = pred_.params();
     const int grid_fallback = p.grid_La0 * p.grid_ts * p.grid_u + 4 + 5 * p.nm_iterations + 1;
     if (p.search == PlannerSearch::grid) return grid_fallback;
-    const int root = p.grid_La0 * p.grid_ts * p.root_iterations + p.refine_iterations * p.root_iterations + 1;
-    return std::max(root, p.grid_La0 * p.grid_ts * p.root_iterations + grid_fallback);
+    // the survey, then either step v (and the final prediction) or the fallback
+    return p.grid_La0 * p.grid_ts * p.root_iterations +
+           std::max(p.refine_iterations * p.root_iterations + 1, grid_fallback);
   }
 
   // u~ for phi_TD = target at (La0, t_s): a secant from u_start and u_start + 1 rad/s^2,
@@ -768,19 +769,18 @@ class FrankStepPlanner {
 // period's start keeps the last reference (the fixed list's entry before the first). rule =
 // fixed: the list `steps`, cycled.
 struct StepSequence {
-  static constexpr int capacity = 8;
-  std::array<double, capacity> steps{0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2, 0.2};
-  int count = 1, hops_per_reference = 3;
+  params::NumberList steps{0.2};      // m (rule = fixed)
+  params::NumberList fractions{0.5};  // of the feasible range (rule = feasible)
+  int hops_per_reference = 3;
   bool feasible_rule = false;
-  std::array<double, capacity> fractions{0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5};
-  int fraction_count = 1;
-  double at(int hop) const {
-    return steps[static_cast<std::size_t>((hop / std::max(1, hops_per_reference)) % std::max(1, count))];
-  }
-  double fraction(int hop) const {
-    return fractions[static_cast<std::size_t>((hop / std::max(1, hops_per_reference)) % std::max(1, fraction_count))];
-  }
+  double at(int hop) const { return cycled(steps, hop); }
+  double fraction(int hop) const { return cycled(fractions, hop); }
   bool period_start(int hop) const { return hop % std::max(1, hops_per_reference) == 0; }
+
+ private:
+  double cycled(const params::NumberList& l, int hop) const {
+    return l[(hop / std::max(1, hops_per_reference)) % std::max(1, l.count)];
+  }
 };
 
 // The calling thread's CPU time [ns] (what the planner's 1 ms budget is stated in).
@@ -863,9 +863,10 @@ class StepPlannerBlock {
   void update(state& s, const In& in, double, double) const {
     if (any(input_fault(get<sig::stance>(in)))) return;  // a bad mode flag is no mode change
     const bool stance = get<sig::stance>(in) != 0.0;
+    if (stance == s.was_stance) return;  // planning and the bias only at a mode change
     const Vec6 q = get<sig::q<6>>(in), v = get<sig::dq<6>>(in);
     const bool bad = any(input_faults(q, v));
-    if (stance && !s.was_stance) {  // a touchdown: the body angle against its prediction
+    if (stance) {  // a touchdown: the body angle against its prediction
       ++s.touchdowns;
       double& pending = s.pending_phi[static_cast<std::size_t>(s.touchdowns % 4)];
       if (std::isfinite(pending) && !bad) {
@@ -875,7 +876,7 @@ class StepPlannerBlock {
       }
       pending = NAN;
     }
-    if (!stance && s.was_stance) {
+    if (!stance) {
       if (!bad) {  // else: no new plan, the last one kept
         if (enabled_) {
           const auto t0 = thread_cpu_ns();

@@ -171,7 +171,6 @@ class PlannedHip {
   HipPfl hip_;
 };
 
-
 // BodyTrim: integral action on the body angle, the part of u~0 that takes out a steady lean:
 //     u~0(t_k+1) = clamp(u~0(t_k) + k_iphi phi(t_k) dt, +-u_trim_max),   u~ = u~0 + k_phi phi + k_dphi phi'
 // (phi from the vertical, clockwise positive: a positive lean raises u~, which with the hip

@@ -1,6 +1,6 @@
 // ZeroInsertion<S>: the two zeros that cancel the poles lambda2, lambda3 of the balance law.
 //
-// Gamba & Featherstone, ICRA 2021, eq. (19), corrected (SEED-NOTES): the printed
+// Gamba & Featherstone, ICRA 2021, eq. (19), corrected (docs/modeling.md "Zero insertion"): the printed
 // u = AF(qc - (l2 + l3) qc' + l2 l3 qc'') is dimensionally inconsistent. The zeros at l2, l3
 // come from the factor (1 - s/l2)(1 - s/l3) = 1 - (1/l2 + 1/l3) s + s^2/(l2 l3), so
 //     u = AF( qc - (1/l2 + 1/l3) qc' + qc''/(l2 l3) ).

@@ -7,7 +7,7 @@
 // tension-spring preload (0.114 m) `c_tension`. Not in Table I (our modelling choices,
 // docs/modeling.md "FRANK"): `d_leg`, the leg CoM distance from the foot (l0/2, the value
 // implied by the l0/2 terms of the paper's eq. 16), `g`, and `v_friction`, the width of the
-// plant's smoothed Coulomb friction (a controller must use a wider one, SEED-NOTES).
+// plant's smoothed Coulomb friction (a controller must use a wider one: docs/modeling.md "HOPFL").
 // Parameters are plain doubles; the model Frank<S> converts them to its scalar.
 #pragma once
 

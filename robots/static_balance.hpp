@@ -10,7 +10,7 @@
 // Newton's method with the exact Jacobian: d(m cx)/dqj = H0j (eq. 8 differentiated at
 // rest) and d(K q2 + g(m2+m3) cos q1)/dq1 = g H02, /dq2 = K.
 //
-// Plant coefficients at that point (eqs. 11-15, SEED-NOTES): with H the eq. (7) matrix,
+// Plant coefficients at that point (Gamba & Featherstone, eqs. 11-15; docs/modeling.md "Robots"): with H the eq. (7) matrix,
 //   D  = H01 H13 - H11 H03                                   (eq. 12)
 //   qa = q3:       Y1 = H01 / D,          Y2 = H11 / (g D)    (eq. 14)
 //   qa = q1 + q3:  Y1 = (H01 - H03) / D,  Y2 = (H11 - H13) / (g D)

@@ -36,10 +36,8 @@ using frank_hopping_detail::X;
 
 inline laws::StepSequence sequence(const FrankStepLengthParams& o) {
   laws::StepSequence s;
-  for (int i = 0; i < o.reference_steps.count; ++i) s.steps[static_cast<std::size_t>(i)] = o.reference_steps[i];
-  s.count = o.reference_steps.count;
-  for (int i = 0; i < o.reference_fractions.count; ++i) s.fractions[static_cast<std::size_t>(i)] = o.reference_fractions[i];
-  s.fraction_count = o.reference_fractions.count;
+  s.steps = o.reference_steps;
+  s.fractions = o.reference_fractions;
   s.feasible_rule = o.reference_rule == StepReferenceRule::feasible;
   s.hops_per_reference = o.hops_per_reference;
   return s;

@@ -345,12 +345,9 @@ std::optional<V> parse_value(std::string_view text) {
       const auto comma = t.find(',');
       std::string_view item = t.substr(0, comma);
       trim(item);
-      double x = 0.0;
-      const auto r = std::from_chars(item.data(), item.data() + item.size(), x);
-      if (item.empty() || r.ec != std::errc{} || r.ptr != item.data() + item.size() || !std::isfinite(x) ||
-          out.count == NumberList::capacity)
-        return std::nullopt;
-      out.values[static_cast<std::size_t>(out.count++)] = x;
+      const auto x = parse_value<double>(item);  // the one number parser: finite, whole text
+      if (!x || out.count == NumberList::capacity) return std::nullopt;
+      out.values[static_cast<std::size_t>(out.count++)] = *x;
       if (comma == std::string_view::npos) break;
       t.remove_prefix(comma + 1);
     }

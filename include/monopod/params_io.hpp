@@ -73,8 +73,8 @@ std::string set_value(T& p, std::string_view name, const Scalar& value) {
       // a JSON or TOML array arrives as its text; one number is a list of one
       std::optional<V> parsed;
       if (const auto* s = std::get_if<std::string>(&value)) parsed = parse_value<V>(*s);
-      else if (const auto* d = std::get_if<double>(&value)) parsed = parse_value<V>(format_number(*d));
-      else if (const auto* i = std::get_if<std::int64_t>(&value)) parsed = parse_value<V>(std::to_string(*i));
+      else if (const auto* d = std::get_if<double>(&value); d && std::isfinite(*d)) parsed = V{*d};
+      else if (const auto* i = std::get_if<std::int64_t>(&value)) parsed = V{static_cast<double>(*i)};
       if (parsed) v = *parsed;
       else reject();
     } else {

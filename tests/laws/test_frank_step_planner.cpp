@@ -257,7 +257,6 @@ TEST_CASE("step planner block: references from the feasible range, held over a p
   seq.feasible_rule = true;
   seq.hops_per_reference = 2;
   seq.fractions = {0.2, 0.8};
-  seq.fraction_count = 2;
   const laws::StepPlannerBlock block{pred, seq};
   const laws::FrankStepPlanner& planner = block.planner();
   auto s = block.initial_state();
