@@ -44,8 +44,12 @@ foreach(s IN LISTS scenarios)
       message(FATAL_ERROR "${s}: --set ${assignment} (as `monopod list` shows it) was refused (${rc}): ${err}")
     endif()
     string(REGEX REPLACE "^.*\\." "" leaf "${name}")
-    # TOML writes a float with a '.' or an exponent and a choice as a string.
-    string(REGEX REPLACE "[.+]" "\\\\\\0" value_re "${value}")
+    # TOML writes a float with a '.' or an exponent, a choice as a string and a number
+    # list ("a,b" on the command line) as an array "[a, b]".
+    if(value MATCHES ",")
+      string(REPLACE "," ", " value "[${value}]")
+    endif()
+    string(REGEX REPLACE "[.+]|\\[|\\]" "\\\\\\0" value_re "${value}")
     if(NOT toml MATCHES "\n${leaf} = \"?${value_re}(\\.0)?\"?  #")
       message(FATAL_ERROR "${s}: after --set ${assignment}, --print-config has no '${leaf} = ${value}':\n${toml}")
     endif()
