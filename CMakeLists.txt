@@ -32,8 +32,8 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 
 # Header-only library. Every public header is reached as <monopod/...>: the core lives in
 # include/monopod/, and include/monopod/{robots,laws,integrators} are symbolic links to the
-# family folders at the top of the tree, so one include directory serves the build tree,
-# editors and the installed tree alike.
+# layer folders at the top of the tree (each holding one folder per family), so one include
+# directory serves the build tree, editors and the installed tree alike.
 add_library(monopod INTERFACE)
 add_library(monopod::monopod ALIAS monopod)
 target_compile_features(monopod INTERFACE cxx_std_20)
@@ -48,16 +48,30 @@ target_compile_options(monopod_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
 include(GNUInstallDirs)
 install(DIRECTORY include/monopod/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/monopod
-        PATTERN robots EXCLUDE PATTERN laws EXCLUDE PATTERN integrators EXCLUDE
-        PATTERN scenarios EXCLUDE)
-foreach(family robots laws integrators scenarios)
+        PATTERN robots EXCLUDE PATTERN laws EXCLUDE PATTERN integrators EXCLUDE)
+foreach(family robots laws integrators)
   install(DIRECTORY ${family}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/monopod/${family}
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(TARGETS monopod EXPORT monopodTargets)
+
+# The config component, monopod::config: reflected parameter sets to and from JSON and TOML
+# files (<monopod/config/json.hpp>, <monopod/config/toml.hpp>). It needs nlohmann-json
+# (and toml11 for reading TOML, header-only); the core library does not. Defined when
+# nlohmann-json is found; find_package(monopod COMPONENTS config) asks for it.
+find_package(nlohmann_json 3.10 QUIET)
+if(nlohmann_json_FOUND)
+  add_library(monopod_config INTERFACE)
+  add_library(monopod::config ALIAS monopod_config)
+  set_target_properties(monopod_config PROPERTIES EXPORT_NAME config)
+  target_link_libraries(monopod_config INTERFACE monopod nlohmann_json::nlohmann_json)
+  install(TARGETS monopod_config EXPORT monopodConfigTargets)
+  install(EXPORT monopodConfigTargets NAMESPACE monopod:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/monopod)
+endif()
 # The CMake package (find_package(monopod 0.2)) and a pkg-config file. The library target
 # asks for Eigen and the Boost headers only: the CLI's, the tests' and the benchmarks'
-# dependencies (MuJoCo, CLI11, nlohmann-json, toml11, doctest, Google Benchmark) stay theirs.
+# dependencies (MuJoCo, CLI11, doctest, Google Benchmark) stay theirs; the config component
+# (monopod::config) asks for nlohmann-json.
 include(CMakePackageConfigHelpers)
 set(monopod_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/monopod)
 install(EXPORT monopodTargets NAMESPACE monopod:: DESTINATION ${monopod_cmake_dir})
@@ -78,6 +92,11 @@ add_library(monopod_support INTERFACE)
 target_include_directories(monopod_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(monopod_support INTERFACE monopod::monopod)
 
+# The paper experiments (scenarios/<name>/): a static library the CLI, the tests and the
+# benchmarks link; not installed (the CLI is).
+if(MONOPOD_BUILD_APPS OR MONOPOD_BUILD_TESTS OR MONOPOD_BUILD_BENCHMARKS)
+  add_subdirectory(scenarios)
+endif()
 if(MONOPOD_BUILD_APPS)
   add_subdirectory(apps/monopod)
 endif()

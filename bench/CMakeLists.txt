@@ -9,7 +9,7 @@ add_executable(monopod_bench
   bench_hosm_scenario.cpp bench_frank_planner.cpp)
 target_link_libraries(monopod_bench PRIVATE monopod::monopod monopod_support monopod_warnings benchmark::benchmark
                       mujoco::mujoco)
-target_include_directories(monopod_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(monopod_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 
 # Instruction-count driver for bench/callgrind.sh: K ticks of one path, no timing code.
 add_executable(monopod_tick_driver tick_driver.cpp)

@@ -1,5 +1,5 @@
 // BM_ClosedLoopStepRK4: one tick of sim::ClosedLoop = one RK4 step of dt = 1e-4 s of
-// FloatingPlant<SpringyDip> on compliant ground under the full balance controller in
+// ContactPlant<SpringyDip> on compliant ground under the full balance controller in
 // Mode::continuous (the controller evaluated at each RK4 stage, its preview window
 // advanced once per tick), standing near the balanced pose. BM_MuJoCoStepRK4: the same
 // loop on MuJoCo's RK4 (support/mujoco_loop.hpp). Both restart from the same state every

@@ -1,4 +1,4 @@
-// BM_FrankStepPlanner: FRANK's step-length planner (laws/frank_step_planner.hpp, Section V)
+// BM_FrankStepPlanner: FRANK's step-length planner (laws/frank/step_planner/planner.hpp, Section V)
 // on every take-off of the frank-step-length scenario's default run: the scenario is run
 // once (untimed) to record each planning state and its reference step; each iteration then
 // plans from every one of those states in turn and times each call. Counters: median_us and
@@ -17,7 +17,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include <monopod/scenarios/frank_step_length.hpp>
+#include <scenarios/frank_step_length/simulation.hpp>
 
 namespace monopod::bench {
 

@@ -1,5 +1,5 @@
 // BM_ScenarioHosmSpringFailure: the hosm-spring-failure scenario,
-// monopod::scenarios::simulate_hosm_spring_failure() of scenarios/hosm_spring_failure.hpp,
+// monopod::scenarios::simulate_hosm_spring_failure() of scenarios/hosm_spring_failure/simulation.hpp,
 // timed whole: the three spring-force variants (each until the end or until it falls) and
 // the rigid-leg tracking run, setup, Tc tables and row buffers included; the logs are not
 // written. Counters per run: real_time_factor (simulated s of all runs per wall s),
@@ -7,7 +7,7 @@
 // BM_ScenarioSpringyLeg of the same run (bench_scenario.cpp) for the machine's load.
 #include <benchmark/benchmark.h>
 
-#include <monopod/scenarios/hosm_spring_failure.hpp>
+#include <scenarios/hosm_spring_failure/simulation.hpp>
 
 #include "support/alloc_counter.hpp"
 

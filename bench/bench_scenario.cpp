@@ -3,7 +3,7 @@
 // scenario also newton_iterations, jacobian_evals and lu_factorizations.
 //
 // BM_ScenarioSpringyLeg: the springy-leg scenario, monopod::scenarios::
-//   simulate_springy_leg() of scenarios/springy_leg.hpp, timed whole (landing,
+//   simulate_springy_leg() of scenarios/springy_leg/simulation.hpp, timed whole (landing,
 //   springy tracking, rigid tracking; its setup, Tc tables and logger allocation included).
 //   Compiled only when that header exists.
 // BM_ClosedLoopLanding2s: the stand-in the bench brief specifies for when the scenario is
@@ -15,8 +15,8 @@
 // BM_ClosedLoopLanding2sZeroOrderHold: the same in Mode::zero_order_hold.
 #include <benchmark/benchmark.h>
 
-#if __has_include(<monopod/scenarios/springy_leg.hpp>)
-#include <monopod/scenarios/springy_leg.hpp>
+#if __has_include(<scenarios/springy_leg/simulation.hpp>)
+#include <scenarios/springy_leg/simulation.hpp>
 #define MONOPOD_BENCH_HAVE_SPRINGY_LEG 1
 #endif
 

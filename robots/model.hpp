@@ -4,7 +4,7 @@
 // law needs is asked of it through a small set of named functions, and the algorithms that
 // combine them (forward dynamics, generalised contact forces) are free functions here. A new
 // robot needs no change to generic code: it satisfies RobotModel and gets ContactPlant
-// (robots/contact_plant.hpp), the energy checks and the dual-number derivatives for free.
+// (robots/contact/contact_plant.hpp), the energy checks and the dual-number derivatives for free.
 //
 // Conventions: planar, x right, y up, gravity along -y. q has nq entries, v = q' has nv
 // (every planar model so far has nq == nv; ContactPlant requires it). Units SI.

@@ -1,25 +1,28 @@
 // The scenarios `monopod list` shows and `monopod run NAME` runs, in that order; the CLI
-// tests and the figure step (scripts/quickstart.sh runs scenarios/plots/NAME.py when it
-// exists) follow `monopod list`, hence this list.
+// tests and the figure step (`monopod run` runs the scenario's plot.py when it has one)
+// follow `monopod list`, hence this list.
 //
-// Adding a scenario Foo:
-//   1. scenarios/foo.hpp: its params and summary structs (MONOPOD_PARAMS), the simulation,
-//      and `struct Foo { name, description, using params, using summary, static
-//      Outcome<summary> run(const params&, const std::filesystem::path&); }` (see
-//      scenario.hpp); #include it below. Include only what list/run need: a scenario with
-//      a heavy simulation keeps those structs in a light header of their own, as
-//      springy_leg_params.hpp does (measured: 3.5 s less for the CLI's run.cpp);
-//   2. apps/monopod/scenarios/foo.cpp: the definition of Foo::run (its own translation
-//      unit, picked up by the CLI's CMakeLists);
-//   3. one line here: add Foo to `all`.
+// A scenario is one folder, scenarios/foo_bar/ for `monopod run foo-bar`:
+//   params.hpp      its params and summary structs (MONOPOD_PARAMS) and `struct FooBar {
+//                   name, description, using params, using summary, static
+//                   Outcome<summary> run(const params&, const std::filesystem::path&); }`
+//                   (see scenario.hpp). Light: only what `list` and `run` need;
+//   simulation.hpp  the closed loop and its figures (included by run.cpp and the tests);
+//   run.cpp         the definition of FooBar::run: runs, writes the logs (its own
+//                   translation unit in the scenarios library, picked up by the build);
+//   config.toml     `monopod run foo-bar --print-config` (checked by cli:scenario_folders);
+//   plot.py         the figures (optional; run by `monopod run` on the output folder);
+//   test*.cpp       its doctest tests (tests/scenario/CMakeLists.txt builds them);
+// and one line here: #include its params.hpp below and add FooBar to `all`.
+// cli:scenario_folders checks that every folder with a run.cpp is listed here.
 #pragma once
 
-#include <monopod/scenarios/damped_oscillator.hpp>
-#include <monopod/scenarios/frank_hopping_params.hpp>
-#include <monopod/scenarios/frank_step_length_params.hpp>
-#include <monopod/scenarios/hosm_spring_failure_params.hpp>
-#include <monopod/scenarios/scenario.hpp>
-#include <monopod/scenarios/springy_leg_params.hpp>
+#include <scenarios/damped_oscillator/damped_oscillator.hpp>
+#include <scenarios/frank_hopping/params.hpp>
+#include <scenarios/frank_step_length/params.hpp>
+#include <scenarios/hosm_spring_failure/params.hpp>
+#include <scenarios/scenario.hpp>
+#include <scenarios/springy_leg/params.hpp>
 
 namespace monopod::scenarios {
 

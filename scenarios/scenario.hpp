@@ -1,4 +1,4 @@
-// What a scenario is, for the registry (<monopod/scenarios/registry.hpp>) and the CLI.
+// What a scenario is, for the registry (<scenarios/registry.hpp>) and the CLI.
 //
 // A scenario is a type with
 //   static constexpr std::string_view name, description;

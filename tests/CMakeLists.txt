@@ -6,7 +6,9 @@ include(MonopodMujoco)
 # operator new/delete that monopod::testing::AllocationGuard reads.
 add_library(monopod_test_main STATIC support/test_main.cpp)
 target_link_libraries(monopod_test_main PUBLIC monopod::monopod doctest::doctest monopod_warnings)
-target_include_directories(monopod_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Tests reach the scenarios as <scenarios/NAME/simulation.hpp> (header-only parts; no test
+# links the scenarios library).
+target_include_directories(monopod_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 
 # monopod_test(NAME name SOURCES a.cpp ... LABEL unit|alloc|crosscheck|scenario|fault|soak [LIBS ...])
 # Builds one small doctest binary and registers each of its TEST_CASEs with ctest under one

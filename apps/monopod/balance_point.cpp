@@ -12,8 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/static_balance.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/static_balance.hpp>
 
 #include "commands.hpp"
 #include "robot_catalog.hpp"

@@ -10,15 +10,16 @@
 #include <type_traits>
 
 #include <monopod/block.hpp>
-#include <monopod/integrators/compliant_contact.hpp>
-#include <monopod/laws/frank_laws.hpp>
-#include <monopod/laws/laws.hpp>
-#include <monopod/laws/measured_spring.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/frank_plant.hpp>
-#include <monopod/robots/passive_failure.hpp>
-#include <monopod/robots/rigid_dip.hpp>
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/contact/compliant.hpp>
+#include <monopod/laws/frank.hpp>
+#include <monopod/laws/balance.hpp>
+#include <monopod/laws/hosm.hpp>
+#include <monopod/laws/hosm/measured_spring.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/frank/plant.hpp>
+#include <monopod/robots/dip/passive_failure.hpp>
+#include <monopod/robots/dip/rigid_dip.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 #include "commands.hpp"
 
@@ -36,36 +37,36 @@ struct entry {
 template <class F>
 void catalog(F&& f) {
   using robots::Angle;
-  f(entry<robots::FloatingPlant<robots::SpringyDip<double>>>{
-      "FloatingPlant<SpringyDip>", "robots/floating_plant.hpp", "springy-leg DIP on compliant ground (plant)"});
-  f(entry<robots::FloatingPlant<robots::RigidDip<double>>>{
-      "FloatingPlant<RigidDip>", "robots/floating_plant.hpp", "rigid-leg DIP, joint 2 locked (plant)"});
+  f(entry<robots::ContactPlant<robots::SpringyDip<double>>>{
+      "ContactPlant<SpringyDip>", "robots/contact/contact_plant.hpp", "springy-leg DIP on compliant ground (plant)"});
+  f(entry<robots::ContactPlant<robots::RigidDip<double>>>{
+      "ContactPlant<RigidDip>", "robots/contact/contact_plant.hpp", "rigid-leg DIP, joint 2 locked (plant)"});
   f(entry<robots::PassiveFailurePlant<robots::SpringyDip<double>>>{
-      "PassiveFailurePlant<SpringyDip>", "robots/passive_failure.hpp", "the springy DIP whose spring can fail (plant)"});
-  f(entry<robots::FrankPlant<double>>{"FrankPlant", "robots/frank_plant.hpp", "FRANK, stance and flight (plant)"});
-  f(entry<laws::Command<double>>{"Command", "laws/command.hpp", "the command schedule qc and its look-ahead"});
-  f(entry<laws::PreviewFilter<2048>>{"PreviewFilter", "laws/preview_filter.hpp", "acausal preview filter"});
-  f(entry<laws::ZeroInsertion<double>>{"ZeroInsertion", "laws/zero_insertion.hpp", "zeros of the closed loop"});
-  f(entry<laws::BalanceLaw<double, Angle::relative>>{"BalanceLaw (springy)", "laws/balance_law.hpp",
+      "PassiveFailurePlant<SpringyDip>", "robots/dip/passive_failure.hpp", "the springy DIP whose spring can fail (plant)"});
+  f(entry<robots::FrankPlant<double>>{"FrankPlant", "robots/frank/plant.hpp", "FRANK, stance and flight (plant)"});
+  f(entry<laws::Command<double>>{"Command", "laws/balance/command.hpp", "the command schedule qc and its look-ahead"});
+  f(entry<laws::PreviewFilter<2048>>{"PreviewFilter", "laws/balance/preview_filter.hpp", "acausal preview filter"});
+  f(entry<laws::ZeroInsertion<double>>{"ZeroInsertion", "laws/balance/zero_insertion.hpp", "zeros of the closed loop"});
+  f(entry<laws::BalanceLaw<double, Angle::relative>>{"BalanceLaw (springy)", "laws/balance/balance_law.hpp",
                                                       "pole-placement balance law, n = 3"});
   f(entry<laws::BalanceLaw<double, Angle::relative, robots::RigidDip<double>>>{
-      "BalanceLaw (rigid)", "laws/balance_law.hpp", "the same on the rigid leg, n = 2"});
-  f(entry<laws::TorqueMap<double>>{"TorqueMap", "laws/torque_map.hpp", "L''' to the hip torque tau3"});
-  f(entry<laws::LagReference>{"LagReference", "laws/lag_reference.hpp", "linear theory's response q_t"});
-  f(entry<laws::HosmObserver<>>{"HosmObserver", "laws/hosm_observer.hpp", "spring stiffness and damping estimate"});
-  f(entry<laws::SpringForceEstimate>{"SpringForceEstimate", "laws/hosm_observer.hpp",
+      "BalanceLaw (rigid)", "laws/balance/balance_law.hpp", "the same on the rigid leg, n = 2"});
+  f(entry<laws::TorqueMap<double>>{"TorqueMap", "laws/balance/torque_map.hpp", "L''' to the hip torque tau3"});
+  f(entry<laws::LagReference>{"LagReference", "laws/balance/lag_reference.hpp", "linear theory's response q_t"});
+  f(entry<laws::HosmObserver<>>{"HosmObserver", "laws/hosm/observer.hpp", "spring stiffness and damping estimate"});
+  f(entry<laws::SpringForceEstimate>{"SpringForceEstimate", "laws/hosm/observer.hpp",
                                      "spring force from the estimate"});
-  f(entry<laws::MeasuredSpringForce>{"MeasuredSpringForce", "laws/measured_spring.hpp", "spring force as measured"});
-  f(entry<laws::SampledTorque<double>>{"SampledTorque", "laws/sampled_torque.hpp", "the 1 kHz sampled torque"});
-  f(entry<laws::Hopfl>{"Hopfl", "laws/hopfl.hpp", "FRANK's leg-length feedback linearisation"});
-  f(entry<laws::HipPfl>{"HipPfl", "laws/hip_pfl.hpp", "FRANK's hip partial feedback linearisation"});
-  f(entry<laws::PlannedHip>{"PlannedHip", "laws/hip_pfl.hpp", "eq. (19) with u~ from a signal"});
-  f(entry<laws::BodyTrim>{"BodyTrim", "laws/hip_pfl.hpp", "integral action on the body angle into u~"});
-  f(entry<laws::LegLengthReference>{"LegLengthReference", "laws/leg_length_reference.hpp",
+  f(entry<laws::MeasuredSpringForce>{"MeasuredSpringForce", "laws/hosm/measured_spring.hpp", "spring force as measured"});
+  f(entry<laws::SampledTorque<double>>{"SampledTorque", "laws/balance/sampled_torque.hpp", "the 1 kHz sampled torque"});
+  f(entry<laws::Hopfl>{"Hopfl", "laws/frank/hopfl.hpp", "FRANK's leg-length feedback linearisation"});
+  f(entry<laws::HipPfl>{"HipPfl", "laws/frank/hip_pfl.hpp", "FRANK's hip partial feedback linearisation"});
+  f(entry<laws::PlannedHip>{"PlannedHip", "laws/frank/hip_pfl.hpp", "eq. (19) with u~ from a signal"});
+  f(entry<laws::BodyTrim>{"BodyTrim", "laws/frank/hip_pfl.hpp", "integral action on the body angle into u~"});
+  f(entry<laws::LegLengthReference>{"LegLengthReference", "laws/frank/leg_length_reference.hpp",
                                     "FRANK's leg-length reference"});
-  f(entry<laws::RaibertTouchdown>{"RaibertTouchdown", "laws/raibert_touchdown.hpp", "touchdown leg angle"});
-  f(entry<laws::FrankFlightLaw>{"FrankFlightLaw", "laws/frank_flight_law.hpp", "FRANK's leg placement in flight"});
-  f(entry<laws::FrankCurrents>{"FrankCurrents", "laws/frank_currents.hpp", "FRANK's motor currents and limit"});
+  f(entry<laws::RaibertTouchdown>{"RaibertTouchdown", "laws/frank/raibert_touchdown.hpp", "touchdown leg angle"});
+  f(entry<laws::FrankFlightLaw>{"FrankFlightLaw", "laws/frank/flight_law.hpp", "FRANK's leg placement in flight"});
+  f(entry<laws::FrankCurrents>{"FrankCurrents", "laws/frank/currents.hpp", "FRANK's motor currents and limit"});
 }
 
 // "q[3]: q1 rad, q2 m, q3 rad"; a signal without declared parts: "tc[1]: s".

@@ -1,6 +1,6 @@
 #include "config_file.hpp"
 
-#include <monopod/params_toml.hpp>
+#include <monopod/config/toml.hpp>
 
 namespace monopod::cli {
 std::vector<params::ConfigEntry> read_config_file(const std::filesystem::path& file) {

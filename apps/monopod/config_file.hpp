@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include <monopod/params_io.hpp>
+#include <monopod/config/json.hpp>
 
 namespace monopod::cli {
 // params::read_config_file: the typed entries of the file, one-line errors naming it.

@@ -15,8 +15,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 #include "commands.hpp"
 #include "robot_catalog.hpp"

@@ -101,7 +101,7 @@ std::string make_report(const std::string& scenario, const fs::path& dir) {
   const auto plots = plots_dir();
   if (!plots)
     return "the figure scripts (report.py) were not found: set MONOPOD_PLOTS_DIR to the plots folder "
-           "(scenarios/plots in the source tree)";
+           "(share/monopod/plots in the build tree)";
   const auto python = python3();
   if (!python) return "python3 was not found (apt-get install python3-matplotlib)";
   std::vector<fs::path> scripts;

@@ -1,9 +1,10 @@
 // The figures and report.html of a run's folder: the scenario's figure script
-// (scenarios/plots/NAME.py, when there is one) and scenarios/plots/report.py, run by Debian's
+// (scenarios/NAME/plot.py, when there is one) and scenarios/report/report.py, run by Debian's
 // python3 (/usr/bin/python3 first, for its matplotlib) on DIR after `monopod run`.
 //
-// Where the scripts are: $MONOPOD_PLOTS_DIR, else the installed copy
-// (<bindir>/../share/monopod/plots), else the source tree the CLI was built from.
+// Where the scripts are: $MONOPOD_PLOTS_DIR, else <bindir>/../share/monopod/plots (the build
+// tree and the installed tree both have them there, NAME.py copied from the scenario's
+// folder), else the build tree the CLI was built in.
 // Off with `--no-report` or MONOPOD_REPORT=off in the environment (batch jobs, the CLI tests).
 #pragma once
 

@@ -10,12 +10,12 @@
 #include <tuple>
 #include <vector>
 
-#include <monopod/robots/active_slip.hpp>
-#include <monopod/robots/frank.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/rigid_dip.hpp>
-#include <monopod/robots/springy_dip.hpp>
-#include <monopod/robots/static_balance.hpp>
+#include <monopod/robots/slip/active_slip.hpp>
+#include <monopod/robots/frank/frank.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/rigid_dip.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
+#include <monopod/robots/dip/static_balance.hpp>
 
 namespace monopod::cli {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include <monopod/robots/presets.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 #include "assignments.hpp"
 #include "robot_catalog.hpp"

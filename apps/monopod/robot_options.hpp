@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 #include "assignments.hpp"
 

@@ -26,8 +26,8 @@
 #include <nlohmann/json.hpp>
 
 #include <monopod/logger.hpp>
-#include <monopod/params_io.hpp>
-#include <monopod/scenarios/registry.hpp>
+#include <monopod/config/json.hpp>
+#include <scenarios/registry.hpp>
 
 #include "assignments.hpp"
 #include "config_file.hpp"

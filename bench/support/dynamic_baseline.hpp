@@ -15,9 +15,9 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
-#include <monopod/laws/command.hpp>
-#include <monopod/laws/preview_filter.hpp>
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/laws/balance/command.hpp>
+#include <monopod/laws/balance/preview_filter.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 namespace monopod::bench::baseline {
 

@@ -4,10 +4,10 @@
 #include <cstdio>
 
 #include <monopod/integrators/embedded_rk.hpp>
-#include <monopod/laws/laws.hpp>
+#include <monopod/laws/balance.hpp>
 #include <monopod/monopod.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 // A signal of our own: the torque map's output before the limit.
 MONOPOD_SIGNAL_TAG(tau3_raw, "N m", "hip torque before the limit");
@@ -29,7 +29,7 @@ int main() {
                         | rename<sig::tau3, tau3_raw>(laws::TorqueMap<double>{robot})  // -> tau3_raw
                         | Saturation<signal<tau3_raw, 1>, sig::tau3>{-8.0, 8.0};   // -> tau3, |.| <= 8 N m
 
-  const robots::FloatingPlant plant{robot, contact::Compliant{}};
+  const robots::ContactPlant plant{robot, contact::Compliant{}};
   integrators::AdaptiveOptions tolerances;
   tolerances.rtol = 1e-6;
   sim::ClosedLoop loop{plant, controller, integrators::DormandPrince54<decltype(plant)::state_size>{tolerances},

@@ -40,10 +40,10 @@
 #include <monopod/controller.hpp>
 #include <monopod/decimate.hpp>
 #include <monopod/integrators/rk4.hpp>
-#include <monopod/laws/laws.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/static_balance.hpp>
+#include <monopod/laws/balance.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/static_balance.hpp>
 #include <monopod/rename.hpp>
 
 using namespace monopod;
@@ -51,7 +51,7 @@ using namespace monopod;
 namespace {
 
 using Robot = robots::SpringyDip<double>;
-using SpringyPlant = robots::FloatingPlant<Robot>;
+using SpringyPlant = robots::ContactPlant<Robot>;
 constexpr int NX = SpringyPlant::state_size;
 constexpr int kWindow = 2048;  // preview samples (2.048 s at 1 kHz, 0.2048 s at 10 kHz)
 

@@ -19,8 +19,8 @@
 //                               validate_relations() hook for cross-field checks; throws
 //                               std::invalid_argument "K = -1 (N/m), should be > 0"
 //   leaves(p)                   (path, value, unit, description, bounds) of every field
-// JSON and TOML output live in <monopod/params_io.hpp> (nlohmann_json), TOML reading in
-// <monopod/params_toml.hpp> (toml11).
+// JSON and TOML output live in <monopod/config/json.hpp> (nlohmann_json), TOML reading in
+// <monopod/config/toml.hpp> (toml11).
 //
 // Field types: floating point or any scalar S convertible from double (dual numbers:
 // read through value()/real()), integers, bool, std::optional<number> (summaries: absent

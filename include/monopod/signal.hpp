@@ -185,7 +185,7 @@ constexpr part part_of(int i) {
 
 // The core tags: those any robot or runner may use. Angles in rad, lengths in m, time in s.
 // Tags of one robot family live with it (the double inverted pendulum's qa, tau3, L, ... in
-// <monopod/robots/dip_signals.hpp>).
+// <monopod/robots/dip/signals.hpp>).
 namespace tag {
 MONOPOD_SIGNAL_TAG(t, "s", "time");
 MONOPOD_SIGNAL_TAG(q, "m|rad", "joint positions (the robot's sensor order)");

@@ -17,18 +17,18 @@
 #include <monopod/closed_loop.hpp>
 #include <monopod/compose.hpp>
 #include <monopod/controller.hpp>
-#include <monopod/integrators/compliant_contact.hpp>
+#include <monopod/robots/contact/compliant.hpp>
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
-#include <monopod/laws/laws.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/static_balance.hpp>
+#include <monopod/laws/balance.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/static_balance.hpp>
 
 namespace monopod::bench {
 
 using Robot = robots::SpringyDip<double>;
-using Plant = robots::FloatingPlant<Robot>;
+using Plant = robots::ContactPlant<Robot>;
 using robots::Angle;
 constexpr int NX = Plant::state_size;
 

@@ -1,4 +1,4 @@
-// FRANK (robots/frank.hpp) as an MJCF model for MuJoCo 2.2.2, for the dynamics cross-check
+// FRANK (robots/frank/frank.hpp) as an MJCF model for MuJoCo 2.2.2, for the dynamics cross-check
 // (tests/robots/test_frank_mujoco.cpp).
 //
 // Planar in MuJoCo's x-z plane: our y is MuJoCo's z, gravity -z. Our angles are clockwise
@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 
-#include <monopod/robots/frank_params.hpp>
+#include <monopod/robots/frank/params.hpp>
 
 namespace monopod::testing {
 

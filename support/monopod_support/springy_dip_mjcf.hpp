@@ -28,7 +28,7 @@
 #include <memory>
 #include <string>
 
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 namespace monopod::testing {
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """report.html in headless Chromium: runs a scenario (`monopod run` makes its figures and the page), then
 opens the page with every network request refused and reads back the page's self-test
-(scenarios/plots/report.js, ?selftest): the robot drawn with finite coordinates, a different
+(scenarios/report/report.js, ?selftest): the robot drawn with finite coordinates, a different
 frame after the slider moves, event markers on the time axis, no resource fetched. Also
 checks that the file is self-contained (no http(s) URL in a src or href, no external script
 or stylesheet) and smaller than 2 MB.
@@ -41,8 +41,10 @@ def main():
         sys.exit(SKIP)
     shutil.rmtree(out, ignore_errors=True)
     os.makedirs(out)
-    # `monopod run` makes the figures and the page itself (scripts from SOURCE_DIR/scenarios/plots).
-    env = dict(os.environ, MONOPOD_PLOTS_DIR=os.path.join(src, "scenarios", "plots"))
+    # `monopod run` makes the figures and the page itself (the scripts beside its bin/, in
+    # share/monopod/plots, gathered there from the scenario folders by the build).
+    env = dict(os.environ)
+    env.pop("MONOPOD_PLOTS_DIR", None)
     env.pop("MONOPOD_REPORT", None)
     run = subprocess.run([monopod, "run", scenario, "--out", out, "--quiet"] + sets, capture_output=True, text=True,
                          env=env)

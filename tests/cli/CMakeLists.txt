@@ -88,10 +88,10 @@ set_tests_properties(cli:determinism PROPERTIES LABELS scenario)
 monopod_cli_test(run_all 0 "all scenarios: key figures.*springy-leg +bounce lift-off +2.5091 s +2.49[0-9]* s.*scenarios, 0 failed" run all --out ${out}/all --quiet)
 set_tests_properties(cli:run_all PROPERTIES LABELS scenario)
 monopod_cli_test(run_all_no_set 2 "run all: runs every scenario with its defaults" run all --out ${out}/all --set K=1)
-add_test(NAME cli:example_configs
-         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DDIR=${PROJECT_SOURCE_DIR}/examples/configs
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/example_configs.cmake)
-set_tests_properties(cli:example_configs PROPERTIES LABELS unit)
+add_test(NAME cli:scenario_folders
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DDIR=${PROJECT_SOURCE_DIR}/scenarios
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/scenario_folders.cmake)
+set_tests_properties(cli:scenario_folders PROPERTIES LABELS unit)
 # Parameter sweeps: thread-count independence, resume, failed runs (sweep_cli.cmake).
 add_test(NAME cli:sweep COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out}/sweep
                                 -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_cli.cmake)

@@ -6,10 +6,10 @@
 #include <cstdio>
 
 #include <monopod/integrators/embedded_rk.hpp>
-#include <monopod/laws/icra_balance.hpp>
+#include <monopod/laws/balance/icra_balance.hpp>
 #include <monopod/monopod.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 int main() {
   using namespace monopod;
@@ -18,7 +18,7 @@ int main() {
   laws::Schedule<double, 16> plan{0.2, 0.0};
   plan.ramp(0.3, 0.1).hold(1.0);
   const auto controller = laws::icra_balance<2048>(robot, plan, tick);
-  const robots::FloatingPlant plant{robot, contact::Compliant{}};
+  const robots::ContactPlant plant{robot, contact::Compliant{}};
   integrators::AdaptiveOptions tol;
   tol.rtol = 1e-6;
   sim::ClosedLoop loop{plant, controller, integrators::DormandPrince54<decltype(plant)::state_size>{tol},

@@ -12,7 +12,7 @@ function(step what)
   message(STATUS "${what}: ${out}")
 endfunction()
 step("install" ${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
-foreach(f include/monopod/monopod.hpp include/monopod/laws/icra_balance.hpp lib/cmake/monopod/monopodConfig.cmake
+foreach(f include/monopod/monopod.hpp include/monopod/laws/balance/icra_balance.hpp lib/cmake/monopod/monopodConfig.cmake
           lib/cmake/monopod/monopodConfigVersion.cmake share/pkgconfig/monopod.pc bin/monopod)
   if(NOT EXISTS ${prefix}/${f})
     message(FATAL_ERROR "consumer: ${f} is not installed")

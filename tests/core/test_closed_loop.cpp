@@ -11,7 +11,7 @@
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/monopod.hpp>
 
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace {
 using namespace monopod;

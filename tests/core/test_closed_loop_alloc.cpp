@@ -11,7 +11,7 @@
 #include <monopod/monopod.hpp>
 
 #include "support/alloc_check.hpp"
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace {
 using namespace monopod;

@@ -5,7 +5,7 @@
 
 #include <monopod/monopod.hpp>
 
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace {
 using namespace monopod;

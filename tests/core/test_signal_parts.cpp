@@ -11,8 +11,8 @@
 
 #include <monopod/logger.hpp>
 #include <monopod/rename.hpp>
-#include <monopod/robots/dip_signals.hpp>
-#include <monopod/robots/frank_signals.hpp>
+#include <monopod/robots/dip/signals.hpp>
+#include <monopod/robots/frank/signals.hpp>
 
 using namespace monopod;
 

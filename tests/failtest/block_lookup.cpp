@@ -1,5 +1,5 @@
 // Asking a chain for a block type it does not hold.
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 int main() {
   using namespace monopod;

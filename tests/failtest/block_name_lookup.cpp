@@ -1,5 +1,5 @@
 // Asking a chain for a block name it does not hold.
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {
 struct NamedLaw : toy::PdLaw {

@@ -1,5 +1,5 @@
 // A sampled Controller around a block with continuous state.
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {
 using namespace monopod;

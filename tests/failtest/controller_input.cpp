@@ -1,5 +1,5 @@
 // Setting a sensor the controller does not read.
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 int main() {
   using namespace monopod;

@@ -1,6 +1,6 @@
 // Two PD laws both write tau.
 #include "euler.hpp"
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 int main() {
   using monopod::operator|;

@@ -1,6 +1,6 @@
 // An RK4 sized for a 3-state plant on the 2-state oscillator.
 #include <monopod/integrators/rk4.hpp>
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 int main() {
 #ifdef MONOPOD_FAILTEST

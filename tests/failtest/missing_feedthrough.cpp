@@ -1,6 +1,6 @@
 // A law that forgets to say whether it has direct feedthrough.
 #include "euler.hpp"
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {
 using namespace monopod;

@@ -1,6 +1,6 @@
 // A law without initial_state().
 #include "euler.hpp"
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {
 using namespace monopod;

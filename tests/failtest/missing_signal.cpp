@@ -1,6 +1,6 @@
 // The plant provides q but not dq; the PD law reads dq.
 #include "euler.hpp"
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {
 using namespace monopod;

@@ -1,6 +1,6 @@
 // A point-mass robot model (a ball with a vertical thruster) whose mass_matrix is left out:
 // ContactPlant must reject it with one line naming the missing function.
-#include <monopod/robots/contact_plant.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
 
 namespace failtest {
 using namespace monopod;

@@ -2,7 +2,7 @@
 // chain checks optional inputs like inputs when some block produces them, so this is an
 // algebraic loop. In the control build the producer comes first.
 #include "euler.hpp"
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {
 using namespace monopod;

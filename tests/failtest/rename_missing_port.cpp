@@ -1,5 +1,5 @@
 // Renaming a signal the block has no port for.
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {
 MONOPOD_SIGNAL_TAG(tau_raw, "N", "torque before a limit");

@@ -1,5 +1,5 @@
 // Renaming a port to a tag the block already uses (tau onto q).
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {
 MONOPOD_SIGNAL_TAG(tau_raw, "N", "torque before a limit");

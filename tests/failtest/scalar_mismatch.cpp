@@ -1,5 +1,5 @@
 // A float block chained to a double block.
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 int main() {
   using namespace monopod;

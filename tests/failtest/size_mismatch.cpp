@@ -1,6 +1,6 @@
 // The plant publishes q with 2 components; the PD law reads q with 1.
 #include "euler.hpp"
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {
 using namespace monopod;

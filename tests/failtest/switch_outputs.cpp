@@ -1,5 +1,5 @@
 // A Switch whose branches write different signals.
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 int main() {
   using namespace monopod;

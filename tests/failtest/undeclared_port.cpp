@@ -1,6 +1,6 @@
 // A block reads dq without declaring it among its inputs.
 #include "euler.hpp"
-#include <monopod/scenarios/damped_oscillator.hpp>
+#include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {
 using namespace monopod;

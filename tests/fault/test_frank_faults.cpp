@@ -21,8 +21,8 @@
 #include <vector>
 
 #include <monopod/controller.hpp>
-#include <monopod/scenarios/frank_hopping.hpp>
-#include <monopod/scenarios/frank_step_length.hpp>
+#include <scenarios/frank_hopping/simulation.hpp>
+#include <scenarios/frank_step_length/simulation.hpp>
 
 #include "fp_traps.hpp"
 

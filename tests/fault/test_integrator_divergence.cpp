@@ -13,7 +13,7 @@
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
-#include <monopod/laws/icra_balance.hpp>
+#include <monopod/laws/balance/icra_balance.hpp>
 #include <monopod/logger.hpp>
 
 #include "sim/floating_fixtures.hpp"

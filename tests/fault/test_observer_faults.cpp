@@ -1,4 +1,4 @@
-// Sensor faults and divergence of the HOSM observer (laws/hosm_observer.hpp), with
+// Sensor faults and divergence of the HOSM observer (laws/hosm/observer.hpp), with
 // FE_INVALID, FE_DIVBYZERO and FE_OVERFLOW trapped, on the pinned-foot robot's samples
 // (tests/laws/hosm_robot_trajectory.hpp: the failed spring, K = 1000, D = 8).
 //   - Each bad value (NaN, +Inf, -Inf, 1e300, -1e300, a denormal) in each input (q, q',
@@ -18,8 +18,8 @@
 #include <vector>
 
 #include <monopod/bus.hpp>
-#include <monopod/laws/hosm_observer.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/laws/hosm/observer.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 #include "fp_traps.hpp"
 #include "laws/hosm_robot_trajectory.hpp"

@@ -16,10 +16,10 @@
 #include <limits>
 #include <string>
 
-#include <monopod/laws/icra_balance.hpp>
+#include <monopod/laws/balance/icra_balance.hpp>
 #include <monopod/controller.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/static_balance.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/static_balance.hpp>
 
 #include "fp_traps.hpp"
 

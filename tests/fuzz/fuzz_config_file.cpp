@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include <monopod/params_toml.hpp>
-#include <monopod/scenarios/registry.hpp>
+#include <monopod/config/toml.hpp>
+#include <scenarios/registry.hpp>
 
 #include "fuzz_common.hpp"
 

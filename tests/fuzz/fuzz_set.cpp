@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <monopod/scenarios/registry.hpp>
+#include <scenarios/registry.hpp>
 
 #include "apps/monopod/assignments.hpp"
 #include "fuzz_common.hpp"

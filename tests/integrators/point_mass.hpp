@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include <monopod/integrators/compliant_contact.hpp>
+#include <monopod/robots/contact/compliant.hpp>
 
 namespace monopod::integrators::test {
 

@@ -11,7 +11,7 @@
 #include <numbers>
 #include <string>
 
-#include <monopod/integrators/compliant_contact.hpp>
+#include <monopod/robots/contact/compliant.hpp>
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/event.hpp>
 #include <monopod/integrators/trapezoidal.hpp>

@@ -28,7 +28,7 @@ monopod_test(NAME laws_slip_series SOURCES test_slip_series.cpp LABEL unit)
 monopod_test(NAME laws_frank_step_planner SOURCES test_frank_step_planner.cpp LABEL unit)
 monopod_test(NAME laws_frank_step_planner_alloc SOURCES test_frank_step_planner_alloc.cpp LABEL alloc)
 target_include_directories(laws_frank_step_planner_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# The flight foot-placement landing law (laws/landing_flight.hpp).
+# The flight foot-placement landing law (laws/balance/flight_foot_placement.hpp).
 monopod_test(NAME laws_landing_flight SOURCES test_landing_flight.cpp LABEL unit)
-# The take-off law of the HOSM landing (laws/landing_takeoff.hpp).
+# The take-off law of the HOSM landing (laws/balance/takeoff_spin_null.hpp).
 monopod_test(NAME laws_landing_takeoff SOURCES test_landing_takeoff.cpp LABEL unit)

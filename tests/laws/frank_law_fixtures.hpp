@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include <monopod/laws/hip_pfl.hpp>
-#include <monopod/laws/hopfl.hpp>
+#include <monopod/laws/frank/hip_pfl.hpp>
+#include <monopod/laws/frank/hopfl.hpp>
 
 namespace frank_law_test {
 using Vec6 = Eigen::Matrix<double, 6, 1>;

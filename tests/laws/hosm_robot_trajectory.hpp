@@ -11,8 +11,8 @@
 
 #include <Eigen/Core>
 
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 #include "laws_test_support.hpp"
 

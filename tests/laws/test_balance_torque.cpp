@@ -10,10 +10,10 @@
 #include <Eigen/Cholesky>
 
 #include <monopod/compose.hpp>
-#include <monopod/laws/laws.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/rigid_dip.hpp>
-#include <monopod/robots/static_balance.hpp>
+#include <monopod/laws/balance.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/rigid_dip.hpp>
+#include <monopod/robots/dip/static_balance.hpp>
 
 #include "laws_test_support.hpp"
 

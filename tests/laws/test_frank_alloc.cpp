@@ -4,7 +4,7 @@
 
 #include <doctest/doctest.h>
 
-#include <monopod/scenarios/frank_hopping.hpp>
+#include <scenarios/frank_hopping/simulation.hpp>
 
 #include "support/alloc_check.hpp"
 

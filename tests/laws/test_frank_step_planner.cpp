@@ -1,5 +1,5 @@
-// FRANK's step-length planner (laws/frank_step_planner.hpp, Section V) and its body
-// approximations (laws/frank_step_planner_body.hpp, eqs. 16 and 21).
+// FRANK's step-length planner (laws/frank/step_planner/planner.hpp, Section V) and its body
+// approximations (laws/frank/step_planner/body.hpp, eqs. 16 and 21).
 //   - eq. (16)'s constants: c2 * 4 (ml + mB) is the printed c2 (read J_B m_B + J_B m_l); our
 //     c1 * 4 (ml + mB) is minus the sum of the printed c1's four terms (sign erratum); and
 //     h = c2 phi' - c1 theta' is the model's angular momentum about the CoM in flight with
@@ -24,7 +24,7 @@
 #include <cmath>
 
 #include <monopod/bus.hpp>
-#include <monopod/laws/frank_step_planner.hpp>
+#include <monopod/laws/frank/step_planner/planner.hpp>
 #include <vector>
 
 using namespace monopod;

@@ -5,7 +5,7 @@
 #include <doctest/doctest.h>
 
 #include <monopod/bus.hpp>
-#include <monopod/laws/frank_step_planner.hpp>
+#include <monopod/laws/frank/step_planner/planner.hpp>
 
 #include "support/alloc_check.hpp"
 

@@ -1,4 +1,4 @@
-// HOPFL (laws/hopfl.hpp) and the hip PFL (laws/hip_pfl.hpp) on FRANK: the gains of eq. (11),
+// HOPFL (laws/frank/hopfl.hpp) and the hip PFL (laws/frank/hip_pfl.hpp) on FRANK: the gains of eq. (11),
 // the dual-number jets against central differences of the simulated motion, the commanded
 // jounce equal to v_L, and the closed-loop leg-length error following the designed poles.
 #include <doctest/doctest.h>
@@ -11,7 +11,7 @@
 #include <monopod/closed_loop.hpp>
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
-#include <monopod/robots/frank_plant.hpp>
+#include <monopod/robots/frank/plant.hpp>
 
 #include "frank_law_fixtures.hpp"
 

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include <monopod/compose.hpp>
-#include <monopod/laws/hosm_observer.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/laws/hosm/observer.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 #include "support/alloc_check.hpp"
 

@@ -1,4 +1,4 @@
-// HosmObserver (laws/hosm_observer.hpp): convergence on synthetic systems with known
+// HosmObserver (laws/hosm/observer.hpp): convergence on synthetic systems with known
 // parameters, no divergence without excitation, no NaN at e = 0, for both discretisations
 // and both regressor models.
 #include <doctest/doctest.h>
@@ -7,8 +7,8 @@
 #include <limits>
 #include <string>
 
-#include <monopod/laws/hosm_observer.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/laws/hosm/observer.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 #include "hosm_robot_trajectory.hpp"
 #include "laws_test_support.hpp"

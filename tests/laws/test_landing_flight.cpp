@@ -1,4 +1,4 @@
-// FlightFootPlacement (laws/landing_flight.hpp) against closed forms and the robot's own
+// FlightFootPlacement (laws/balance/flight_foot_placement.hpp) against closed forms and the robot's own
 // forward dynamics:
 //   - the torque it returns, applied in free flight (the model's forward_dynamics, no ground
 //     force), gives cx'' = -wn^2 (cx - cx*) - 2 zeta wn cx' (the design equation) exactly, and
@@ -12,9 +12,9 @@
 #include <cmath>
 #include <string>
 
-#include <monopod/laws/landing_flight.hpp>
-#include <monopod/laws/pole_placement.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/laws/balance/flight_foot_placement.hpp>
+#include <monopod/laws/balance/pole_placement.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 using namespace monopod;
 
@@ -176,7 +176,7 @@ TEST_CASE("flight foot placement: the stance-effort target solves the Lyapunov e
     x += h / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
   }
   CHECK(J == doctest::Approx(x0.dot(P * x0)).epsilon(1e-5));
-  // cx* minimises J over the touchdown offset: x0(cx) = a + b cx (laws/landing_flight.hpp)
+  // cx* minimises J over the touchdown offset: x0(cx) = a + b cx (laws/balance/flight_foot_placement.hpp)
   Vec5 q, v;
   q << 0.0, 0.2, 0.4, 0.0, -0.3;
   v << 0.05, -1.5, -0.2, 0.0, 0.6;

@@ -1,4 +1,4 @@
-// TakeoffSpinNull (laws/landing_takeoff.hpp) against the robot's pinned-foot dynamics:
+// TakeoffSpinNull (laws/balance/takeoff_spin_null.hpp) against the robot's pinned-foot dynamics:
 //   - eq. (4): the spring force it infers from the ground force is the spring force that
 //     produced that ground force (pinned foot, any hip torque);
 //   - its torque, applied on the pinned robot with that spring force, realises the commanded
@@ -13,8 +13,8 @@
 #include <Eigen/Cholesky>
 #include <string>
 
-#include <monopod/laws/landing_takeoff.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/laws/balance/takeoff_spin_null.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 using namespace monopod;
 

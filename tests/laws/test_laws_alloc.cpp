@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include <monopod/compose.hpp>
-#include <monopod/laws/laws.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/rigid_dip.hpp>
+#include <monopod/laws/balance.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/rigid_dip.hpp>
 
 #include "support/alloc_check.hpp"
 

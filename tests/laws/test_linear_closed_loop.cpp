@@ -14,11 +14,11 @@
 #include <cmath>
 
 #include <monopod/compose.hpp>
-#include <monopod/laws/balance_law.hpp>
-#include <monopod/laws/command.hpp>
-#include <monopod/laws/preview_filter.hpp>
-#include <monopod/laws/zero_insertion.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/laws/balance/balance_law.hpp>
+#include <monopod/laws/balance/command.hpp>
+#include <monopod/laws/balance/preview_filter.hpp>
+#include <monopod/laws/balance/zero_insertion.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 #include "laws_test_support.hpp"
 

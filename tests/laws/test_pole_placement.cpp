@@ -9,11 +9,11 @@
 
 #include <Eigen/Eigenvalues>
 
-#include <monopod/laws/balance_law.hpp>
-#include <monopod/laws/pole_placement.hpp>
-#include <monopod/laws/torque_map.hpp>
-#include <monopod/laws/zero_insertion.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/laws/balance/balance_law.hpp>
+#include <monopod/laws/balance/pole_placement.hpp>
+#include <monopod/laws/balance/torque_map.hpp>
+#include <monopod/laws/balance/zero_insertion.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 #include "laws_test_support.hpp"
 

@@ -7,10 +7,10 @@
 #include <utility>
 
 #include <monopod/compose.hpp>
-#include <monopod/laws/balance_law.hpp>
-#include <monopod/laws/command.hpp>
-#include <monopod/laws/preview_filter.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/laws/balance/balance_law.hpp>
+#include <monopod/laws/balance/command.hpp>
+#include <monopod/laws/balance/preview_filter.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 using namespace monopod;
 

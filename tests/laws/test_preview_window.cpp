@@ -1,6 +1,6 @@
-// The preview filter's O(1) sliding composition (laws/affine_window.hpp) against the O(N)
+// The preview filter's O(1) sliding composition (laws/balance/affine_window.hpp) against the O(N)
 // backward sweep it replaced, kept here as the reference: written from the documented
-// equations of laws/preview_filter.hpp (the exact interval step, y' and y''), from the
+// equations of laws/balance/preview_filter.hpp (the exact interval step, y' and y''), from the
 // window's samples alone. "To 1e-12 relative" is measured against the window's scale
 // (max |w|, over Tc for y', over Tc^2 for y''), not the value itself: y, y' and y'' pass
 // through 0 whenever the command does, where any reassociation of the same sum differs from
@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include <monopod/laws/affine_window.hpp>
-#include <monopod/laws/balance_law.hpp>
-#include <monopod/laws/command.hpp>
-#include <monopod/laws/preview_filter.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/laws/balance/affine_window.hpp>
+#include <monopod/laws/balance/balance_law.hpp>
+#include <monopod/laws/balance/command.hpp>
+#include <monopod/laws/balance/preview_filter.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 #include "support/alloc_check.hpp"
 

@@ -7,14 +7,14 @@
 
 #include <monopod/compose.hpp>
 #include <monopod/decimate.hpp>
-#include <monopod/laws/balance_law.hpp>
-#include <monopod/laws/command.hpp>
-#include <monopod/laws/preview_filter.hpp>
-#include <monopod/laws/sampled_torque.hpp>
-#include <monopod/laws/torque_map.hpp>
-#include <monopod/laws/zero_insertion.hpp>
+#include <monopod/laws/balance/balance_law.hpp>
+#include <monopod/laws/balance/command.hpp>
+#include <monopod/laws/balance/preview_filter.hpp>
+#include <monopod/laws/balance/sampled_torque.hpp>
+#include <monopod/laws/balance/torque_map.hpp>
+#include <monopod/laws/balance/zero_insertion.hpp>
 #include <monopod/rename.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 #include "support/alloc_check.hpp"
 

@@ -12,11 +12,12 @@
 #include <vector>
 
 #include <monopod/compose.hpp>
-#include <monopod/laws/laws.hpp>
+#include <monopod/laws/balance.hpp>
+#include <monopod/laws/hosm.hpp>
 #include <monopod/rename.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/rigid_dip.hpp>
-#include <monopod/robots/static_balance.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/rigid_dip.hpp>
+#include <monopod/robots/dip/static_balance.hpp>
 #include <monopod/switch.hpp>
 
 using namespace monopod;

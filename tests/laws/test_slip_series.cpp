@@ -1,10 +1,10 @@
-// The SLIP stance perturbation series (laws/slip_series.hpp, eq. 12): against numerical
+// The SLIP stance perturbation series (laws/frank/step_planner/slip_series.hpp, eq. 12): against numerical
 // integration (RK4 at 2e-5 s, its own error below 1e-13) of the ODE it expands,
 //     u'' = ((g + L'') / L) u + u~ L,   L = r + eps (a cos(w t + beta) + v t),
 // the order-N truncation's error falls as eps^(N+1): halving eps divides it by about
 // 2^(N+1) (checked: ratio above 0.6 * 2^(N+1) on two halvings, N = 0..3; this ODE carries the
 // hip law's u~ forcing, which the SLIP model has no input for). The same order test on the
-// active SLIP model itself (robots/active_slip.hpp, eqs. 1-2, its stance integrated by RK4
+// active SLIP model itself (robots/slip/active_slip.hpp, eqs. 1-2, its stance integrated by RK4
 // with eq. 13's input making L follow r + eps f): at touchdown angles of 1e-5 rad, where the
 // small-angle step's relative error (theta^2/6) is below 1e-9, the series' truncation error
 // falls as eps^(N+1) there too. At FRANK-sized angles, against the same model, the error is
@@ -14,9 +14,9 @@
 
 #include <cmath>
 
-#include <monopod/laws/slip_leg_profile.hpp>
-#include <monopod/laws/slip_series.hpp>
-#include <monopod/robots/active_slip.hpp>
+#include <monopod/laws/frank/step_planner/leg_profile.hpp>
+#include <monopod/laws/frank/step_planner/slip_series.hpp>
+#include <monopod/robots/slip/active_slip.hpp>
 
 using namespace monopod;
 

@@ -6,9 +6,9 @@
 #include <stdexcept>
 #include <string>
 
-#include <monopod/integrators/compliant_contact.hpp>
-#include <monopod/params_toml.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/robots/contact/compliant.hpp>
+#include <monopod/config/toml.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 namespace params = monopod::params;
 

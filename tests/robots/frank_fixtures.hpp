@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include <monopod/robots/frank.hpp>
+#include <monopod/robots/frank/frank.hpp>
 
 namespace frank_test {
 

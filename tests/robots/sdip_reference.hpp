@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 namespace sdip_test {
 

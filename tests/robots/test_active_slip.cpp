@@ -1,4 +1,4 @@
-// The active SLIP (robots/active_slip.hpp, eqs. 1-2):
+// The active SLIP (robots/slip/active_slip.hpp, eqs. 1-2):
 //   - it satisfies the robot model concept;
 //   - H and C - tau_p against finite differences of the Lagrangian written independently in
 //     Cartesian coordinates (T = m |p'|^2 / 2, V = m g p_y + k (L - l0)^2 / 2): H to 1e-12
@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include <monopod/robots/active_slip.hpp>
+#include <monopod/robots/slip/active_slip.hpp>
 
 using namespace monopod;
 using Slip = robots::ActiveSlip<double>;

@@ -4,10 +4,10 @@
 
 #include "support/alloc_check.hpp"
 
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/rigid_dip.hpp>
-#include <monopod/robots/springy_dip.hpp>
-#include <monopod/robots/contact_plant.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/rigid_dip.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
 #include <monopod/robots/model.hpp>
 
 using namespace monopod::robots;

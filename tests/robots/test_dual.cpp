@@ -7,10 +7,10 @@
 
 #include <random>
 
-#include <monopod/robots/contact_plant.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/rigid_dip.hpp>
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/rigid_dip.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 #include "sdip_reference.hpp"
 

@@ -1,4 +1,4 @@
-// FRANK's model (robots/frank.hpp): the model concept, H and C against the energy balance
+// FRANK's model (robots/frank/frank.hpp): the model concept, H and C against the energy balance
 // (dual numbers), energy conservation without friction and input in stance and in flight,
 // and the impact maps' conservation laws.
 #include <doctest/doctest.h>
@@ -9,7 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <monopod/integrators/embedded_rk.hpp>
-#include <monopod/robots/frank.hpp>
+#include <monopod/robots/frank/frank.hpp>
 
 #include "frank_fixtures.hpp"
 #include "support/dual.hpp"

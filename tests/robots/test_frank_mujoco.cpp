@@ -9,7 +9,7 @@
 #include <random>
 #include <string>
 
-#include <monopod/robots/frank.hpp>
+#include <monopod/robots/frank/frank.hpp>
 #include <monopod_support/frank_mjcf.hpp>
 #include <monopod_support/springy_dip_mjcf.hpp>
 

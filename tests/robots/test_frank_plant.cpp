@@ -9,7 +9,7 @@
 #include <monopod/closed_loop.hpp>
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
-#include <monopod/robots/frank_plant.hpp>
+#include <monopod/robots/frank/plant.hpp>
 
 using namespace monopod;
 using robots::Frank;

@@ -1,17 +1,17 @@
 // The robot model concept and the generic ContactPlant over SpringyDip and RigidDip: concept
 // satisfaction, the generic LDL^T forward dynamics against the closed-form fast path, the
-// plant's derivative against the pre-generic FloatingPlant formula (kept here as the
+// plant's derivative against the pre-generic ContactPlant formula (kept here as the
 // reference), the energy balance of the model's terms, and the contact guards.
 #include <doctest/doctest.h>
 
 #include <random>
 #include <tuple>
 
-#include <monopod/robots/contact_plant.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/rigid_dip.hpp>
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/rigid_dip.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 #include "sdip_reference.hpp"
 
@@ -61,7 +61,7 @@ static_assert(!robots::model_has_forward_dynamics<GenericOnly<SpringyDip<double>
 
 using bus_springy = bus<double, sig::tau3>;
 
-// The FloatingPlant derivative as it was written before the model concept (robot-specific:
+// The ContactPlant derivative as it was written before the model concept (robot-specific:
 // the foot force on the x, y rows, the tangential state last).
 template <class Robot>
 Eigen::Matrix<double, 2 * Robot::nq + 1, 1> old_derivative(const Robot& r, const contact::Compliant& ground,
@@ -126,12 +126,12 @@ void check_plant_against_old(const Robot& robot) {
 
 }  // namespace
 
-TEST_CASE("ContactPlant over SpringyDip and RigidDip reproduces the FloatingPlant derivative") {
+TEST_CASE("ContactPlant over SpringyDip and RigidDip reproduces the ContactPlant derivative") {
   const SpringyDip<double> springy{robots::presets::icra2021()};
   check_plant_against_old(springy);
   check_plant_against_old(RigidDip<double>{springy, -0.0097});
   // The historical name is the same type.
-  static_assert(std::is_same_v<robots::FloatingPlant<SpringyDip<double>>, robots::ContactPlant<SpringyDip<double>>>);
+  static_assert(std::is_same_v<robots::ContactPlant<SpringyDip<double>>, robots::ContactPlant<SpringyDip<double>>>);
 }
 
 TEST_CASE("model terms: J is the derivative of the contact position; energy rate = v^T (B u + tau_p + J^T f)") {

@@ -12,8 +12,8 @@
 #include <random>
 #include <string>
 
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 #include "sdip_reference.hpp"
 #include <monopod_support/springy_dip_mjcf.hpp>

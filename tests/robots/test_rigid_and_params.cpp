@@ -7,8 +7,8 @@
 #include <random>
 #include <string>
 
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/rigid_dip.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/rigid_dip.hpp>
 
 #include "sdip_reference.hpp"
 

@@ -6,8 +6,8 @@
 
 #include <Eigen/Eigenvalues>
 
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 #include "sdip_reference.hpp"
 

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include <monopod/logger.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/frank_plant.hpp>
-#include <monopod/robots/rigid_dip.hpp>
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/frank/plant.hpp>
+#include <monopod/robots/dip/rigid_dip.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 using namespace monopod;
 
@@ -26,8 +26,8 @@ std::vector<std::string> joined(const std::vector<column>& cols) {
 }  // namespace
 
 TEST_CASE("the springy and rigid floating plants name every state component") {
-  using Springy = robots::FloatingPlant<robots::SpringyDip<double>>;
-  using Rigid = robots::FloatingPlant<robots::RigidDip<double>>;
+  using Springy = robots::ContactPlant<robots::SpringyDip<double>>;
+  using Rigid = robots::ContactPlant<robots::RigidDip<double>>;
   CHECK(joined(Springy::state_columns()) ==
         std::vector<std::string>{"x [m]", "y [m]", "q1 [rad]", "q2 [m]", "q3 [rad]", "dx [m/s]", "dy [m/s]",
                                  "dq1 [rad/s]", "dq2 [m/s]", "dq3 [rad/s]", "w0 [m]"});

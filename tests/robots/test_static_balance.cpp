@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/static_balance.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/static_balance.hpp>
 
 using namespace monopod::robots;
 

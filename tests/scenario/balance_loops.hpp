@@ -4,13 +4,13 @@
 
 #include <cmath>
 
-#include <monopod/integrators/compliant_contact.hpp>
+#include <monopod/robots/contact/compliant.hpp>
 #include <monopod/integrators/embedded_rk.hpp>
-#include <monopod/laws/laws.hpp>
+#include <monopod/laws/balance.hpp>
 #include <monopod/monopod.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/static_balance.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/static_balance.hpp>
 
 namespace balance_test {
 using namespace monopod;
@@ -24,7 +24,7 @@ inline double static_depth(double weight, const contact::CompliantParams& p = {}
 
 template <class Robot>
 auto make_loop(const Robot& robot, const laws::Schedule<double, 16>& schedule) {
-  const robots::FloatingPlant plant{robot, contact::Compliant{}};
+  const robots::ContactPlant plant{robot, contact::Compliant{}};
   integrators::AdaptiveOptions io;
   io.rtol = 1e-6;
   io.atol = 1e-9;

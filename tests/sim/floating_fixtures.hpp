@@ -3,13 +3,13 @@
 #pragma once
 
 #include <monopod/monopod.hpp>
-#include <monopod/robots/floating_plant.hpp>
-#include <monopod/robots/presets.hpp>
+#include <monopod/robots/contact/contact_plant.hpp>
+#include <monopod/robots/dip/presets.hpp>
 
 namespace floating_fixtures {
 using namespace monopod;
 using Robot = robots::SpringyDip<double>;
-using SpringyPlant = robots::FloatingPlant<Robot>;
+using SpringyPlant = robots::ContactPlant<Robot>;
 
 // Holds the hip torque at a constant.
 using ConstantTorque = Constant<sig::tau3>;

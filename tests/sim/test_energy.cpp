@@ -6,8 +6,8 @@
 
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/springy_dip.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/springy_dip.hpp>
 
 namespace {
 using namespace monopod;

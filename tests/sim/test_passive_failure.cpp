@@ -1,4 +1,4 @@
-// PassiveFailurePlant (robots/passive_failure.hpp): the leg spring of the HOSM robot fails
+// PassiveFailurePlant (robots/dip/passive_failure.hpp): the leg spring of the HOSM robot fails
 // (K, D -> 50 %) the first time the compression reaches 70 mm after a 5 m/s vertical
 // landing. The failure is a located guard with a reset of the hybrid runner; its time is
 // checked against a fine fixed-step RK4 reference (h = 1 us, crossing by linear
@@ -12,9 +12,9 @@
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
 #include <monopod/monopod.hpp>
-#include <monopod/robots/passive_failure.hpp>
-#include <monopod/robots/presets.hpp>
-#include <monopod/robots/static_balance.hpp>
+#include <monopod/robots/dip/passive_failure.hpp>
+#include <monopod/robots/dip/presets.hpp>
+#include <monopod/robots/dip/static_balance.hpp>
 
 using namespace monopod;
 using Robot = robots::SpringyDip<double>;

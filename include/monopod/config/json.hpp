@@ -1,0 +1,262 @@
+// Reflected parameter sets (<monopod/params.hpp>) to and from JSON (nlohmann_json) and
+// to TOML, generated from the one field declaration. Reading TOML needs toml11, which
+// costs about 15 s of compile time per translation unit: it is in <monopod/config/toml.hpp>
+// (read_toml, from_toml, load_config), for one translation unit of a program to include.
+//
+//   to_json(p)             in declaration order: {"integrator": "trapezoidal", "robot": {"K": 2000, ...}, ...};
+//                          an absent optional is null
+//   to_toml(p, heading)    every value, with its unit and description as a comment;
+//                          nested sets as [tables]
+//   from_json(p, j)        reads a JSON object into p; load_config (config/toml.hpp)
+//                          reads FILE.toml or FILE.json (by extension). Keys are
+//                          paths (nested tables/objects, or dotted keys) or bare leaf names
+//                          unique in the set; values are typed (numbers, integers,
+//                          true/false, choice names as strings). Every error is one line
+//                          naming the file (and, for TOML, the line).
+// Kept apart from params.hpp so that robot and block headers do not pull in the JSON
+// library.
+#pragma once
+
+#include <monopod/scalar.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <monopod/params.hpp>
+
+namespace monopod::params {
+
+// A typed value read from a config file (monostate: JSON null).
+using Scalar = std::variant<std::monostate, bool, std::int64_t, double, std::string>;
+
+inline std::string scalar_text(const Scalar& v) {
+  if (std::holds_alternative<std::monostate>(v)) return "null";
+  if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (const auto* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
+  if (const auto* d = std::get_if<double>(&v)) return format_number(*d);
+  return "\"" + std::get<std::string>(v) + "\"";
+}
+
+// Sets the leaf `name` (see resolve) from a typed value; a value of the wrong type ->
+// std::invalid_argument "K = "abc", should be a finite number". Returns the full path.
+template <Reflected T>
+std::string set_value(T& p, std::string_view name, const Scalar& value) {
+  const std::string path = resolve(p, name);
+  with_leaf(p, path, [&](auto& v, const Info& info) {
+    using V = std::remove_cvref_t<decltype(v)>;
+    constexpr Kind k = kind_of<V>();
+    const auto reject = [&] {
+      throw std::invalid_argument(should_be(name, scalar_text(value), info.unit, accepted_values<V>()));
+    };
+    if constexpr (k == Kind::boolean) {
+      if (const auto* b = std::get_if<bool>(&value)) v = *b;
+      else reject();
+    } else if constexpr (k == Kind::choice) {
+      const auto* s = std::get_if<std::string>(&value);
+      const auto c = s ? choice_from<V>(*s) : std::nullopt;
+      if (c) v = *c;
+      else reject();
+    } else if constexpr (k == Kind::integer) {
+      if (const auto* i = std::get_if<std::int64_t>(&value)) v = static_cast<V>(*i);
+      else reject();
+    } else if constexpr (k == Kind::list) {
+      reject();
+    } else if constexpr (k == Kind::numbers) {
+      // a JSON or TOML array arrives as its text; one number is a list of one
+      std::optional<V> parsed;
+      if (const auto* s = std::get_if<std::string>(&value)) parsed = parse_value<V>(*s);
+      else if (const auto* d = std::get_if<double>(&value); d && std::isfinite(*d)) parsed = V{*d};
+      else if (const auto* i = std::get_if<std::int64_t>(&value)) parsed = V{static_cast<double>(*i)};
+      if (parsed) v = *parsed;
+      else reject();
+    } else {
+      if constexpr (k == Kind::optional_number) {
+        if (std::holds_alternative<std::monostate>(value)) {
+          v.reset();
+          return;
+        }
+      }
+      double x = 0.0;
+      if (const auto* i = std::get_if<std::int64_t>(&value)) x = static_cast<double>(*i);
+      else if (const auto* d = std::get_if<double>(&value)) x = *d;
+      else reject();
+      if constexpr (k == Kind::optional_number) v = typename V::value_type(x);
+      else v = V(x);
+    }
+  });
+  return path;
+}
+
+// ---- JSON ------------------------------------------------------------------------------
+
+template <Reflected T>
+nlohmann::ordered_json to_json(const T& p) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for_each_field(p, [&](std::string_view name, const auto& v, const Info&) {
+    using V = std::remove_cvref_t<decltype(v)>;
+    constexpr Kind k = kind_of<V>();
+    auto& slot = j[std::string(name)];
+    if constexpr (k == Kind::nested) slot = to_json(v);
+    else if constexpr (k == Kind::list) {
+      slot = nlohmann::ordered_json::array();
+      for (const auto& e : v) slot.push_back(to_json(e));
+    } else if constexpr (k == Kind::numbers) {
+      slot = nlohmann::ordered_json::array();
+      for (int i = 0; i < v.count; ++i) slot.push_back(v[i]);
+    } else if constexpr (k == Kind::choice) slot = std::string(choice_name(v));
+    else if constexpr (k == Kind::boolean || k == Kind::integer) slot = v;
+    else if constexpr (k == Kind::optional_number) slot = v ? nlohmann::ordered_json(monopod::value_of(*v)) : nlohmann::ordered_json(nullptr);
+    else slot = monopod::value_of(v);
+  });
+  return j;
+}
+
+// One value read from a config file: its key path (dotted, or a bare leaf name), the
+// typed value and where it was ("a.toml:3"), for messages.
+struct ConfigEntry {
+  std::string path;
+  Scalar value;
+  std::string where;
+};
+
+// Sets every entry (params::set_value); an error is prefixed with the entry's place.
+template <Reflected T>
+void apply_entries(T& p, const std::vector<ConfigEntry>& entries, Spelling* spelling = nullptr) {
+  for (const auto& e : entries) {
+    try {
+      const std::string path = set_value(p, e.path, e.value);
+      if (spelling) spelling->add(path, e.path);
+    } catch (const std::invalid_argument& err) {
+      throw std::invalid_argument(e.where + ": " + err.what());
+    }
+  }
+}
+
+namespace detail {
+inline void read_json(const nlohmann::json& j, const std::string& prefix, const std::string& where,
+                      std::vector<ConfigEntry>& out) {
+  if (!j.is_object())
+    throw std::invalid_argument(where + ": " + (prefix.empty() ? "the file" : user_text(prefix)) +
+                                " should be a JSON object of name: value");
+  for (const auto& [key, value] : j.items()) {
+    const std::string name = join(prefix, key);
+    if (value.is_object()) {
+      read_json(value, name, where, out);
+      continue;
+    }
+    Scalar s;
+    if (value.is_null()) s = std::monostate{};
+    else if (value.is_boolean()) s = value.get<bool>();
+    else if (value.is_number_integer()) s = value.get<std::int64_t>();
+    else if (value.is_number()) s = value.get<double>();
+    else if (value.is_string()) s = value.get<std::string>();
+    else s = value.dump();
+    out.push_back({name, s, where});
+  }
+}
+}  // namespace detail
+
+// The entries of a JSON object (nested objects are nested sets); `where` names the source.
+inline std::vector<ConfigEntry> read_json(const nlohmann::json& j, const std::string& where = "JSON") {
+  std::vector<ConfigEntry> out;
+  detail::read_json(j, "", where, out);
+  return out;
+}
+
+// Parses JSON text; a syntax error -> one line "a.json: parse error at line 3, column 5: ...".
+inline std::vector<ConfigEntry> read_json_text(const std::string& text, const std::string& where) {
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& e) {
+    std::string what = e.what();
+    const auto bracket = what.find("] ");
+    if (bracket != std::string::npos) what = what.substr(bracket + 2);
+    throw std::invalid_argument(where + ": " + what);
+  }
+  return read_json(j, where);
+}
+
+// Reads a JSON object into p (see the top of the file); the result is not validated.
+template <Reflected T>
+void from_json(T& p, const nlohmann::json& j, const std::string& where = "JSON", Spelling* spelling = nullptr) {
+  apply_entries(p, read_json(j, where), spelling);
+}
+
+// ---- TOML ------------------------------------------------------------------------------
+
+// A TOML float always has a '.' or an exponent ("2000.0", "1e-06").
+inline std::string toml_number(double x) {
+  std::string s = format_number(x);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+namespace detail {
+inline std::string toml_comment(const Info& info, std::string_view extra = {}) {
+  std::string c = "  # ";
+  if (!info.unit.empty()) c += std::string(info.unit) + ": ";
+  c += std::string(info.description);
+  if (!extra.empty()) c += " (" + std::string(extra) + ")";
+  return c;
+}
+template <class T>
+void to_toml(const T& p, const std::string& prefix, std::ostringstream& os) {
+  // Keys of a table come before its sub-tables.
+  for_each_field(p, [&](std::string_view name, const auto& v, const Info& info) {
+    using V = std::remove_cvref_t<decltype(v)>;
+    constexpr Kind k = kind_of<V>();
+    if constexpr (k == Kind::nested || k == Kind::list) {
+      return;
+    } else if constexpr (k == Kind::choice) {
+      os << name << " = \"" << choice_name(v) << '"' << toml_comment(info, choice_list<V>(" | "));
+    } else if constexpr (k == Kind::boolean || k == Kind::integer) {
+      os << name << " = " << value_text(v) << toml_comment(info);
+    } else if constexpr (k == Kind::numbers) {
+      os << name << " = [";
+      for (int i = 0; i < v.count; ++i) os << (i ? ", " : "") << toml_number(v[i]);
+      os << ']' << toml_comment(info);
+    } else if constexpr (k == Kind::optional_number) {
+      if (v) os << name << " = " << toml_number(monopod::value_of(*v)) << toml_comment(info);
+      else os << "# " << name << " is absent" << toml_comment(info);
+    } else {
+      os << name << " = " << toml_number(monopod::value_of(v)) << toml_comment(info);
+    }
+    os << '\n';
+  });
+  for_each_field(p, [&](std::string_view name, const auto& v, const Info& info) {
+    using V = std::remove_cvref_t<decltype(v)>;
+    if constexpr (Reflected<V>) {
+      const std::string path = join(prefix, name);
+      os << "\n[" << path << "]  # " << info.description << '\n';
+      to_toml(v, path, os);
+    }
+  });
+}
+
+}  // namespace detail
+
+// Every value of p as TOML, each with "# unit: description" (choices list their names);
+// `heading` (may be empty) becomes comment lines at the top.
+template <Reflected T>
+std::string to_toml(const T& p, std::string_view heading = {}) {
+  std::ostringstream os;
+  std::string_view rest = heading;
+  while (!rest.empty()) {
+    const auto nl = rest.find('\n');
+    os << "# " << rest.substr(0, nl) << '\n';
+    rest = nl == std::string_view::npos ? std::string_view{} : rest.substr(nl + 1);
+  }
+  detail::to_toml(p, "", os);
+  return os.str();
+}
+
+}  // namespace monopod::params

@@ -1,0 +1,211 @@
+// HipPfl: FRANK's stance hip law, eq. (19) of Terry, Piovan & Byl, with its first two time
+// derivatives for HOPFL's fold (eq. 8).
+//
+//     u_hip = (1 / Omega_theta(L)) (-xi(L) (phi - theta) + u~)                        (19)
+//     u~    = u~0 + k_phi phi + k_dphi phi'     (u~0 the paper's constant; the PD part is ours)
+// Omega_theta and xi come from our small-angle reduction of the stance dynamics (eqs. 17-18):
+// with the stance mass matrix's (theta, phi) block at theta = phi (cos -> 1, sin -> 0),
+//     J_th = ml d^2 + Jl + mB L^2,  J_ph = mB l1^2 + JB,  c = mB L l1,  det = J_th J_ph - c^2,
+//     theta'' ~ ... + Omega_theta u_hip + xi (phi - theta),  phi'' ~ Omega_phi u_hip + kappa (phi - theta)
+//     Omega_theta = -N Kt (J_ph + c) / det,  xi = -g mB l1 c / det,
+//     Omega_phi   =  N Kt (J_th + c) / det,  kappa = g mB l1 J_th / det
+// (kappa -> -(L/l1) xi as the leg's mass and inertia vanish, the paper's eq. 18). The law
+// cancels the body's pull on the leg (theta'' ~ theta''_SLIP + u~). With u~ constant the
+// body angle is unstable in stance (phi - theta grows at about 3.4 rad/s on FRANK); the paper
+// picks u~ per hop with its planner. Here u~ may also feed back the body angle: the law gives
+// phi'' ~ (Omega_phi/Omega_theta) u~ + (kappa - xi Omega_phi/Omega_theta)(phi - theta), and
+// Omega_phi/Omega_theta = -r < 0, so u~ = k_phi phi + k_dphi phi' holds the body when
+// r k_phi exceeds the destabilising term (docs/modeling.md "FRANK").
+//
+// Derivatives: u' and u'' = d/dt along the stance motion, from the same law evaluated on the
+// state's Taylor jets (laws/frank/stance_jets.hpp). u'' involves q'' and so, through the
+// SEA row, possibly u_leg: u'' = delta1 + delta2 u_leg (eq. 8), found exactly by evaluating
+// at u_leg = 0 and 1 (the dependence is affine). For this law delta2 = 0 (it reads neither La
+// nor La'); the fold is general.
+//
+// Ports
+//   inputs   sig::q<6>   [m, m, rad, rad, m, m]        FRANK's q (stance: foot pinned)
+//            sig::dq<6>  [m/s, m/s, rad/s, rad/s, m/s, m/s]
+//   outputs  sig::hip_input [A, A/s, A/s^2, A/s^2 per A]  (u_hip, u_hip', delta1, delta2)
+//            sig::hip_status  nonfinite_input / implausible_input (an input beyond
+//                             monopod::sensor_limit), singular_configuration (Omega_theta = 0:
+//                             the hip cannot act on the leg, only at a leg length L < 0),
+//                             nonfinite_output; each gives the safe output 0 (no hip current)
+//   direct feedthrough: yes.  No state.  No allocation.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
+#include <Eigen/Core>
+
+#include <monopod/laws/frank/stance_jets.hpp>
+#include <monopod/laws/frank/params.hpp>
+#include <monopod/input_faults.hpp>
+#include <monopod/params.hpp>
+#include <monopod/robots/frank/signals.hpp>
+
+namespace monopod::laws {
+
+class HipPfl {
+ public:
+  using scalar = double;
+  using inputs = signals<sig::frank_q, sig::frank_dq>;
+  using outputs = signals<sig::hip_input, sig::hip_status>;
+  static constexpr bool direct_feedthrough = true;
+  static constexpr std::string_view name = "hip_pfl";
+  struct state {};
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+  HipPfl(const robots::FrankParams& robot, const HipPflParams& p = {}) : p_{p}, jets_{robot, p.mu} {
+    params::validate(p_);
+  }
+  state initial_state() const { return {}; }
+  const HipPflParams& params() const noexcept { return p_; }
+  const FrankStanceJets& jets() const noexcept { return jets_; }
+
+  // The small-angle coefficients at leg length L (see the header).
+  template <class T>
+  void coefficients(const T& L, T& omega_theta, T& xi, T& omega_phi, T& kappa) const {
+    const auto& r = jets_.model().params();
+    const T mB(r.mB), l1(r.l1);
+    const T Jth = T(r.ml * r.d_leg * r.d_leg + r.Jl) + mB * L * L;
+    const T Jph = T(r.mB * r.l1 * r.l1 + r.JB);
+    const T c = mB * L * l1;
+    const T det = Jth * Jph - c * c;
+    const T nkt(r.N * r.Kt), g(r.g);
+    omega_theta = -nkt * (Jph + c) / det;
+    xi = -g * mB * l1 * c / det;
+    omega_phi = nkt * (Jth + c) / det;
+    kappa = g * mB * l1 * Jth / det;
+  }
+
+  // Eq. (19), scalar-generic so that it can be evaluated on dual-number jets. u_tilde0
+  // replaces the parameter u~0 (a planner's per-hop value; laws/frank/step_planner/planner.hpp).
+  template <class T>
+  T current(const Eigen::Matrix<T, 6, 1>& q, const Eigen::Matrix<T, 6, 1>& v) const {
+    return current(q, v, p_.u_tilde);
+  }
+  template <class T>
+  T current(const Eigen::Matrix<T, 6, 1>& q, const Eigen::Matrix<T, 6, 1>& v, double u_tilde0) const {
+    using F = robots::Frank<double>;
+    T om, xi, omp, ka;
+    coefficients(q(F::iL), om, xi, omp, ka);
+    const T ut = T(u_tilde0) + T(p_.k_phi) * q(F::iphi) + T(p_.k_dphi) * v(F::iphi);
+    return (-xi * (q(F::iphi) - q(F::itheta)) + ut) / om;
+  }
+
+  struct Derivatives {
+    double u = 0, du = 0, delta1 = 0, delta2 = 0;
+  };
+  Derivatives derivatives(const Vec6& q, const Vec6& v) const { return derivatives(q, v, p_.u_tilde); }
+  Derivatives derivatives(const Vec6& q, const Vec6& v, double u_tilde0) const {
+    Derivatives d;
+    d.u = current(q, v, u_tilde0);
+    double dd[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const double u_leg = k;
+      const Vec6 a0 = jets_.accel(q, v, u_leg, d.u);
+      Eigen::Matrix<Dual1, 6, 1> q1, v1;
+      FrankStanceJets::state_jet1(q, v, a0, q1, v1);
+      const double du = detail::d1(current(q1, v1, u_tilde0));
+      if (k == 0) d.du = du;
+      const Vec6 a1 = jets_.jerk(q, v, a0, u_leg, d.u, du);
+      Eigen::Matrix<Dual2, 6, 1> q2, v2;
+      FrankStanceJets::state_jet2(q, v, a0, a1, q2, v2);
+      dd[k] = detail::d2(current(q2, v2, u_tilde0));
+    }
+    d.delta1 = dd[0];
+    d.delta2 = dd[1] - dd[0];
+    return d;
+  }
+
+  // The hip_input port's value (u, u', delta1, delta2) with u~0 = u_tilde0, into h, and its
+  // fault bits (see the header's ports): the inputs checked before use, the safe output 0.
+  Fault hip_input(const Vec6& q, const Vec6& v, double u_tilde0, Eigen::Vector4d& h) const {
+    h.setZero();
+    if (const Fault bad = input_faults(q, v, u_tilde0); any(bad)) return bad;
+    double om, xi, omp, ka;
+    coefficients(q(robots::Frank<double>::iL), om, xi, omp, ka);
+    if (!(std::abs(om) > 1e-9)) return Fault::singular_configuration;  // before eq. (19) divides
+    const Derivatives d = derivatives(q, v, u_tilde0);
+    h << d.u, d.du, d.delta1, d.delta2;
+    if (h.allFinite()) return Fault::none;
+    h.setZero();
+    return Fault::nonfinite_output;
+  }
+
+  template <class In, class Out>
+  void output(const state&, const In& in, Out& out, double) const {
+    get<sig::hip_status>(out) = hip_input(get<sig::q<6>>(in), get<sig::dq<6>>(in), p_.u_tilde, get<sig::hip_input>(out));
+  }
+
+ private:
+  HipPflParams p_;
+  FrankStanceJets jets_;
+};
+
+// Eq. (19) with u~0 from a signal (a planner's per-hop value, or BodyTrim's integral).
+//   in  sig::q<6>, sig::dq<6>, sig::u_tilde [rad/s^2];  out sig::hip_input, sig::hip_status
+//   (as HipPfl's). direct feedthrough: yes. No state.
+class PlannedHip {
+ public:
+  using scalar = double;
+  using inputs = signals<sig::q<6>, sig::dq<6>, sig::u_tilde>;
+  using outputs = signals<sig::hip_input, sig::hip_status>;
+  static constexpr bool direct_feedthrough = true;
+  static constexpr std::string_view name = "planned_hip";
+  struct state {};
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+  PlannedHip(const robots::FrankParams& robot, const HipPflParams& p) : hip_{robot, p} {}
+  state initial_state() const { return {}; }
+  template <class In, class Out>
+  void output(const state&, const In& in, Out& out, double) const {
+    get<sig::hip_status>(out) =
+        hip_.hip_input(get<sig::q<6>>(in), get<sig::dq<6>>(in), get<sig::u_tilde>(in), get<sig::hip_input>(out));
+  }
+
+ private:
+  HipPfl hip_;
+};
+
+// BodyTrim: integral action on the body angle, the part of u~0 that takes out a steady lean:
+//     u~0(t_k+1) = clamp(u~0(t_k) + k_iphi phi(t_k) dt, +-u_trim_max),   u~ = u~0 + k_phi phi + k_dphi phi'
+// (phi from the vertical, clockwise positive: a positive lean raises u~, which with the hip
+// law's Omega_phi/Omega_theta < 0 pushes the body back, as k_phi does). Integrated every tick,
+// in flight as in stance, so that the mean of phi over the hop goes to zero; it acts in stance
+// only (u~ enters the stance hip law). Not in the paper (docs/modeling.md "frank-hopping").
+//   in  sig::q<6> [m, m, rad, rad, m, m];  out sig::u_tilde [rad/s^2], sig::trim_status
+//   (nonfinite_input / implausible_input of q: the integral is held and u~0 output).
+//   state: u~0 [rad/s^2]. direct feedthrough: no (u~0 is state). No allocation.
+class BodyTrim {
+ public:
+  using scalar = double;
+  using inputs = signals<sig::q<6>>;
+  using outputs = signals<sig::u_tilde, sig::trim_status>;
+  static constexpr bool direct_feedthrough = false;
+  static constexpr std::string_view name = "body_trim";
+  struct state {
+    double u0 = 0;  // rad/s^2
+  };
+  BodyTrim(const HipPflParams& p) : p_{p} { params::validate(p_); }
+  state initial_state() const { return {p_.u_tilde}; }
+  template <class In, class Out>
+  void output(const state& s, const In& in, Out& out, double) const {
+    get<sig::trim_status>(out) = input_faults(get<sig::q<6>>(in));
+    get<sig::u_tilde>(out) = s.u0;
+  }
+  template <class In>
+  void update(state& s, const In& in, double, double dt) const {
+    const auto& q = get<sig::q<6>>(in);
+    if (any(input_faults(q))) return;
+    s.u0 = std::clamp(s.u0 + p_.k_iphi * q(robots::Frank<double>::iphi) * dt, -p_.u_trim_max, p_.u_trim_max);
+  }
+
+ private:
+  HipPflParams p_;
+};
+
+}  // namespace monopod::laws

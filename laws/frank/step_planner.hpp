@@ -1,0 +1,9 @@
+// Umbrella header of FRANK's step-length planner (Terry, Piovan & Byl, Section V): the SLIP
+// leg-length profile and its series solution (eqs. 12-16), the body-angle approximations
+// (eqs. 20-21), the planner (steps i-v) and its block. See docs/modeling.md, "FRANK".
+#pragma once
+#include <monopod/laws/frank/step_planner/params.hpp>
+#include <monopod/laws/frank/step_planner/slip_series.hpp>
+#include <monopod/laws/frank/step_planner/leg_profile.hpp>
+#include <monopod/laws/frank/step_planner/body.hpp>
+#include <monopod/laws/frank/step_planner/planner.hpp>

@@ -1,0 +1,272 @@
+// FRANK, the planar series-elastic hopper (Terry, Piovan & Byl, Fig. 1 and Table I): the
+// floating-base Lagrangian model behind the paper's stance dynamics (eq. 3-4), its flight
+// dynamics and its impact maps (which the paper omits; derived here, docs/modeling.md "FRANK").
+//
+// Conventions (Raibert's, as the paper says): plane x forward, y up, gravity -y. Angles from
+// the upward vertical, positive clockwise (toward +x):
+//   e(a) = (sin a, cos a),  n(a) = de/da = (cos a, -sin a)
+//   foot p = (x, y)                 the contact point (contact point 0)
+//   leg angle theta, leg length L   hip h = p + L e(theta)
+//   leg CoM  r_l = p + d_leg e(theta)   (the unsprung mass ml, inertia Jl, rigid with the foot)
+//   body angle phi (absolute)       body CoM r_B = h + l1 e(phi) (mass mB, inertia JB)
+//   SEA position La                 the actuator's travel along the leg; positive La
+//                                   compresses the main spring
+// Generalised coordinates q = (x, y, theta, phi, L, La), v = q', nq = nv = 6.
+//
+// Elements:
+//   main spring (K, preload c_main), between the SEA and the leg, compression
+//       delta = l0 - L + La + c_main, force K delta extending the leg, pushing the SEA back;
+//   tension spring (kp, preload c_tension) pushing the leg out: force kp (l0 + c_tension - L);
+//   the leg's hard stop at L = l0 (the leg cannot extend beyond it; a lock, not a force);
+//   SEA: u_leg [A] gives the force nu u_leg on La; its effective mass me is the ball-screw
+//       rotor's inertia reflected to La (kinetic energy me La'^2 / 2, no gravity: the rotor
+//       spins about the leg axis, in the plane, so it adds no angular momentum about z);
+//   hip motor: u_hip [A] gives the torque N Kt u_hip on the body (+phi) and its reaction on
+//       the leg (-theta), eq. (4);
+//   friction (eq. 4): -b2 L' - f2 s(L') on L, -b1 La' - f1 s(La') on La, with the Coulomb sign
+//       smoothed as s(v) = (2/pi) atan(v / w) (w = v_friction for the plant).
+//
+// Equations of motion in the form of robots/model.hpp: H(q) v' + C(q, v) = B u + tau_p(q, v)
+// + J^T f, with J = [I2 0] (the foot is (x, y)). H and C are written out below (Lagrange;
+// docs/modeling.md "FRANK" has the derivation; tested against MuJoCo 2.2.2).
+// Modes (robots/frank/plant.hpp): stance pins the foot (x, y locked, the paper's state X of eq. 3 is
+// (theta, phi, L, La) and rates), flight holds the leg on its stop (L = l0 locked).
+//
+// Templated on the scalar (dual numbers for HOPFL's jounce); parameters are doubles,
+// converted where used. No allocation.
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Core>
+
+#include <monopod/robots/frank/params.hpp>
+#include <monopod/robots/frank/signals.hpp>
+#include <monopod/robots/locked_coordinates.hpp>
+#include <monopod/robots/model.hpp>
+#include <monopod/scalar.hpp>
+
+namespace monopod::robots {
+
+template <class S = double>
+class Frank {
+ public:
+  using Scalar = S;
+  static constexpr int nq = 6, nv = 6, nu = 2, contact_points = 1;
+  // Coordinate indices; inputs (u_leg, u_hip).
+  static constexpr int ix = 0, iy = 1, itheta = 2, iphi = 3, iL = 4, iLa = 5;
+  static constexpr int ileg = 0, ihip = 1;
+  // Names and units of q (robots/model.hpp), the sensor signal's parts.
+  static constexpr std::array coordinates = frank_parts::q::parts;
+  using Vec6 = Eigen::Matrix<S, 6, 1>;
+  using Mat6 = Eigen::Matrix<S, 6, 6>;
+  using Vec2 = Eigen::Matrix<S, 2, 1>;
+  using Input = Eigen::Matrix<S, 2, 1>;
+
+  explicit Frank(const FrankParams& p = {}) : p_{p} { params::validate(p_); }
+
+  const FrankParams& params() const noexcept { return p_; }
+
+  // ------------------------------------------------------------------ the model concept
+  [[nodiscard]] Mat6 mass_matrix(const Vec6& q) const {
+    using std::cos;
+    using std::sin;
+    const S th = q(itheta), ph = q(iphi), L = q(iL);
+    const S mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1);
+    const S m = mB + ml;
+    const S a = ml * d + mB * L;  // first moment about the foot along the leg
+    const S st = sin(th), ct = cos(th), sp = sin(ph), cp = cos(ph);
+    Mat6 H = Mat6::Zero();
+    H(ix, ix) = m;
+    H(iy, iy) = m;
+    H(ix, itheta) = a * ct;
+    H(iy, itheta) = -a * st;
+    H(ix, iphi) = mB * l1 * cp;
+    H(iy, iphi) = -mB * l1 * sp;
+    H(ix, iL) = mB * st;
+    H(iy, iL) = mB * ct;
+    H(itheta, itheta) = ml * d * d + S(p_.Jl) + mB * L * L;
+    H(itheta, iphi) = mB * L * l1 * cos(th - ph);
+    H(iphi, iphi) = mB * l1 * l1 + S(p_.JB);
+    H(iphi, iL) = mB * l1 * sin(th - ph);
+    H(iL, iL) = mB;
+    H(iLa, iLa) = S(p_.me);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < i; ++j) H(i, j) = H(j, i);
+    return H;
+  }
+
+  // C(q, v): velocity products and gravity (H v' + C = tau).
+  [[nodiscard]] Vec6 bias(const Vec6& q, const Vec6& v) const {
+    using std::cos;
+    using std::sin;
+    const S th = q(itheta), ph = q(iphi), L = q(iL);
+    const S dth = v(itheta), dph = v(iphi), dL = v(iL);
+    const S mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1), g(p_.g);
+    const S st = sin(th), ct = cos(th), sp = sin(ph), cp = cos(ph);
+    const S s_tp = sin(th - ph), c_tp = cos(th - ph);
+    const S dth2 = dth * dth, dph2 = dph * dph;
+    Vec6 C;
+    C(ix) = -ml * d * dth2 * st + mB * (S(2) * dL * dth * ct - L * dth2 * st - l1 * dph2 * sp);
+    C(iy) = -ml * d * dth2 * ct + mB * (-S(2) * dL * dth * st - L * dth2 * ct - l1 * dph2 * cp) + (mB + ml) * g;
+    C(itheta) = S(2) * mB * L * dL * dth + mB * L * l1 * dph2 * s_tp - g * (ml * d + mB * L) * st;
+    C(iphi) = mB * l1 * (S(2) * dL * dth * c_tp - L * dth2 * s_tp) - g * mB * l1 * sp;
+    C(iL) = -mB * (L * dth2 + l1 * dph2 * c_tp) + g * mB * ct;
+    C(iLa) = S(0);
+    return C;
+  }
+
+  // Spring forces (conservative part of tau_p): -dV_springs/dq.
+  [[nodiscard]] Vec6 spring_forces(const Vec6& q) const {
+    Vec6 f = Vec6::Zero();
+    const S main = S(p_.K) * main_compression(q);
+    f(iL) = main + S(p_.kp) * (S(p_.l0 + p_.c_tension) - q(iL));
+    f(iLa) = -main;
+    return f;
+  }
+
+  // Friction on L and La (eq. 4), Coulomb sign smoothed by (2/pi) atan(v / width).
+  [[nodiscard]] Vec6 friction_forces(const Vec6& v, double width) const {
+    Vec6 f = Vec6::Zero();
+    f(iL) = -S(p_.b2) * v(iL) - S(p_.f2) * smooth_sign(v(iL), width);
+    f(iLa) = -S(p_.b1) * v(iLa) - S(p_.f1) * smooth_sign(v(iLa), width);
+    return f;
+  }
+
+  // tau_p: springs plus the plant's friction (width v_friction).
+  [[nodiscard]] Vec6 passive_forces(const Vec6& q, const Vec6& v) const {
+    return spring_forces(q) + friction_forces(v, p_.v_friction);
+  }
+
+  // B: u = (u_leg, u_hip) [A] -> generalised forces.
+  [[nodiscard]] Eigen::Matrix<S, 6, 2> actuation() const {
+    Eigen::Matrix<S, 6, 2> B = Eigen::Matrix<S, 6, 2>::Zero();
+    B(iLa, ileg) = S(p_.nu);
+    B(itheta, ihip) = -S(p_.N * p_.Kt);
+    B(iphi, ihip) = S(p_.N * p_.Kt);
+    return B;
+  }
+
+  [[nodiscard]] Vec2 contact_position(const Vec6& q, int /*i*/) const { return {q(ix), q(iy)}; }
+  [[nodiscard]] Eigen::Matrix<S, 2, 6> contact_jacobian(const Vec6& /*q*/, int /*i*/) const {
+    Eigen::Matrix<S, 2, 6> J = Eigen::Matrix<S, 2, 6>::Zero();
+    J(0, ix) = S(1);
+    J(1, iy) = S(1);
+    return J;
+  }
+
+  [[nodiscard]] Vec2 hip(const Vec6& q) const { return foot(q) + q(iL) * e_of(q(itheta)); }
+  [[nodiscard]] Vec2 leg_com(const Vec6& q) const { return foot(q) + S(p_.d_leg) * e_of(q(itheta)); }
+  [[nodiscard]] Vec2 body_com(const Vec6& q) const { return hip(q) + S(p_.l1) * e_of(q(iphi)); }
+  [[nodiscard]] Vec2 com(const Vec6& q) const {
+    return (S(p_.ml) * leg_com(q) + S(p_.mB) * body_com(q)) / S(p_.ml + p_.mB);
+  }
+
+  [[nodiscard]] S kinetic_energy(const Vec6& q, const Vec6& v) const {
+    return S(0.5) * v.dot(mass_matrix(q) * v);
+  }
+  // Gravity (zero at y = 0) plus the elastic energy of both springs [J].
+  [[nodiscard]] S potential_energy(const Vec6& q) const {
+    const S delta = main_compression(q);
+    const S ext = S(p_.l0 + p_.c_tension) - q(iL);
+    return S(p_.g) * (S(p_.ml) * leg_com(q)(1) + S(p_.mB) * body_com(q)(1)) + S(0.5 * p_.K) * delta * delta +
+           S(0.5 * p_.kp) * ext * ext;
+  }
+
+  // Angular momentum about the point P [N m s], counter-clockwise positive (z up out of
+  // the plane; the angles are clockwise-positive, so the bodies' spins enter as -Jl theta',
+  // -JB phi'). About the foot point: angular_momentum_about_foot.
+  [[nodiscard]] S angular_momentum_about(const Vec6& q, const Vec6& v, const Vec2& P) const {
+    const Vec2 rl = leg_com(q) - P, rB = body_com(q) - P;
+    const Vec2 vl = leg_com_velocity(q, v), vB = body_com_velocity(q, v);
+    return S(p_.ml) * (rl(0) * vl(1) - rl(1) * vl(0)) + S(p_.mB) * (rB(0) * vB(1) - rB(1) * vB(0)) -
+           S(p_.Jl) * v(itheta) - S(p_.JB) * v(iphi);
+  }
+  [[nodiscard]] S angular_momentum_about_foot(const Vec6& q, const Vec6& v) const {
+    return angular_momentum_about(q, v, foot(q));
+  }
+  [[nodiscard]] Vec2 linear_momentum(const Vec6& q, const Vec6& v) const {
+    return S(p_.ml) * leg_com_velocity(q, v) + S(p_.mB) * body_com_velocity(q, v);
+  }
+  [[nodiscard]] Vec2 leg_com_velocity(const Vec6& q, const Vec6& v) const {
+    return Vec2{v(ix), v(iy)} + S(p_.d_leg) * v(itheta) * n_of(q(itheta));
+  }
+  [[nodiscard]] Vec2 hip_velocity(const Vec6& q, const Vec6& v) const {
+    return Vec2{v(ix), v(iy)} + v(iL) * e_of(q(itheta)) + q(iL) * v(itheta) * n_of(q(itheta));
+  }
+  [[nodiscard]] Vec2 body_com_velocity(const Vec6& q, const Vec6& v) const {
+    return hip_velocity(q, v) + S(p_.l1) * v(iphi) * n_of(q(iphi));
+  }
+
+  // ------------------------------------------------------------------ modes
+  // Main spring compression delta = l0 - L + La + c_main [m].
+  [[nodiscard]] S main_compression(const Vec6& q) const { return S(p_.l0 + p_.c_main) - q(iL) + q(iLa); }
+
+  // tau = B u + springs + friction of width w.
+  [[nodiscard]] Vec6 applied_forces(const Vec6& q, const Vec6& v, const Input& u, double width) const {
+    return actuation() * u + spring_forces(q) + friction_forces(v, width);
+  }
+
+  static constexpr LockSet<6> stance_locks{true, true, false, false, false, false};
+  static constexpr LockSet<6> flight_locks{false, false, false, false, true, false};
+  static constexpr LockSet<6> pinned_on_stop_locks{true, true, false, false, true, false};
+
+  // v' in stance (foot pinned: x'' = y'' = 0), friction width w (plant: v_friction).
+  [[nodiscard]] Vec6 stance_acceleration(const Vec6& q, const Vec6& v, const Input& u, double width) const {
+    return locked_solve<S, 6>(mass_matrix(q), applied_forces(q, v, u, width) - bias(q, v), stance_locks);
+  }
+  [[nodiscard]] Vec6 stance_acceleration(const Vec6& q, const Vec6& v, const Input& u) const {
+    return stance_acceleration(q, v, u, p_.v_friction);
+  }
+  // v' in flight (leg on its stop: L'' = 0).
+  [[nodiscard]] Vec6 flight_acceleration(const Vec6& q, const Vec6& v, const Input& u) const {
+    return locked_solve<S, 6>(mass_matrix(q), applied_forces(q, v, u, p_.v_friction) - bias(q, v), flight_locks);
+  }
+  // Constraint forces of the locks at acceleration a: lambda = H a + C - tau on every row
+  // (non-zero on the locked rows only, up to round-off). Stance: rows x, y are the ground
+  // force on the foot (fx, fy); flight: row L is the stop's force on the leg (<= 0 while the
+  // stop holds it).
+  [[nodiscard]] Vec6 constraint_forces(const Vec6& q, const Vec6& v, const Input& u, const Vec6& a) const {
+    return mass_matrix(q) * a + bias(q, v) - applied_forces(q, v, u, p_.v_friction);
+  }
+
+  // Touchdown (plastic, no slip): the foot stops; the impulse acts at the foot only. The leg
+  // is free to compress (the stop cannot pull), so L is unlocked; should the result extend
+  // the leg (L'+ > 0, the stop would push back) the stop is locked as well.
+  [[nodiscard]] Vec6 touchdown_velocity(const Vec6& q, const Vec6& v_minus) const {
+    const Mat6 H = mass_matrix(q);
+    Vec6 v = locked_impact<S, 6>(H, v_minus, stance_locks);
+    if (value_of(v(iL)) > 0.0) v = locked_impact<S, 6>(H, v_minus, pinned_on_stop_locks);
+    return v;
+  }
+  // Take-off: the leg reaches its stop at L' > 0 and stops against it (a plastic internal
+  // impact, impulse on the L row only) and the foot, pulled up with the body, leaves the
+  // ground (no ground impulse: the ground cannot pull).
+  [[nodiscard]] Vec6 takeoff_velocity(const Vec6& q, const Vec6& v_minus) const {
+    return locked_impact<S, 6>(mass_matrix(q), v_minus, flight_locks);
+  }
+
+  // (2/pi) atan(v / w): the smoothed Coulomb sign, in (-1, 1) (monopod::atan_of: dual
+  // numbers included, without allocation).
+  [[nodiscard]] static S smooth_sign(const S& v, double w) {
+    return S(2.0 / std::numbers::pi) * atan_of(S(v / S(w)));
+  }
+
+ private:
+  static Vec2 e_of(const S& a) {
+    using std::cos;
+    using std::sin;
+    return {sin(a), cos(a)};
+  }
+  static Vec2 n_of(const S& a) {
+    using std::cos;
+    using std::sin;
+    return {cos(a), -sin(a)};
+  }
+  static Vec2 foot(const Vec6& q) { return {q(ix), q(iy)}; }
+
+  FrankParams p_;
+};
+
+}  // namespace monopod::robots

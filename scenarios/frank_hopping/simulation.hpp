@@ -1,0 +1,396 @@
+// The frank-hopping scenario: FRANK (robots/frank/plant.hpp) hops under HOPFL (leg length,
+// laws/frank/hopfl.hpp) and the hip PFL (body angle, laws/frank/hip_pfl.hpp) in stance, Raibert's
+// touchdown law (laws/frank/raibert_touchdown.hpp) and the flight law in flight, the currents
+// limited to umax (laws/frank/currents.hpp). Runs: in place, then forward from its end, then
+// from the forward gait's end the constant touchdown angle (K = 0) until it runs away.
+// Parameters and summary: scenarios/frank_hopping/params.hpp; docs/modeling.md "FRANK".
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <monopod/closed_loop.hpp>
+#include <monopod/logger.hpp>
+#include <monopod/integrators/embedded_rk.hpp>
+#include <monopod/laws/frank/currents.hpp>
+#include <monopod/laws/frank/flight_law.hpp>
+#include <monopod/laws/frank/hip_pfl.hpp>
+#include <monopod/laws/frank/hopfl.hpp>
+#include <monopod/laws/frank/leg_length_reference.hpp>
+#include <monopod/laws/frank/raibert_touchdown.hpp>
+#include <monopod/robots/frank/plant.hpp>
+#include <scenarios/frank_hopping/params.hpp>
+
+namespace monopod::scenarios {
+
+namespace frank_hopping_detail {
+using Plant = robots::FrankPlant<double>;
+using X = Plant::vector;
+using F = robots::Frank<double>;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
+
+// The hopping controller: every law evaluates every time; FrankCurrents picks by mode.
+inline auto controller(const FrankHoppingParams& o, const laws::RaibertParams& raibert) {
+  return laws::LegLengthReference{o.robot, o.reference} | laws::BodyTrim{o.hip} | laws::PlannedHip{o.robot, o.hip} |
+         laws::Hopfl{o.robot, o.hopfl} | laws::RaibertTouchdown{o.robot, raibert} |
+         laws::FrankFlightLaw{o.robot, o.flight} | laws::FrankCurrents{o.robot.umax};
+}
+
+// One logged tick.
+struct Row {
+  int run = 0, mode = 0;
+  double t = 0;
+  Vec6 q = Vec6::Zero(), v = Vec6::Zero();
+  double L_ref = 0, u_leg = 0, u_hip = 0, theta_td = 0, power = 0;
+  bool saturated = false;
+  double fx = 0, fy = 0, stop_force = 0;  // ground force in stance, stop force in flight
+};
+struct EventRow {
+  int run = 0;
+  double t = 0;
+  bool touchdown = true;
+  X x_before = X::Zero(), x_after = X::Zero();
+  bool seed = false;  // the previous run's last touchdown, copied to start this run's first hop
+};
+
+// events.csv of FRANK's scenarios: the run's name (a column only when the runs are named), t,
+// touchdown or takeoff, then the plant's state before and after the impact map
+// (NAME_before [UNIT], NAME_after [UNIT], robots::FrankPlant::state_columns()). Event is any row
+// with t, touchdown, x_before and x_after (and optionally seed: rows copied from a previous run).
+template <class Event>
+struct NamedEvents {
+  std::string_view run;  // empty: no run column
+  const std::vector<Event>* events;
+};
+template <class Event>
+void write_events_csv(const std::filesystem::path& file, const std::vector<NamedEvents<Event>>& runs) {
+  const auto cols = robots::FrankPlant<double>::state_columns();
+  const bool named = !runs.empty() && !runs.front().run.empty();
+  sim::write_whole_file(file, [&](std::ostream& f) {
+    f << (named ? "run [-]," : "") << "t [s],name [-]";
+    for (const char* when : {"_before", "_after"})
+      for (const auto& c : cols) f << ',' << c.name << when << " [" << c.unit << ']';
+    f << '\n';
+    f.precision(12);
+    for (const auto& r : runs)
+      for (const auto& e : *r.events) {
+        if constexpr (requires { e.seed; })
+          if (e.seed) continue;  // a copy of the previous run's last touchdown
+        if (named) f << r.run << ',';
+        f << e.t << ',' << (e.touchdown ? "touchdown" : "takeoff");
+        for (int i = 0; i < X::SizeAtCompileTime; ++i) f << ',' << e.x_before(i);
+        for (int i = 0; i < X::SizeAtCompileTime; ++i) f << ',' << e.x_after(i);
+        f << '\n';
+      }
+  });
+}
+
+struct RunResult {
+  std::vector<Row> rows;
+  std::vector<EventRow> events;
+  X x_end = X::Zero();
+  int mode_end = 0;
+  double t_end = 0, simulated_s = 0;
+  bool fell = false;
+  Fault faults = Fault::none;
+};
+
+struct FrankHoppingResult {
+  RunResult in_place, forward, constant_angle;
+};
+
+// Runs one controller from (t0, x0, mode0) until `touchdowns_wanted` touchdowns (counting
+// `seed`, the previous run's last touchdown that this run starts just after, if any), a
+// fall, or a time limit; stop_early(result) stops it too (the runaway).
+template <class Stop>
+RunResult run(const FrankHoppingParams& o, const laws::RaibertParams& raibert, int run_id, double t0, const X& x0,
+              int mode0, int touchdowns_wanted, Stop&& stop_early, const EventRow* seed = nullptr) {
+  const F robot{o.robot};
+  const Plant plant{robot};
+  integrators::AdaptiveOptions io;
+  io.rtol = o.rtol;
+  io.atol = o.atol;
+  io.h_max = o.tick;
+  sim::ClosedLoop loop{plant, controller(o, raibert), integrators::DormandPrince54<Plant::state_size>{io},
+                       {o.tick, sim::Mode::continuous, 1}};
+  loop.reset(t0, x0, mode0);
+  RunResult r;
+  const double t_max = t0 + 1.5 * touchdowns_wanted + 2.0;
+  r.rows.reserve(static_cast<std::size_t>((t_max - t0) / o.tick) + 16);
+  r.events.reserve(static_cast<std::size_t>(4 * touchdowns_wanted + 16));
+  int touchdowns = 0;
+  if (seed) {
+    r.events.push_back(*seed);
+    r.events.back().run = run_id;
+    r.events.back().seed = true;
+    ++touchdowns;
+  }
+  struct Observer {
+    RunResult& r;
+    int run_id;
+    int& touchdowns;
+    const F& robot;
+    void on_tick(const decltype(loop)& l) {
+      const auto& b = l.bus();
+      Row w;
+      w.run = run_id;
+      w.mode = l.state().mode;
+      w.t = l.state().t;
+      w.q = get<sig::q<6>>(b);
+      w.v = get<sig::dq<6>>(b);
+      w.L_ref = get<sig::leg_ref>(b)(0);
+      w.u_leg = get<sig::u_leg>(b);
+      w.u_hip = get<sig::u_hip>(b);
+      w.theta_td = get<sig::theta_td>(b);
+      w.saturated = get<sig::saturated>(b).maxCoeff() > 0.0;
+      const auto& p = robot.params();
+      w.power = p.nu * w.u_leg * w.v(F::iLa) + p.N * p.Kt * w.u_hip * (w.v(F::iphi) - w.v(F::itheta));
+      const Eigen::Vector2d u{w.u_leg, w.u_hip};
+      if (w.mode == robots::frank_stance) {
+        const Vec6 a = robot.stance_acceleration(w.q, w.v, u);
+        const Vec6 f = robot.constraint_forces(w.q, w.v, u, a);
+        w.fx = f(F::ix);
+        w.fy = f(F::iy);
+      } else {
+        const Vec6 a = robot.flight_acceleration(w.q, w.v, u);
+        w.stop_force = robot.constraint_forces(w.q, w.v, u, a)(F::iL);
+      }
+      r.rows.push_back(w);
+    }
+    void on_event(const decltype(loop)&, const typename decltype(loop)::event_type& e) {
+      const bool td = std::string_view(e.name) == "touchdown";
+      r.events.push_back(EventRow{run_id, e.t, td, e.x_before, e.x_after});
+      if (td) ++touchdowns;
+    }
+  } obs{r, run_id, touchdowns, robot};
+  while (touchdowns < touchdowns_wanted && loop.state().t < t_max) {
+    const Fault f = loop.run_until(loop.state().t + o.tick, obs);
+    r.faults |= f;
+    constexpr auto stop = static_cast<unsigned>(Fault::integrator_failure) | static_cast<unsigned>(Fault::event_overflow);
+    if ((static_cast<unsigned>(f) & stop) != 0u) break;
+    const X& x = loop.state().x;
+    const double hip_y = robot.hip(x.head<6>())(1);
+    if (std::abs(x(F::iphi)) > std::numbers::pi / 3 || hip_y < 0.25) {
+      r.fell = true;
+      break;
+    }
+    if (stop_early(r)) break;
+  }
+  r.x_end = loop.state().x;
+  r.mode_end = loop.state().mode;
+  r.t_end = loop.state().t;
+  r.simulated_s = r.t_end - t0;
+  return r;
+}
+
+// Mean hop speed (touchdown to touchdown) over the last n hops of a run.
+inline double summarize_run_speeds(const RunResult& r, int n) {
+  std::vector<const EventRow*> td;
+  for (const auto& e : r.events)
+    if (e.touchdown) td.push_back(&e);
+  double sum = 0;
+  int m = 0;
+  for (std::size_t k = td.size() > static_cast<std::size_t>(n) ? td.size() - 1 - static_cast<std::size_t>(n) : 0;
+       k + 1 < td.size(); ++k, ++m)
+    sum += (td[k + 1]->x_after(F::ix) - td[k]->x_after(F::ix)) / (td[k + 1]->t - td[k]->t);
+  return m > 0 ? sum / m : 0.0;
+}
+
+inline laws::RaibertParams in_place_command() {
+  laws::RaibertParams p;
+  p.K = 0.0;  // set by the caller
+  p.theta0 = 0.0;
+  p.xr_dot = 0.0;
+  return p;
+}
+}  // namespace frank_hopping_detail
+
+inline frank_hopping_detail::FrankHoppingResult simulate_frank_hopping(const FrankHoppingParams& o) {
+  using namespace frank_hopping_detail;
+  FrankHoppingResult res;
+  const F robot{o.robot};
+  Vec6 q = Vec6::Zero(), v = Vec6::Zero();
+  q(F::iy) = o.drop_height;
+  q(F::iL) = o.robot.l0;
+  X x0 = Plant::pack(q, v);
+  auto never = [](const RunResult&) { return false; };
+  // In place: the drop's landing, then hops_in_place hops (touchdown to touchdown).
+  laws::RaibertParams still = in_place_command();
+  still.K = o.K_raibert;
+  res.in_place = run(o, still, 0, 0.0, x0, robots::frank_flight, o.hops_in_place + 1, never);
+  if (res.in_place.fell || any(res.in_place.faults)) return res;
+  laws::RaibertParams fwd;
+  fwd.K = o.K_raibert;
+  fwd.theta0 = o.theta0_forward;
+  fwd.xr_dot = o.xr_dot;
+  // Each later run starts just after the previous run's last touchdown, which begins its first hop.
+  const auto last_touchdown = [](const RunResult& r) {
+    const EventRow* e = nullptr;
+    for (const auto& x : r.events)
+      if (x.touchdown) e = &x;
+    return e;
+  };
+  res.forward = run(o, fwd, 1, res.in_place.t_end, res.in_place.x_end, res.in_place.mode_end, o.hops_forward + 1, never,
+                    last_touchdown(res.in_place));
+  // The constant touchdown angle from the forward gait's last state (K = 0, same theta0):
+  // stop once a hop's speed is off the forward gait's mean by more than runaway_margin.
+  laws::RaibertParams fixed = fwd;
+  fixed.K = 0.0;
+  double v_gait = 0;
+  {
+    const auto fs = summarize_run_speeds(res.forward, o.measured_hops);
+    v_gait = fs;
+  }
+  const double margin = o.runaway_margin;
+  // Run away: a completed hop (touchdown to touchdown) off the gait's speed by > margin.
+  auto runaway = [v_gait, margin](const RunResult& r) {
+    const EventRow *a = nullptr, *b = nullptr;
+    for (const auto& e : r.events)
+      if (e.touchdown) {
+        a = b;
+        b = &e;
+      }
+    return a && b && std::abs((b->x_after(F::ix) - a->x_after(F::ix)) / (b->t - a->t) - v_gait) > margin;
+  };
+  if (res.forward.fell || any(res.forward.faults)) return res;
+  res.constant_angle = run(o, fixed, 2, res.forward.t_end, res.forward.x_end, res.forward.mode_end,
+                           o.max_runaway_hops + 1, runaway, last_touchdown(res.forward));
+  return res;
+}
+
+// ---- analysis -----------------------------------------------------------------------
+inline HopRunSummary summarize_run(const frank_hopping_detail::RunResult& r, const FrankHoppingParams& o) {
+  using namespace frank_hopping_detail;
+  const F robot{o.robot};
+  HopRunSummary s;
+  s.fell = r.fell;
+  std::vector<const EventRow*> td, to;
+  for (const auto& e : r.events) (e.touchdown ? td : to).push_back(&e);
+  // Hops: touchdown k to touchdown k+1; the take-off between them and the flight's apex.
+  for (std::size_t k = 0; k + 1 < td.size(); ++k) {
+    HopRecord h;
+    h.touchdown_s = td[k]->t;
+    const double T = td[k + 1]->t - td[k]->t;
+    h.step_length_m = td[k + 1]->x_after(F::ix) - td[k]->x_after(F::ix);
+    h.speed_mps = h.step_length_m / T;
+    h.touchdown_angle_deg = td[k]->x_before(F::itheta) * 180.0 / std::numbers::pi;
+    double apex = -1e9;
+    for (const auto& w : r.rows)
+      if (w.t > td[k]->t && w.t < td[k + 1]->t && w.mode == robots::frank_flight)
+        apex = std::max(apex, robot.hip(w.q)(1));
+    h.apex_height_m = apex;
+    s.hop_list.push_back(h);
+  }
+  s.hops = static_cast<int>(s.hop_list.size());
+  const int m = std::min(o.measured_hops, s.hops);
+  s.measured_hops = m;
+  if (m == 0) return s;
+  const std::size_t k0 = static_cast<std::size_t>(s.hops - m);
+  const double t_from = s.hop_list[k0].touchdown_s, t_to = td[k0 + static_cast<std::size_t>(m)]->t;
+  double sa = 0, sa2 = 0, sv = 0, sl = 0, sang = 0;
+  for (std::size_t k = k0; k < s.hop_list.size(); ++k) {
+    const auto& h = s.hop_list[k];
+    sa += h.apex_height_m;
+    sa2 += h.apex_height_m * h.apex_height_m;
+    sv += h.speed_mps;
+    sl += h.step_length_m;
+    sang += h.touchdown_angle_deg;
+  }
+  s.apex_height_mean_m = sa / m;
+  s.apex_height_std_m = std::sqrt(std::max(0.0, sa2 / m - (sa / m) * (sa / m)));
+  s.forward_speed_mean_mps = sv / m;
+  s.step_length_mean_m = sl / m;
+  s.touchdown_angle_mean_deg = sang / m;
+  double st = 0, ft = 0;
+  int ns = 0, nf = 0;
+  for (std::size_t k = k0; k < k0 + static_cast<std::size_t>(m); ++k) {
+    // the take-off after touchdown k
+    for (const auto* e : to)
+      if (e->t > td[k]->t && e->t < td[k + 1]->t) {
+        st += e->t - td[k]->t;
+        ft += td[k + 1]->t - e->t;
+        ++ns;
+        ++nf;
+        break;
+      }
+  }
+  if (ns > 0) s.stance_time_mean_s = st / ns;
+  if (nf > 0) s.flight_time_mean_s = ft / nf;
+  double e2 = 0, phimax = 0, phisum = 0, work = 0, fmin = 1e300, ratio = 0, stop = -1e300;
+  long n_stance = 0, n = 0, n_sat = 0;
+  for (const auto& w : r.rows) {
+    if (w.t < t_from || w.t >= t_to) continue;
+    ++n;
+    if (w.saturated) ++n_sat;
+    phimax = std::max(phimax, std::abs(w.q(F::iphi)));
+    phisum += w.q(F::iphi);
+    work += w.power * o.tick;
+    if (w.mode == robots::frank_stance) {
+      const double e = w.L_ref - w.q(F::iL);
+      e2 += e * e;
+      ++n_stance;
+      fmin = std::min(fmin, w.fy);
+      if (w.fy > 0) ratio = std::max(ratio, std::abs(w.fx / w.fy));
+    } else {
+      stop = std::max(stop, w.stop_force);
+    }
+  }
+  if (n_stance > 0) {
+    s.leg_length_tracking_rms_m = std::sqrt(e2 / n_stance);
+    s.min_ground_force_N = fmin;
+    s.max_friction_ratio = ratio;
+  }
+  if (stop > -1e300) s.max_stop_force_N = stop;
+  s.body_angle_max_deg = phimax * 180.0 / std::numbers::pi;
+  if (n > 0) s.body_angle_mean_deg = phisum / n * 180.0 / std::numbers::pi;
+  s.current_saturated_fraction = n > 0 ? static_cast<double>(n_sat) / n : 0.0;
+  s.energy_per_hop_J = work / m;
+  double loss = 0;
+  for (const auto& e : r.events) {
+    if (e.t < t_from || e.t >= t_to) continue;
+    const Vec6 qb = e.x_before.head<6>();
+    loss += robot.kinetic_energy(qb, e.x_before.segment<6>(6)) - robot.kinetic_energy(e.x_after.head<6>(), e.x_after.segment<6>(6));
+  }
+  s.impact_loss_per_hop_J = loss / m;
+  return s;
+}
+
+inline FrankHoppingSummary summarize(const frank_hopping_detail::FrankHoppingResult& res, const FrankHoppingParams& o) {
+  FrankHoppingSummary s;
+  s.in_place = summarize_run(res.in_place, o);
+  s.forward = summarize_run(res.forward, o);
+  s.constant_angle = summarize_run(res.constant_angle, o);
+  s.raibert_gain = o.K_raibert;
+  s.hops = s.in_place.hops + s.forward.hops;
+  s.forward_speed_mean_mps = s.forward.forward_speed_mean_mps;
+  s.forward_body_angle_mean_deg = s.forward.body_angle_mean_deg;
+  s.forward_touchdown_angle_mean_deg = s.forward.touchdown_angle_mean_deg;
+  if (s.forward.forward_speed_mean_mps && s.constant_angle.hops > 0) {
+    const double v0 = frank_hopping_detail::summarize_run_speeds(res.forward, o.measured_hops);
+    s.constant_angle_start_speed_mps = v0;
+    const auto& hl = s.constant_angle.hop_list;
+    for (std::size_t k = 0; k < hl.size(); ++k)
+      if (std::abs(hl[k].speed_mps - v0) > o.runaway_margin || (s.constant_angle.fell && k + 1 == hl.size())) {
+        s.constant_angle_runaway_hop = static_cast<double>(k + 1);
+        break;
+      }
+  }
+  const frank_hopping_detail::RunResult* runs[3] = {&res.in_place, &res.forward, &res.constant_angle};
+  const FrankRun ids[3] = {FrankRun::in_place, FrankRun::forward, FrankRun::constant_angle};
+  for (int i = 0; i < 3; ++i) {
+    for (const auto& e : runs[i]->events)
+      if (!e.seed)
+        s.events.push_back(FrankEventRecord{ids[i], e.t, e.touchdown ? FrankEventName::touchdown : FrankEventName::takeoff});
+    s.faults |= static_cast<unsigned>(runs[i]->faults);
+  }
+  return s;
+}
+
+}  // namespace monopod::scenarios

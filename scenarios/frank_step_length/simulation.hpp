@@ -1,0 +1,495 @@
+// The frank-step-length scenario (Terry, Piovan & Byl, Section V, Fig. 5): FRANK
+// (robots/frank/plant.hpp) hops a sequence of reference step lengths under the step-length
+// planner (laws/frank/step_planner/planner.hpp: at each take-off, the grid over (La0, t_s, u~), the
+// body filter, the closest apex to y_r and Nelder-Mead), HOPFL enforcing the planned SLIP leg
+// profile in stance (laws/frank/hopfl.hpp), the hip PFL with the planned u~ (eq. 19), the touchdown
+// angle of eq. (22) frozen at take-off and held by the flight law. Then the same hops under
+// Raibert's touchdown law alone (scenarios/frank_hopping/simulation.hpp's controller).
+// Parameters and summary: scenarios/frank_step_length/params.hpp; docs/modeling.md
+// "FRANK: step-length control".
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string_view>
+#include <vector>
+
+#include <monopod/closed_loop.hpp>
+#include <monopod/integrators/embedded_rk.hpp>
+#include <monopod/laws/frank/currents.hpp>
+#include <monopod/laws/frank/flight_law.hpp>
+#include <monopod/laws/frank/step_planner/planner.hpp>
+#include <monopod/laws/frank/hopfl.hpp>
+#include <monopod/robots/slip/active_slip.hpp>
+#include <monopod/robots/frank/plant.hpp>
+#include <scenarios/frank_hopping/simulation.hpp>
+#include <scenarios/frank_step_length/params.hpp>
+
+namespace monopod::scenarios {
+
+namespace frank_step_detail {
+using frank_hopping_detail::F;
+using frank_hopping_detail::Plant;
+using frank_hopping_detail::Vec6;
+using frank_hopping_detail::X;
+
+inline laws::StepSequence sequence(const FrankStepLengthParams& o) {
+  laws::StepSequence s;
+  s.steps = o.reference_steps;
+  s.fractions = o.reference_fractions;
+  s.feasible_rule = o.reference_rule == StepReferenceRule::feasible;
+  s.hops_per_reference = o.hops_per_reference;
+  return s;
+}
+inline laws::FrankStepPredictor predictor(const FrankStepLengthParams& o) {
+  return laws::FrankStepPredictor{o.robot, o.profile, o.planner, o.hip};
+}
+inline auto controller(const FrankStepLengthParams& o) {
+  return laws::StepPlannerBlock{predictor(o), sequence(o)} | laws::PlannedHip{o.robot, o.hip} |
+         laws::Hopfl{o.robot, o.hopfl} | laws::FrankFlightLaw{o.robot, o.flight} | laws::FrankCurrents{o.robot.umax};
+}
+
+struct Row {
+  double t = 0;
+  int mode = 0;
+  Vec6 q = Vec6::Zero(), v = Vec6::Zero();
+  double L_ref = 0, u_leg = 0, u_hip = 0;
+  bool saturated = false;
+};
+struct EventRow {
+  double t = 0;
+  bool touchdown = true;
+  X x_before = X::Zero(), x_after = X::Zero();
+};
+struct PlanRow {
+  double t = 0;               // the tick the planner ran at
+  Vec6 q = Vec6::Zero(), v = Vec6::Zero();  // the planning state
+  double S_ref = NAN;
+  laws::FrankStepPlanner::Result result;
+  std::int64_t ns = 0;        // CPU time (measured)
+};
+struct RunResult {
+  std::vector<Row> rows;
+  std::vector<EventRow> events;
+  std::vector<PlanRow> plans;
+  bool fell = false;
+  Fault faults = Fault::none;
+  double t_end = 0;
+};
+
+inline X drop_state(const FrankStepLengthParams& o) {
+  Vec6 q = Vec6::Zero(), v = Vec6::Zero();
+  q(F::iy) = o.drop_height;
+  q(F::iL) = o.robot.l0;
+  return Plant::pack(q, v);
+}
+
+// The planner run: from the drop until hops + 1 touchdowns (the drop's landing starts hop 1).
+inline RunResult run_planned(const FrankStepLengthParams& o) {
+  const F robot{o.robot};
+  const Plant plant{robot};
+  integrators::AdaptiveOptions io;
+  io.rtol = o.rtol;
+  io.atol = o.atol;
+  io.h_max = o.tick;
+  sim::ClosedLoop loop{plant, controller(o), integrators::DormandPrince54<Plant::state_size>{io},
+                       {o.tick, sim::Mode::continuous, 1}};
+  using Loop = decltype(loop);
+  loop.reset(0.0, drop_state(o), robots::frank_flight);
+  RunResult r;
+  const int wanted = o.hops + 2;  // the drop's landing, then hops + 1 touchdowns
+  const double t_max = 1.0 * wanted + 2.0;
+  r.rows.reserve(static_cast<std::size_t>(t_max / o.tick) + 16);
+  r.events.reserve(static_cast<std::size_t>(2 * wanted + 8));
+  r.plans.reserve(static_cast<std::size_t>(wanted + 8));
+  int touchdowns = 0, plans_seen = 0;
+  struct Observer {
+    RunResult& r;
+    int& touchdowns;
+    int& plans_seen;
+    void on_tick(const Loop& l) {
+      const auto& b = l.bus();
+      Row w;
+      w.t = l.state().t;
+      w.mode = l.state().mode;
+      w.q = get<sig::q<6>>(b);
+      w.v = get<sig::dq<6>>(b);
+      w.L_ref = get<sig::leg_ref>(b)(0);
+      w.u_leg = get<sig::u_leg>(b);
+      w.u_hip = get<sig::u_hip>(b);
+      w.saturated = get<sig::saturated>(b).maxCoeff() > 0.0;
+      r.rows.push_back(w);
+      const auto& ps = Loop::chain_type::template state_of<laws::StepPlannerBlock>(l.state().controller);
+      if (ps.plans > plans_seen) {
+        plans_seen = ps.plans;
+        // the planner ran on this tick's start state, which the previous row holds
+        PlanRow p;
+        const Row& prev = r.rows.size() >= 2 ? r.rows[r.rows.size() - 2] : w;
+        p.t = prev.t;
+        p.q = prev.q;
+        p.v = prev.v;
+        p.S_ref = ps.S_ref;
+        p.result = ps.last;
+        p.ns = ps.last_ns;
+        r.plans.push_back(p);
+      }
+    }
+    void on_event(const Loop&, const typename Loop::event_type& e) {
+      const bool td = std::string_view(e.name) == "touchdown";
+      r.events.push_back(EventRow{e.t, td, e.x_before, e.x_after});
+      if (td) ++touchdowns;
+    }
+  } obs{r, touchdowns, plans_seen};
+  progress().phase("step-length planner", 0.0, t_max);
+  while (touchdowns < wanted && loop.state().t < t_max) {
+    const Fault f = loop.run_until(loop.state().t + o.tick, obs);
+    r.faults |= f;
+    constexpr auto stop = static_cast<unsigned>(Fault::integrator_failure) | static_cast<unsigned>(Fault::event_overflow);
+    if ((static_cast<unsigned>(f) & stop) != 0u) break;
+    const X& x = loop.state().x;
+    if (std::abs(x(F::iphi)) > std::numbers::pi / 3 || robot.hip(x.head<6>())(1) < 0.25) {
+      r.fell = true;
+      break;
+    }
+    progress().at(loop.state().t);
+  }
+  r.t_end = loop.state().t;
+  return r;
+}
+
+// Step-length figures of a run: hop k from touchdown k to k+1 (touchdown 0 the drop's
+// landing); the plan for hop k (k >= 1) was made at the take-off of hop k-1, against the
+// reference seq.at(k - 1).
+inline StepRunSummary summarize_steps(const std::vector<EventRow>& events, const std::vector<Row>& rows,
+                                      const std::vector<PlanRow>* plans, bool fell, const FrankStepLengthParams& o) {
+  StepRunSummary s;
+  s.fell = fell;
+  const auto seq = sequence(o);
+  std::vector<const EventRow*> td;
+  for (const auto& e : events)
+    if (e.touchdown) td.push_back(&e);
+  for (std::size_t k = 1; k + 1 < td.size(); ++k) {
+    StepHopRecord h;
+    h.touchdown_s = td[k]->t;
+    h.step_ref_m = seq.at(static_cast<int>(k) - 1);
+    if (plans && k - 1 < plans->size() && std::isfinite((*plans)[k - 1].S_ref)) h.step_ref_m = (*plans)[k - 1].S_ref;
+    h.step_m = td[k + 1]->x_after(F::ix) - td[k]->x_after(F::ix);
+    h.error_pct = 100.0 * std::abs(h.step_m - h.step_ref_m) / h.step_ref_m;
+    h.speed_mps = h.step_m / (td[k + 1]->t - td[k]->t);
+    h.phi_td_deg = td[k + 1]->x_after(F::iphi) * 180.0 / std::numbers::pi;
+    if (plans && k - 1 < plans->size()) {
+      const auto& p = (*plans)[k - 1];
+      h.planner_time_cpu_us = static_cast<double>(p.ns) * 1e-3;
+      h.plan_step = static_cast<int>(p.result.step);
+      h.phi_target_deg = p.result.phi_target * 180.0 / std::numbers::pi;
+      if (p.result.feasible > 0) {
+        h.step_range_min_m = p.result.S_min;
+        h.step_range_max_m = p.result.S_max;
+        h.reference_feasible = h.step_ref_m >= p.result.S_min && h.step_ref_m <= p.result.S_max;
+      }
+      if (p.result.ok) {
+        h.step_predicted_m = p.result.prediction.S;
+        h.phi_td_predicted_deg = p.result.prediction.phi_td * 180.0 / std::numbers::pi;
+        h.La0_m = p.result.plan.La0;
+        h.ts_s = p.result.plan.ts;
+        h.u_tilde = p.result.plan.u_tilde;
+      }
+    }
+    s.hop_list.push_back(h);
+  }
+  s.hops = static_cast<int>(s.hop_list.size());
+  double sum = 0, mx = 0, sv = 0;
+  int m = 0;
+  for (int k = o.warmup_hops; k < s.hops; ++k, ++m) {
+    const auto& h = s.hop_list[static_cast<std::size_t>(k)];
+    sum += h.error_pct;
+    mx = std::max(mx, h.error_pct);
+    sv += h.speed_mps;
+  }
+  s.measured_hops = m;
+  if (m > 0) {
+    s.step_length_error_mean_pct = sum / m;
+    s.step_length_error_max_pct = mx;
+    s.speed_mean_mps = sv / m;
+    if (plans) {
+      double fsum = 0, fmax = 0, pe = -1, bsum = 0, bmax = 0;
+      int nf = 0, nb = 0, niv = 0, nfb = 0;
+      for (int k = o.warmup_hops; k < s.hops; ++k) {
+        const auto& h = s.hop_list[static_cast<std::size_t>(k)];
+        if (h.reference_feasible) {
+          ++nf;
+          fsum += h.error_pct;
+          fmax = std::max(fmax, h.error_pct);
+        }
+        if (std::isfinite(h.step_predicted_m)) pe = std::max(pe, 100.0 * std::abs(h.step_m - h.step_predicted_m) / h.step_ref_m);
+        if (std::isfinite(h.phi_td_predicted_deg)) {
+          const double e = h.phi_td_deg - h.phi_td_predicted_deg;
+          ++nb;
+          bsum += e;
+          bmax = std::max(bmax, std::abs(e));
+        }
+        if (h.plan_step == 1 || h.plan_step == 2) ++niv;
+        if (h.plan_step == 5) ++nfb;
+      }
+      s.reference_feasible_fraction = static_cast<double>(nf) / m;
+      if (nf > 0) {
+        s.step_length_error_feasible_mean_pct = fsum / nf;
+        s.step_length_error_feasible_max_pct = fmax;
+      }
+      if (pe >= 0) s.prediction_error_max_pct = pe;
+      if (nb > 0) {
+        s.body_angle_prediction_error_mean_deg = bsum / nb;
+        s.body_angle_prediction_error_max_deg = bmax;
+      }
+      s.grid_step_iv_fraction = static_cast<double>(niv) / m;
+      s.fallback_fraction = static_cast<double>(nfb) / m;
+    }
+    const double t_from = s.hop_list[static_cast<std::size_t>(o.warmup_hops)].touchdown_s;
+    double phimax = 0;
+    long n = 0, n_sat = 0;
+    for (const auto& w : rows) {
+      if (w.t < t_from) continue;
+      ++n;
+      if (w.saturated) ++n_sat;
+      phimax = std::max(phimax, std::abs(w.q(F::iphi)));
+    }
+    s.body_angle_max_deg = phimax * 180.0 / std::numbers::pi;
+    if (n > 0) s.current_saturated_fraction = static_cast<double>(n_sat) / n;
+  }
+  return s;
+}
+
+// Raibert's touchdown law alone: frank-hopping's controller (its leg reference and the hip
+// PFL with body feedback) with eq. (22)'s theta0, K, x_r' from the drop, as many hops.
+inline frank_hopping_detail::RunResult run_raibert(const FrankStepLengthParams& o) {
+  FrankHoppingParams h;
+  h.tick = o.tick;
+  h.rtol = o.rtol;
+  h.atol = o.atol;
+  h.robot = o.robot;
+  h.hopfl = o.hopfl;
+  laws::RaibertParams rp;
+  rp.K = o.planner.K;
+  rp.theta0 = o.planner.theta0;
+  rp.xr_dot = o.planner.xr_dot;
+  auto never = [](const frank_hopping_detail::RunResult&) { return false; };
+  return frank_hopping_detail::run(h, rp, 1, 0.0, drop_state(o), robots::frank_flight, o.hops + 2, never);
+}
+
+inline StepRunSummary summarize_raibert(const frank_hopping_detail::RunResult& r, const FrankStepLengthParams& o) {
+  std::vector<EventRow> ev;
+  for (const auto& e : r.events) ev.push_back(EventRow{e.t, e.touchdown, e.x_before, e.x_after});
+  std::vector<Row> rows;
+  rows.reserve(r.rows.size());
+  for (const auto& w : r.rows) {
+    Row x;
+    x.t = w.t;
+    x.mode = w.mode;
+    x.q = w.q;
+    x.v = w.v;
+    x.saturated = w.saturated;
+    rows.push_back(x);
+  }
+  return summarize_steps(ev, rows, nullptr, r.fell, o);
+}
+
+// The active SLIP (robots/slip/active_slip.hpp, eqs. 1-2) of the planner's profile: the point
+// mass FRANK's mB, k = mB omega^2 (the profile's leg frequency), rest length l0.
+inline robots::ActiveSlip<double> slip_model(const FrankStepLengthParams& o) {
+  return robots::ActiveSlip<double>{
+      robots::ActiveSlipParams{o.robot.mB, o.robot.mB * o.profile.omega * o.profile.omega, o.robot.l0, o.robot.g}};
+}
+// The model's stance from a touchdown (theta0, theta0', L = l0, L' = Ltd) under eq. (13)'s
+// input with the profile's L_lin (so that L follows the profile): RK4 with n steps to T;
+// visit(i, t, q, v) before each step and after the last (i = 0..n).
+template <class Visit>
+void slip_model_stance(const robots::ActiveSlip<double>& model, const laws::SlipLegProfile& prof, double th0,
+                       double dth0, double Ltd, double T, int n, Visit&& visit) {
+  Eigen::Vector2d q{th0, model.params().l0}, v{dth0, Ltd};
+  const auto La = [&](double t, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return model.slip_input(a, b, prof.linear_part(t));
+  };
+  model.integrate_stance(0.0, T, n, q, v, La, visit);
+}
+
+// Fig. 3: the SLIP series against the active SLIP model's numerical stance over a grid of
+// touchdown states (leg angle, angle rate, leg rate), the planner's order and profile (plan =
+// mid-grid). The error is the leg angle's at take-off; the worst and the grid size; and the
+// largest gap between the model's leg length and the profile's (eq. 13 makes it round-off).
+struct SlipGridError {
+  double max_error_rad = 0;
+  double max_leg_gap_m = 0;
+  int points = 0;
+};
+inline SlipGridError slip_series_grid_error(const FrankStepLengthParams& o) {
+  SlipGridError out;
+  const auto model = slip_model(o);
+  const laws::SlipPlan plan{0.5 * (o.planner.La0_min + o.planner.La0_max), 0.5 * (o.planner.ts_min + o.planner.ts_max), 0.0};
+  for (double th0 : {-0.25, -0.15, -0.05, 0.05})
+    for (double dth0 : {0.5, 1.0, 1.5, 2.0})
+      for (double Ltd : {-0.6, -1.0, -1.4}) {
+        const laws::SlipLegProfile prof{o.robot.l0, o.profile, Ltd, plan};
+        const double T = prof.takeoff_time();
+        if (!std::isfinite(T)) continue;
+        std::array<laws::FrankStepPredictor::Series, laws::SlipLegProfile::max_pieces> series;
+        prof.angle_series(th0, dth0, 0.0, o.robot.g, prof.piece_at(T), series);
+        double th, dth;
+        prof.angle(series, T, th, dth);
+        // the model's stance along the same L(t), 1e-5 s steps
+        double th_model = th0;
+        slip_model_stance(model, prof, th0, dth0, Ltd, T, static_cast<int>(std::ceil(T / 1e-5)),
+                          [&](int, double t, const Eigen::Vector2d& q, const Eigen::Vector2d&) {
+                            th_model = q(0);
+                            out.max_leg_gap_m = std::max(out.max_leg_gap_m, std::abs(q(1) - prof.length(t)));
+                          });
+        out.max_error_rad = std::max(out.max_error_rad, std::abs(th - th_model));
+        ++out.points;
+      }
+  return out;
+}
+
+struct FrankStepLengthResult {
+  RunResult planned;
+  RunResult paper_planned;  // planner.paper_stance = true
+  bool paper_ran = false;
+  frank_hopping_detail::RunResult raibert;
+  bool raibert_ran = false;
+};
+
+// The same run with the planner on the paper's stance approximations.
+inline FrankStepLengthParams paper_planner_params(FrankStepLengthParams o) {
+  o.planner.paper_stance = true;
+  return o;
+}
+
+inline FrankStepLengthResult simulate_frank_step_length(const FrankStepLengthParams& o) {
+  FrankStepLengthResult r;
+  r.planned = run_planned(o);
+  if (o.paper_planner_variant && !o.planner.paper_stance) {
+    r.paper_planned = run_planned(paper_planner_params(o));
+    r.paper_ran = true;
+  }
+  if (o.raibert_variant) {
+    r.raibert = run_raibert(o);
+    r.raibert_ran = true;
+  }
+  return r;
+}
+
+// The approximations against the simulation, hop by hop, in rad: eq. (21) (phi) and eqs.
+// (12) + (20) (theta) at the take-off from the actual touchdown state with the hop's plan;
+// eq. (16) (phi) at the touchdown, from the planning state to the angle the robot touched down
+// at; and the planner's own stance model (theta and phi at the take-off).
+struct ApproxErrors {
+  double eq21 = 0, eq16 = 0, theta_series = 0, planner_stance = 0;
+};
+inline ApproxErrors body_errors(const RunResult& r, const FrankStepLengthParams& o) {
+  ApproxErrors out;
+  std::vector<const EventRow*> td, to;
+  for (const auto& e : r.events) (e.touchdown ? td : to).push_back(&e);
+  const auto pred = predictor(o);
+  for (std::size_t k = static_cast<std::size_t>(o.warmup_hops); k < r.plans.size(); ++k) {
+    const auto& p = r.plans[k];
+    if (!p.result.ok) continue;
+    // the touchdown after the planning state and the take-off after that
+    const EventRow* a = nullptr;
+    for (const auto* e : td)
+      if (e->t > p.t) {
+        a = e;
+        break;
+      }
+    if (!a) continue;
+    const EventRow* b = nullptr;
+    for (const auto* e : to)
+      if (e->t > a->t) {
+        b = e;
+        break;
+      }
+    // flight: eq. (16) (integrated) from the planning state to the touchdown at the angle the
+    // robot actually touched down at
+    const auto fl = pred.flight(p.q, p.v, a->x_before(F::itheta));
+    if (fl.ok) out.eq16 = std::max(out.eq16, std::abs(fl.phi - a->x_before(F::iphi)));
+    if (!b) continue;
+    // stance from the actual touchdown state with the plan: the planner's model, eq. (21)
+    // (the StanceBodyApprox grid), and the series' theta at the profile's take-off
+    laws::FrankStepPredictor::Touchdown s;
+    s.ok = true;
+    s.q = a->x_after.head<6>();
+    s.v = a->x_after.segment<6>(6);
+    laws::StanceBodyApprox<16> body;
+    const auto pr = pred.predict(s, p.result.plan, &body);
+    if (!pr.ok) continue;
+    const double th_sim = b->x_before(F::itheta), ph_sim = b->x_before(F::iphi);
+    out.planner_stance = std::max({out.planner_stance, std::abs(pr.phi_to - ph_sim), std::abs(pr.theta_to - th_sim)});
+    out.eq21 = std::max(out.eq21, std::abs(body.phi.back() - ph_sim));
+    const laws::SlipLegProfile prof{o.robot.l0, o.profile, s.v(F::iL), p.result.plan};
+    const double T = prof.takeoff_time();
+    std::array<laws::FrankStepPredictor::Series, laws::SlipLegProfile::max_pieces> series;
+    prof.angle_series(s.q(F::itheta), s.v(F::itheta), p.result.plan.u_tilde, o.robot.g, prof.piece_at(T), series);
+    double th, dth;
+    prof.angle(series, T, th, dth);
+    out.theta_series = std::max(out.theta_series, std::abs(th - th_sim));
+  }
+  return out;
+}
+
+}  // namespace frank_step_detail
+
+using frank_step_detail::simulate_frank_step_length;
+
+inline FrankStepLengthSummary summarize(const frank_step_detail::FrankStepLengthResult& r, const FrankStepLengthParams& o) {
+  using namespace frank_step_detail;
+  FrankStepLengthSummary s;
+  s.planned = summarize_steps(r.planned.events, r.planned.rows, &r.planned.plans, r.planned.fell, o);
+  if (r.paper_ran)
+    s.paper_planned =
+        summarize_steps(r.paper_planned.events, r.paper_planned.rows, &r.paper_planned.plans, r.paper_planned.fell, o);
+  if (r.raibert_ran) s.raibert = summarize_raibert(r.raibert, o);
+  s.hops = s.planned.measured_hops;
+  s.step_length_error_mean_pct = s.planned.step_length_error_mean_pct;
+  s.step_length_error_max_pct = s.planned.step_length_error_max_pct;
+  s.step_length_error_feasible_mean_pct = s.planned.step_length_error_feasible_mean_pct;
+  s.step_length_error_feasible_max_pct = s.planned.step_length_error_feasible_max_pct;
+  s.reference_feasible_fraction = s.planned.reference_feasible_fraction;
+  s.body_angle_prediction_error_mean_deg = s.planned.body_angle_prediction_error_mean_deg;
+  s.body_angle_prediction_error_max_deg = s.planned.body_angle_prediction_error_max_deg;
+  s.grid_step_iv_fraction = s.planned.grid_step_iv_fraction;
+  s.body_angle_max_deg = s.planned.body_angle_max_deg;
+  s.current_saturated_fraction = s.planned.current_saturated_fraction;
+  s.prediction_error_max_pct = s.planned.prediction_error_max_pct;
+  const auto g = slip_series_grid_error(o);
+  if (g.points > 0) {
+    s.slip_approx_max_error = g.max_error_rad * 180.0 / std::numbers::pi;
+    s.slip_approx_grid_points = g.points;
+  }
+  const auto e = body_errors(r.planned, o);
+  if (s.planned.measured_hops > 0) {
+    constexpr double deg = 180.0 / std::numbers::pi;
+    s.body_approx_stance_max_error = e.eq21 * deg;
+    s.body_approx_flight_max_error = e.eq16 * deg;
+    s.body_approx_max_error = std::max(e.eq21, e.eq16) * deg;
+    s.stance_theta_approx_max_error = e.theta_series * deg;
+    s.planner_stance_max_error = e.planner_stance * deg;
+  }
+  if (!r.planned.plans.empty()) {
+    s.planner_calls = static_cast<double>(r.planned.plans.size());
+    int ev = 0;
+    for (const auto& p : r.planned.plans) ev = std::max(ev, p.result.evaluations);
+    s.planner_evaluations_max = ev;
+  }
+  s.faults = static_cast<unsigned>(r.planned.faults) | static_cast<unsigned>(r.raibert.faults);
+  return s;
+}
+
+// Measured planner wall times [us] of a run: (median, max).
+inline std::pair<double, double> planner_times_us(const frank_step_detail::RunResult& r) {
+  std::vector<double> t;
+  for (const auto& p : r.plans) t.push_back(static_cast<double>(p.ns) * 1e-3);
+  if (t.empty()) return {NAN, NAN};
+  std::sort(t.begin(), t.end());
+  const double med = t.size() % 2 ? t[t.size() / 2] : 0.5 * (t[t.size() / 2 - 1] + t[t.size() / 2]);
+  return {med, t.back()};
+}
+
+}  // namespace monopod::scenarios

@@ -1,0 +1,86 @@
+// `monopod run hosm-landing-map`: the landing of hosm-spring-failure over a grid of touchdown
+// CoM offsets (from the foot's vertical) and touchdown speeds; for each cell the three
+// spring-force variants run until `horizon`, once with the paper's law in flight and once
+// with `landing_law` (the flight foot-placement law). Writes DIR/landing_map.csv (one row per
+// cell: cx, speed, and per variant and law whether it is up at the horizon and when it fell;
+// the landing_law columns are prefixed law_) and prints the surviving area of each. Without a
+// folder (a sweep) it only computes: no file, no printing, no wall time.
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include <monopod/logger.hpp>
+#include <scenarios/hosm_spring_failure/simulation.hpp>
+
+namespace monopod {
+
+scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::run(const HosmLandingMapParams& p,
+                                                                                  const std::filesystem::path& out) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  HosmLandingMapSummary s;
+  const bool files = !out.empty();
+  std::ostringstream csv;
+  csv << "cx [m],speed [m/s],hosm_up [-],unbroken_up [-],measured_up [-],hosm_fell [s],unbroken_fell [s],"
+         "measured_fell [s],law_hosm_up [-],law_unbroken_up [-],law_measured_up [-],law_hosm_fell [s],"
+         "law_unbroken_fell [s],law_measured_fell [s]\n";
+  csv.precision(8);
+  const auto at = [](double lo, double hi, int n, int i) { return n == 1 ? lo : lo + (hi - lo) * i / (n - 1); };
+  const double dcx = p.cx_steps > 1 ? (p.cx_max - p.cx_min) / (p.cx_steps - 1) : 0.0;
+  const double dv = p.speed_steps > 1 ? (p.speed_max - p.speed_min) / (p.speed_steps - 1) : 0.0;
+  s.cell_area_mm_m_per_s = 1000.0 * dcx * dv;
+  HosmMapVariant* const acc[2][3] = {{&s.hosm, &s.unbroken, &s.measured},
+                                     {&s.law_hosm, &s.law_unbroken, &s.law_measured}};
+  for (int j = 0; j < p.speed_steps; ++j) {
+    if (files) std::fprintf(stderr, "hosm-landing-map: speed %d of %d\n", j + 1, p.speed_steps);
+    for (int i = 0; i < p.cx_steps; ++i) {
+      HosmSpringFailureParams o = p.base;
+      o.touchdown_cx = at(p.cx_min, p.cx_max, p.cx_steps, i);
+      o.touchdown_speed = at(p.speed_min, p.speed_max, p.speed_steps, j);
+      o.stop_at = p.horizon;
+      o.rigid = false;
+      csv << o.touchdown_cx << ',' << o.touchdown_speed;
+      for (int law = 0; law < 2; ++law) {
+        o.landing_law = law == 0 ? HosmLandingLaw::paper : p.landing_law;
+        const auto r = simulate_hosm_spring_failure(o);
+        const HosmVariantRun* runs[3] = {&r.hosm, &r.unbroken, &r.measured};
+        bool up[3];
+        for (int k = 0; k < 3; ++k) {
+          up[k] = !runs[k]->fell_time_s && !any(runs[k]->faults) && runs[k]->simulated_s >= p.horizon - 1e-9;
+          acc[law][k]->cells += 1;
+          acc[law][k]->survived += up[k] ? 1 : 0;
+          s.simulated_s += runs[k]->simulated_s;
+          s.faults |= static_cast<unsigned>(runs[k]->faults);
+        }
+        for (bool u : up) csv << ',' << (u ? 1 : 0);
+        for (const auto* run : runs) {
+          csv << ',';
+          if (run->fell_time_s) csv << *run->fell_time_s;
+        }
+      }
+      csv << '\n';
+    }
+  }
+  for (auto* row : acc)
+    for (int k = 0; k < 3; ++k) {
+      HosmMapVariant* a = row[k];
+      a->area_mm_m_per_s = a->survived * s.cell_area_mm_m_per_s;
+      a->grid_area_mm_m_per_s = a->cells * s.cell_area_mm_m_per_s;
+      a->fraction = a->cells > 0 ? static_cast<double>(a->survived) / a->cells : 0.0;
+    }
+  // Integrator faults in single cells are map entries (the cell counts as down), not a failed map.
+  if (!files) return {s, Status::ok, std::nullopt, {}};
+  sim::write_whole_file(out / "landing_map.csv", [&](std::ostream& f) { f << csv.str(); });
+  s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  std::printf("hosm-landing-map: cells up at t = %.3g s (of %ld), area in mm x m/s\n", p.horizon, s.hosm.cells);
+  std::printf("  variant   paper's law        landing_law = %s\n",
+              std::string(monopod::params::choice_name(p.landing_law)).c_str());
+  const std::pair<const char*, int> names[3] = {{"hosm", 0}, {"unbroken", 1}, {"measured", 2}};
+  for (const auto& [name, k] : names)
+    std::printf("  %-9s %4ld  %-10.3g   %4ld  %.3g\n", name, acc[0][k]->survived, acc[0][k]->area_mm_m_per_s,
+                acc[1][k]->survived, acc[1][k]->area_mm_m_per_s);
+  return {s, Status::ok, std::nullopt, {}};
+}
+
+}  // namespace monopod
