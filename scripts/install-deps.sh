@@ -1,22 +1,29 @@
 #!/usr/bin/env bash
 # Installs what monopod needs from Debian 12's archive, only what is missing. Run as root
-# (or with sudo available). Idempotent.
+# (or with sudo available). Idempotent. MONOPOD_DEPS=cli: only what the CLI needs;
+# MONOPOD_WITH_FUZZ=1: also clang for the fuzz targets.
 set -euo pipefail
+# What the CLI needs (MONOPOD_DEPS=cli: the quick start's `monopod run all`)...
 packages=(
   build-essential cmake          # compiler and build system
   libeigen3-dev                  # fixed-size linear algebra
   libboost-dev                   # Boost (Hana, header-only)
-  doctest-dev                    # unit tests
-  libbenchmark-dev               # microbenchmarks
-  libmujoco-dev                  # independent dynamics cross-check and speed reference
   libcli11-dev                   # CLI argument parsing
-  nlohmann-json3-dev             # JSON output and --config files
+  nlohmann-json3-dev             # JSON output and --config files (monopod::config)
   libtoml11-dev                  # TOML config files (--config, --print-config)
   python3 python3-matplotlib     # figures from the scenario logs
-  pkgconf                        # checks the installed monopod.pc (tests)
-  libopenmpi-dev openmpi-bin     # monopod sweep --mpi across machines (MONOPOD_MPI; CI runs it under mpirun)
-  chromium                       # headless browser for report.html (tests/browser; ~85 s to install)
 )
+# ... and what the tests and benchmarks add (the default: MONOPOD_DEPS=all).
+if [ "${MONOPOD_DEPS:-all}" != cli ]; then
+  packages+=(
+    doctest-dev                  # unit tests
+    libbenchmark-dev             # microbenchmarks
+    libmujoco-dev                # independent dynamics cross-check and speed reference
+    pkgconf                      # checks the installed monopod.pc (tests)
+    libopenmpi-dev openmpi-bin   # monopod sweep --mpi across machines (MONOPOD_MPI; CI runs it under mpirun)
+    chromium                     # headless browser for report.html (tests/browser; ~85 s to install)
+  )
+fi
 # The fuzz targets (scripts/fuzz.sh, the CI's fuzz smoke) need clang and its libFuzzer.
 if [ "${MONOPOD_WITH_FUZZ:-0}" = 1 ]; then
   packages+=(clang-14 libclang-rt-14-dev)

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds, then `monopod run all --out out`: every
-# scenario into out/NAME/ (log.csv, summary.json, PNG figures and report.html), ending with one
-# table of each scenario's key figures beside the paper's. Usage: bash scripts/quickstart.sh [BUILD_DIR]
+# The main job: installs what the CLI needs, builds the CLI only (not the tests, benchmarks
+# or examples), then `monopod run all --out out`: every scenario into out/NAME/ (log.csv,
+# summary.json, PNG figures and report.html), ending with one table of each scenario's key
+# figures beside the paper's. Usage: bash scripts/quickstart.sh [BUILD_DIR]   (default: build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
-bash scripts/build.sh "$build"
+MONOPOD_DEPS=cli bash scripts/install-deps.sh
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DMONOPOD_BUILD_TESTS=OFF -DMONOPOD_BUILD_BENCHMARKS=OFF
+cmake --build "$build" -j"$(nproc)" --target monopod_cli
 "$build/bin/monopod" run all --out out
 echo "results in out/NAME/ (open out/NAME/report.html in a browser)"
