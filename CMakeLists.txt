@@ -114,3 +114,5 @@ if(MONOPOD_FUZZ)
   enable_testing()
   add_subdirectory(tests/fuzz)
 endif()
+# The API reference (doxygen): the docs target, and the test docs:no_warnings.
+include(MonopodDocs)

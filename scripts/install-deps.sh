@@ -22,6 +22,7 @@ if [ "${MONOPOD_DEPS:-all}" != cli ]; then
     pkgconf                      # checks the installed monopod.pc (tests)
     libopenmpi-dev openmpi-bin   # monopod sweep --mpi across machines (MONOPOD_MPI; CI runs it under mpirun)
     chromium                     # headless browser for report.html (tests/browser; ~85 s to install)
+    doxygen                      # the API reference (cmake --build build --target docs; test docs:no_warnings)
   )
 fi
 # The fuzz targets (scripts/fuzz.sh, the CI's fuzz smoke) need clang and its libFuzzer.

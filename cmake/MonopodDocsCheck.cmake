@@ -1,0 +1,15 @@
+# The test docs:no_warnings: runs doxygen (-DDOXYGEN, -DDOXYFILE) and fails if its warning
+# log (-DLOG) is not empty, printing the first warnings.
+file(REMOVE ${LOG})
+execute_process(COMMAND ${DOXYGEN} ${DOXYFILE} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "docs: doxygen failed (exit ${rc})")
+endif()
+file(STRINGS ${LOG} warnings)
+list(LENGTH warnings count)
+if(count GREATER 0)
+  list(SUBLIST warnings 0 20 first)
+  list(JOIN first "\n" first)
+  message(FATAL_ERROR "docs: ${count} lines of doxygen warnings (${LOG}); the first:\n${first}")
+endif()
+message(STATUS "docs: no doxygen warnings")
