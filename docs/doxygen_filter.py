@@ -27,6 +27,8 @@ CLASS_KEY = re.compile(r"^(?:\[\[[^\]]*\]\]\s*)*(?:struct|class|union)\b")
 ENUM_KEY = re.compile(r"^(?:\[\[[^\]]*\]\]\s*)*enum\b")
 LIST_ITEM = re.compile(r"^\s*(?:[-*+]|\d+\.)\s+")
 MACRO_CALL = re.compile(r"^\s*[A-Z][A-Z0-9_]*\s*\(.*\)\s*$", re.S)
+DESCRIBED = re.compile(r"^(?:An?\s+|The\s+)?([A-Z]\w*)(?:<[^>]*>)?(?=[:\s,])")
+CLASS_HEAD = re.compile(r"^(?:struct|class)\s+(\w+)\s*(?:final\b)?\s*(?::(?!:)|\{|$)")
 ACCESS = re.compile(r"^(?:public|private|protected)\s*:$")
 # Code lines a comment above stays a plain comment for.
 NOT_DOCUMENTED = re.compile(r"^(?:\}|#(?!\s*define\b)|static_assert\b|using\s+namespace\b|"
@@ -161,41 +163,72 @@ def quoted(text, inside):
     return inside
 
 
-def code_lines(texts):
-    """Which lines are a Markdown code block: indented 4 more than the text (or than the
-    list item they are in) after a blank line. Doxygen prints them as they are."""
-    code, item, blank = [], 0, False
+def layout(texts):
+    """What each line of a block is to doxygen: "code", a Markdown code block (indented 4
+    more than the text, or than the list item it is in, after a blank line), printed as it
+    is; "table", a run of lines indented 2 or more (the headers' aligned port tables,
+    equations and examples), which Markdown would run together into one paragraph; "text"."""
+    kinds, item, blank = [], 0, False
     for t in texts:
         indent = len(t) - len(t.lstrip(" ")) - 1
         if not t.strip():
-            code.append(bool(code) and code[-1])
+            kinds.append("code" if kinds and kinds[-1] == "code" else "text")
             blank = True
             continue
-        is_code = indent >= item + 4 and (blank or (bool(code) and code[-1]))
-        if not is_code:
+        if indent >= item + 4 and (blank or (kinds and kinds[-1] == "code")):
+            kinds.append("code")
+        else:
             m = LIST_ITEM.match(t)
             if m:
                 item = m.end() - 1
             elif indent < item:
                 item = 0
-        code.append(is_code)
+            kinds.append("table" if not m and indent >= item + 2 else "text")
         blank = False
-    return code
+    return kinds
 
 
 def escape_block(texts):
-    """Escapes the comment texts of one documentation block (a list, one per line)."""
-    code = code_lines(texts)
-    prose = [("" if c else t) for t, c in zip(texts, code)]
+    """Escapes the comment texts of one documentation block (a list, one per line); a
+    table becomes a code fragment (opened at the end of the line above, so that its first
+    line keeps its indentation), unescaped."""
+    kinds = layout(texts)
+    prose = [(t if k == "text" else "") for t, k in zip(texts, kinds)]
     joined = "\n".join(prose)
     inside = quoted(joined, code_spans(joined))
     out = "".join(ch if inside[p] else ESCAPES.get(ch, ch) if ch != "_" else
                   "\\_" if p == 0 or not (joined[p - 1].isalnum() or joined[p - 1] == "_") else ch
                   for p, ch in enumerate(joined))
-    return [t if c else o for t, c, o in zip(texts, code, out.split("\n"))]
+    out = [o if k == "text" else t for t, k, o in zip(texts, kinds, out.split("\n"))]
+    for r, k in enumerate(kinds):
+        if k != "table":
+            continue
+        if r == 0 or kinds[r - 1] != "table":
+            if r == 0 or kinds[r - 1] != "text":
+                out[r] = " @code{.unparsed}" + out[r]
+            else:
+                out[r - 1] += " @code{.unparsed}"
+        if r + 1 == len(kinds) or kinds[r + 1] != "table":
+            out[r] += " @endcode"
+    return out
 
 
-def filter_source(lines):
+def described_names(top_texts):
+    """Names that begin a paragraph of the file's block ("PreviewFilter<N, S, M>: the
+    acausal filter ...", "A Chain<Bs...> is flat ..."): the classes the header describes."""
+    names, start = set(), True
+    for t in top_texts:
+        if not t.strip():
+            start = True
+            continue
+        m = DESCRIBED.match(t.strip()) if start else None
+        if m:
+            names.add(m.group(1))
+        start = False
+    return names
+
+
+def filter_source(lines, path=None):
     lexer = Lexer()
     parsed = []  # per line: (code, comment column or None, preprocessor line)
     continued = False
@@ -217,6 +250,10 @@ def filter_source(lines):
         for k in range(top):
             kind[k] = "file"
         out[top] = "/// @file"
+    # A class the file's block describes, with no comment of its own, shows that text too.
+    described = described_names([lines[k][2:] for k in range(top)]) if path and top else set()
+    copydoc = "/** @copydoc " + (path or "") + " */ "
+    template_line = None
 
     # Scopes, statements and comments, line by line.
     stack, parens, statement = ["ns"], 0, ""
@@ -247,6 +284,14 @@ def filter_source(lines):
         if pre:
             continue
         start_scope, start_depth, at_start = stack[-1], len(stack), not statement.strip()
+        if at_start:
+            template_line = k if stripped.startswith("template") else None
+        m = CLASS_HEAD.match(stripped) if start_scope == "ns" else None
+        if m and m.group(1) in described:
+            head = k if at_start else template_line
+            if head is not None and kind[head - 1] != "doc":
+                out[head] = copydoc + out[head]
+            described.discard(m.group(1))
         for c in code:
             if c in "([":
                 parens += 1
@@ -307,7 +352,7 @@ def filter_source(lines):
 def main():
     with open(sys.argv[1], encoding="utf-8") as f:
         lines = f.read().split("\n")
-    sys.stdout.write("\n".join(filter_source(lines)))
+    sys.stdout.write("\n".join(filter_source(lines, sys.argv[1])))
 
 
 if __name__ == "__main__":
