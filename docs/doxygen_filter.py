@@ -13,11 +13,16 @@ them and nothing else, line for line, so that doxygen's line numbers stay the so
   becomes `///<`, and so do the comment-only lines below it that continue it in the same
   column.
 
-Comments inside function bodies, initializers and argument lists, and comments separated
-from the code by a blank line, stay plain comments. In the text made documentation,
-characters doxygen would read as markup of its own (`\\`, `@`, `<`, `>`, `&`, `#`, `%`,
-`$`, and a `_` that would open an emphasis) are escaped, except in backtick code spans, double-quoted strings and indented code
-blocks, which doxygen prints as they are.
+A class that a paragraph of the file's block begins with ("PreviewFilter<N, S, M>: ...")
+and that has no comment of its own shows the file's documentation too (`@copydoc`, on its
+`template` or `struct` line). Comments inside function bodies, initializers and argument
+lists, and comments separated from the code by a blank line, stay plain comments.
+
+In the text made documentation, characters doxygen would read as its own markup (`\\`,
+`@`, `<`, `>`, `&`, `#`, `%`, `$`, and a `_` that would open an emphasis) are escaped,
+except in backtick code spans, double-quoted strings and indented code blocks, which
+doxygen prints as they are. Lines indented two spaces or more (the headers' aligned port
+tables, equations and examples) become code fragments, so that they keep their layout.
 """
 import re
 import sys
@@ -289,7 +294,7 @@ def filter_source(lines, path=None):
         m = CLASS_HEAD.match(stripped) if start_scope == "ns" else None
         if m and m.group(1) in described:
             head = k if at_start else template_line
-            if head is not None and kind[head - 1] != "doc":
+            if head is not None and (head == 0 or kind[head - 1] != "doc"):
                 out[head] = copydoc + out[head]
             described.discard(m.group(1))
         for c in code:
@@ -320,12 +325,13 @@ def filter_source(lines, path=None):
             statement = ""
         if col is None or start_scope == "other" or parens:
             continue
+        # A trailing comment documents what the line ends: a declaration, an enumerator
+        # (the last one has no comma), a one-line member function.
         tail = stripped[-1]
         ends = tail == ";" or (tail == "," and stack[-1] == "enum") or (
-            tail == "}" and at_start and len(stack) == start_depth and not stripped.startswith("}"))
-        if ends and stack[-1] != "other" and not stripped.startswith("}") or (
-                start_scope == "enum" and stack[-1] == "enum" and stripped[0] != "}" and
-                tail not in "{,;"):
+            tail == "}" and at_start and len(stack) == start_depth)
+        last_enumerator = start_scope == "enum" and stack[-1] == "enum" and tail not in "{,;"
+        if (ends or last_enumerator) and stack[-1] != "other" and not stripped.startswith("}"):
             kind[k] = "member"
             trailing_col = col
 
