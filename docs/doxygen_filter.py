@@ -19,10 +19,11 @@ and that has no comment of its own shows the file's documentation too (`@copydoc
 lists, and comments separated from the code by a blank line, stay plain comments.
 
 In the text made documentation, characters doxygen would read as its own markup (`\\`,
-`@`, `<`, `>`, `&`, `#`, `%`, `$`, and a `_` that would open an emphasis) are escaped,
-except in backtick code spans, double-quoted strings and indented code blocks, which
-doxygen prints as they are. Lines indented two spaces or more (the headers' aligned port
-tables, equations and examples) become code fragments, so that they keep their layout.
+`@`, `<`, `>`, `&`, `#`, `%`, `$`, a `_` that would open an emphasis, the space after "e.g."
+that would end a brief description) are escaped, except in backtick code spans,
+double-quoted strings and indented code blocks, which doxygen prints as they are. Lines
+indented two spaces or more (the headers' aligned port tables, equations and examples)
+become code fragments, so that they keep their layout.
 """
 import re
 import sys
@@ -34,6 +35,7 @@ LIST_ITEM = re.compile(r"^\s*(?:[-*+]|\d+\.)\s+")
 MACRO_CALL = re.compile(r"^\s*[A-Z][A-Z0-9_]*\s*\(.*\)\s*$", re.S)
 DESCRIBED = re.compile(r"^(?:An?\s+|The\s+)?([A-Z]\w*)(?:<[^>]*>)?(?=[:\s,])")
 CLASS_HEAD = re.compile(r"^(?:struct|class)\s+(\w+)\s*(?:final\b)?\s*(?::(?!:)|\{|$)")
+ABBREVIATION = re.compile(r"\b(?:e\.g|i\.e|cf|vs|[Ee]qs?|Figs?|Secs?|resp|approx|al)\. ")
 ACCESS = re.compile(r"^(?:public|private|protected)\s*:$")
 # Code lines a comment above stays a plain comment for.
 NOT_DOCUMENTED = re.compile(r"^(?:\}|#(?!\s*define\b)|static_assert\b|using\s+namespace\b|"
@@ -201,7 +203,9 @@ def escape_block(texts):
     prose = [(t if k == "text" else "") for t, k in zip(texts, kinds)]
     joined = "\n".join(prose)
     inside = quoted(joined, code_spans(joined))
-    out = "".join(ch if inside[p] else ESCAPES.get(ch, ch) if ch != "_" else
+    # The space after "e.g." does not end the brief description (JAVADOC_AUTOBRIEF).
+    inner = {m.end() - 1 for m in ABBREVIATION.finditer(joined) if not inside[m.end() - 1]}
+    out = "".join(ch if inside[p] else "\\ " if p in inner else ESCAPES.get(ch, ch) if ch != "_" else
                   "\\_" if p == 0 or not (joined[p - 1].isalnum() or joined[p - 1] == "_") else ch
                   for p, ch in enumerate(joined))
     out = [o if k == "text" else t for t, k, o in zip(texts, kinds, out.split("\n"))]
