@@ -1,18 +1,17 @@
-monopod_test(NAME test_core_compose SOURCES test_compose.cpp LABEL unit)
-monopod_test(NAME test_core_closed_loop SOURCES test_closed_loop.cpp LABEL unit)
-monopod_test(NAME test_core_alloc SOURCES test_closed_loop_alloc.cpp LABEL alloc)
-foreach(t test_core_compose test_core_closed_loop test_core_alloc)
-  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The core: composition, the closed-loop runner, hybrid events, renaming, the Controller,
+# signal parts, whole-file writes (label unit), and the allocation checks (label alloc).
+monopod_test(NAME core
+             SOURCES test_compose.cpp test_closed_loop.cpp test_hybrid.cpp test_rename_controller.cpp
+                     test_write_whole_file.cpp test_signal_parts.cpp
+             LABEL unit)
+monopod_test(NAME core_alloc SOURCES test_closed_loop_alloc.cpp test_alloc_guard.cpp LABEL alloc)
+foreach(t core core_alloc)
+  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 endforeach()
-monopod_test(NAME test_core_alloc_guard SOURCES test_alloc_guard.cpp LABEL alloc)
-target_include_directories(test_core_alloc_guard PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# Eigen's own heap check must abort a Release build that allocates (WILL_FAIL).
 add_executable(eigen_malloc_denied eigen_malloc_denied.cpp)
 target_link_libraries(eigen_malloc_denied PRIVATE monopod::monopod)
 target_include_directories(eigen_malloc_denied PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set_target_properties(eigen_malloc_denied PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME alloc:eigen_malloc_denied_aborts COMMAND eigen_malloc_denied)
 set_tests_properties(alloc:eigen_malloc_denied_aborts PROPERTIES WILL_FAIL TRUE LABELS alloc)
-monopod_test(NAME test_core_hybrid SOURCES test_hybrid.cpp LABEL unit)
-monopod_test(NAME test_core_rename_controller SOURCES test_rename_controller.cpp LABEL unit)
-monopod_test(NAME test_core_write_whole_file SOURCES test_write_whole_file.cpp LABEL unit)
-monopod_test(NAME test_core_signal_parts SOURCES test_signal_parts.cpp LABEL unit)

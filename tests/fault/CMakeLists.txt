@@ -1,13 +1,9 @@
 # Faults in the hot loop: bad sensor values, singular configurations, integrator
-# divergence, with floating-point traps on (label fault).
-monopod_test(NAME fault_sensor SOURCES test_sensor_faults.cpp LABEL fault)
-monopod_test(NAME fault_integrator SOURCES test_integrator_divergence.cpp LABEL fault)
-target_include_directories(fault_integrator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-monopod_test(NAME fault_observer SOURCES test_observer_faults.cpp LABEL fault)
-target_include_directories(fault_observer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-monopod_test(NAME fault_frank SOURCES test_frank_faults.cpp LABEL fault)
-# Soak: 1e5 ticks (100 s simulated) in every run; 1e7 ticks (2.8 h simulated) only with
-# `ctest -C soak -L soak` (minutes of wall time: not in the default run).
+# divergence, observer and FRANK faults, with floating-point traps on (label fault).
+monopod_test(NAME fault
+             SOURCES test_sensor_faults.cpp test_integrator_divergence.cpp test_observer_faults.cpp test_frank_faults.cpp
+             LABEL fault)
+target_include_directories(fault PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 monopod_test(NAME fault_soak SOURCES test_soak.cpp LABEL soak)
 if(NOT TARGET fault_soak)
   return()  # not in the sanitizer build

@@ -1,7 +1,6 @@
-# Integrators family: one small doctest binary per concern.
-monopod_test(NAME integrators_order       SOURCES test_order.cpp       LABEL unit)
-monopod_test(NAME integrators_adaptive    SOURCES test_adaptive.cpp    LABEL unit)
-monopod_test(NAME integrators_trapezoidal SOURCES test_trapezoidal.cpp LABEL unit)
-monopod_test(NAME integrators_event       SOURCES test_event.cpp       LABEL unit)
-monopod_test(NAME integrators_contact     SOURCES test_contact.cpp     LABEL unit)
-monopod_test(NAME integrators_alloc       SOURCES test_alloc.cpp       LABEL alloc)
+# Integrators: order against closed forms, adaptive error control, the implicit trapezoidal
+# rule, event location, the compliant contact law (label unit); no allocation (label alloc).
+monopod_test(NAME integrators
+             SOURCES test_order.cpp test_adaptive.cpp test_trapezoidal.cpp test_event.cpp test_contact.cpp
+             LABEL unit)
+monopod_test(NAME integrators_alloc SOURCES test_alloc.cpp LABEL alloc)

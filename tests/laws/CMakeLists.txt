@@ -1,34 +1,24 @@
-# Laws family: pole placement, preview filter, zero insertion, balance law, torque map, command.
-monopod_test(NAME laws_pole_placement SOURCES test_pole_placement.cpp LABEL unit)
-monopod_test(NAME laws_preview_filter SOURCES test_preview_filter.cpp LABEL unit)
-monopod_test(NAME laws_preview_window SOURCES test_preview_window.cpp LABEL unit)
-monopod_test(NAME laws_sampled_torque SOURCES test_sampled_torque.cpp LABEL unit)
-monopod_test(NAME laws_linear_closed_loop SOURCES test_linear_closed_loop.cpp LABEL unit)
-monopod_test(NAME laws_balance_torque SOURCES test_balance_torque.cpp LABEL unit)
-monopod_test(NAME laws_alloc SOURCES test_laws_alloc.cpp LABEL alloc)
-monopod_test(NAME laws_shared_model SOURCES test_shared_model.cpp LABEL unit)
-foreach(t laws_pole_placement laws_preview_filter laws_preview_window laws_sampled_torque laws_linear_closed_loop laws_balance_torque laws_alloc)
-  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# Laws, one binary per family and label.
+# Balance (ICRA 2021): pole placement, preview filter and window, zero insertion, balance
+# law, torque map, command, sampled torque, the shared model evaluation, dual numbers
+# through the chain, the landing laws (flight foot placement, take-off spin null).
+monopod_test(NAME laws_balance
+             SOURCES test_pole_placement.cpp test_preview_filter.cpp test_preview_window.cpp
+                     test_sampled_torque.cpp test_linear_closed_loop.cpp test_balance_torque.cpp
+                     test_shared_model.cpp test_dual.cpp test_landing_flight.cpp test_landing_takeoff.cpp
+             LABEL unit)
+# HOSM: the observer on a recorded robot trajectory.
+monopod_test(NAME laws_hosm SOURCES test_hosm_observer.cpp LABEL unit)
+# FRANK: HOPFL (eqs. 5-11) and the hip PFL (eq. 19), their jets, the closed loop; the SLIP
+# perturbation series (eq. 12), the body approximations (eqs. 16-21), the step planner
+# (Section V).
+monopod_test(NAME laws_frank SOURCES test_hopfl.cpp test_slip_series.cpp test_frank_step_planner.cpp LABEL unit)
+# No allocation in any family's blocks.
+monopod_test(NAME laws_alloc
+             SOURCES test_laws_alloc.cpp test_hosm_alloc.cpp test_frank_alloc.cpp test_frank_step_planner_alloc.cpp
+             LABEL alloc)
+foreach(t laws_balance laws_hosm laws_frank laws_alloc)
+  if(TARGET ${t})
+    target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
 endforeach()
-monopod_test(NAME laws_dual SOURCES test_dual.cpp LABEL unit)
-monopod_test(NAME laws_hosm_observer SOURCES test_hosm_observer.cpp LABEL unit)
-target_include_directories(laws_hosm_observer PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-monopod_test(NAME laws_hosm_alloc SOURCES test_hosm_alloc.cpp LABEL alloc)
-target_include_directories(laws_hosm_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-
-# FRANK's stance laws: HOPFL (eqs. 5-11) and the hip PFL (eq. 19), their jets, closed loop.
-monopod_test(NAME laws_hopfl SOURCES test_hopfl.cpp LABEL unit)
-target_include_directories(laws_hopfl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-monopod_test(NAME laws_frank_alloc SOURCES test_frank_alloc.cpp LABEL alloc)
-target_include_directories(laws_frank_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-
-# FRANK's step-length control: the SLIP perturbation series (eq. 12), the body
-# approximations (eqs. 16-21) and the planner (Section V).
-monopod_test(NAME laws_slip_series SOURCES test_slip_series.cpp LABEL unit)
-monopod_test(NAME laws_frank_step_planner SOURCES test_frank_step_planner.cpp LABEL unit)
-monopod_test(NAME laws_frank_step_planner_alloc SOURCES test_frank_step_planner_alloc.cpp LABEL alloc)
-target_include_directories(laws_frank_step_planner_alloc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# The flight foot-placement landing law (laws/balance/flight_foot_placement.hpp).
-monopod_test(NAME laws_landing_flight SOURCES test_landing_flight.cpp LABEL unit)
-# The take-off law of the HOSM landing (laws/balance/takeoff_spin_null.hpp).
-monopod_test(NAME laws_landing_takeoff SOURCES test_landing_takeoff.cpp LABEL unit)

@@ -1,5 +1,6 @@
-monopod_test(NAME test_sim_energy SOURCES test_energy.cpp LABEL unit)
-monopod_test(NAME test_sim_floating_plant SOURCES test_floating_plant.cpp LABEL unit)
-monopod_test(NAME test_sim_alloc SOURCES test_floating_plant_alloc.cpp LABEL alloc)
-monopod_test(NAME test_sim_events SOURCES test_robot_events.cpp LABEL unit)
-monopod_test(NAME test_sim_passive_failure SOURCES test_passive_failure.cpp LABEL unit)
+# Whole plants in the runner: energy, the contact plant, located robot events, spring
+# failure (label unit); no allocation (label alloc).
+monopod_test(NAME sim
+             SOURCES test_energy.cpp test_floating_plant.cpp test_robot_events.cpp test_passive_failure.cpp
+             LABEL unit)
+monopod_test(NAME sim_alloc SOURCES test_floating_plant_alloc.cpp LABEL alloc)
