@@ -18,3 +18,28 @@
 #include <monopod/laws/balance/sampled_torque.hpp>
 #include <monopod/laws/balance/flight_foot_placement.hpp>
 #include <monopod/laws/balance/takeoff_spin_null.hpp>
+#include <monopod/catalog.hpp>
+
+namespace monopod::laws {
+// The family's catalog: every block of laws/balance/, in the order `monopod blocks` lists them.
+struct balance_family {
+  static constexpr std::string_view name = "balance";
+  using blocks = type_list<
+      catalog::entry<Command<double>, "laws/balance/command.hpp", "the command schedule qc and its look-ahead">,
+      catalog::entry<PreviewFilter<2048>, "laws/balance/preview_filter.hpp", "acausal preview filter of the command">,
+      catalog::entry<ZeroInsertion<double>, "laws/balance/zero_insertion.hpp", "zeros of the closed loop">,
+      catalog::entry<FixedModelEvaluation<double>, "laws/balance/fixed_model_evaluation.hpp",
+                     "the eq. (7) model, evaluated once per tick for the law and the torque map">,
+      catalog::entry<BalanceLaw<double, robots::Angle::relative>, "laws/balance/balance_law.hpp",
+                     "pole-placement balance law, n = 3">,
+      catalog::entry<BalanceLaw<double, robots::Angle::relative, robots::RigidDip<double>>,
+                     "laws/balance/balance_law.hpp", "the same on the rigid leg, n = 2">,
+      catalog::entry<TorqueMap<double>, "laws/balance/torque_map.hpp", "L''' to the hip torque tau3">,
+      catalog::entry<LagReference, "laws/balance/lag_reference.hpp", "linear theory's response q_t">,
+      catalog::entry<SampledTorque<double>, "laws/balance/sampled_torque.hpp", "the 1 kHz sampled torque">,
+      catalog::entry<FlightFootPlacement<>, "laws/balance/flight_foot_placement.hpp",
+                     "hip torque in flight that places the foot for the next touchdown">,
+      catalog::entry<TakeoffSpinNull, "laws/balance/takeoff_spin_null.hpp",
+                     "hip torque in the rebound that removes the spin about the CoM before lift-off">>;
+};
+}  // namespace monopod::laws

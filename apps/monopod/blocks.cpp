@@ -1,8 +1,12 @@
-// `monopod blocks [--markdown]`: every public block and plant with its ports, read from the
-// types' own declarations (`inputs`, `outputs`: tag, size, per-component names and units,
-// signal.hpp), so the list cannot drift from the code. --markdown prints the README's
-// table (tests/cli checks that README.md's section between its markers is this output).
-// The list of blocks is `catalog` below: one line per block, with the header it lives in.
+// `monopod blocks [--markdown]`: every block, plant and robot model of the families'
+// catalogs (robots::families, laws::families: one type list per family, in its umbrella
+// header; include/monopod/catalog.hpp). Each row is read from its entry and its type: the
+// type's name, the header and the one-line description of the entry, and the ports
+// (`inputs`, `outputs`: tag, size, per-component names and units, signal.hpp), direct
+// feedthrough and model sizes as the type declares them. --markdown prints the README's
+// tables (tests/cli/readme_blocks.cmake checks README.md between its markers;
+// tests/cli/catalog_headers.cmake that every block, plant and model defined in laws/ and
+// robots/ is a row, with the header it is defined in).
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -10,66 +14,18 @@
 #include <type_traits>
 
 #include <monopod/block.hpp>
-#include <monopod/robots/contact/compliant.hpp>
-#include <monopod/laws/frank.hpp>
-#include <monopod/laws/balance.hpp>
-#include <monopod/laws/hosm.hpp>
-#include <monopod/laws/hosm/measured_spring.hpp>
-#include <monopod/robots/contact/contact_plant.hpp>
-#include <monopod/robots/frank/plant.hpp>
-#include <monopod/robots/dip/passive_failure.hpp>
-#include <monopod/robots/dip/rigid_dip.hpp>
-#include <monopod/robots/dip/springy_dip.hpp>
+#include <monopod/laws/laws.hpp>
+#include <monopod/robots/robots.hpp>
 
+#include "catalog_names.hpp"
 #include "commands.hpp"
+#include "robot_catalog.hpp"
 
 namespace monopod::cli {
 
 namespace {
 
-template <class T>
-struct entry {
-  using type = T;
-  std::string_view name, header, what;
-};
-
-// The blocks, in the order the README lists them (plants first, then the laws by family).
-template <class F>
-void catalog(F&& f) {
-  using robots::Angle;
-  f(entry<robots::ContactPlant<robots::SpringyDip<double>>>{
-      "ContactPlant<SpringyDip>", "robots/contact/contact_plant.hpp", "springy-leg DIP on compliant ground (plant)"});
-  f(entry<robots::ContactPlant<robots::RigidDip<double>>>{
-      "ContactPlant<RigidDip>", "robots/contact/contact_plant.hpp", "rigid-leg DIP, joint 2 locked (plant)"});
-  f(entry<robots::PassiveFailurePlant<robots::SpringyDip<double>>>{
-      "PassiveFailurePlant<SpringyDip>", "robots/dip/passive_failure.hpp", "the springy DIP whose spring can fail (plant)"});
-  f(entry<robots::FrankPlant<double>>{"FrankPlant", "robots/frank/plant.hpp", "FRANK, stance and flight (plant)"});
-  f(entry<laws::Command<double>>{"Command", "laws/balance/command.hpp", "the command schedule qc and its look-ahead"});
-  f(entry<laws::PreviewFilter<2048>>{"PreviewFilter", "laws/balance/preview_filter.hpp", "acausal preview filter"});
-  f(entry<laws::ZeroInsertion<double>>{"ZeroInsertion", "laws/balance/zero_insertion.hpp", "zeros of the closed loop"});
-  f(entry<laws::BalanceLaw<double, Angle::relative>>{"BalanceLaw (springy)", "laws/balance/balance_law.hpp",
-                                                      "pole-placement balance law, n = 3"});
-  f(entry<laws::BalanceLaw<double, Angle::relative, robots::RigidDip<double>>>{
-      "BalanceLaw (rigid)", "laws/balance/balance_law.hpp", "the same on the rigid leg, n = 2"});
-  f(entry<laws::TorqueMap<double>>{"TorqueMap", "laws/balance/torque_map.hpp", "L''' to the hip torque tau3"});
-  f(entry<laws::LagReference>{"LagReference", "laws/balance/lag_reference.hpp", "linear theory's response q_t"});
-  f(entry<laws::HosmObserver<>>{"HosmObserver", "laws/hosm/observer.hpp", "spring stiffness and damping estimate"});
-  f(entry<laws::SpringForceEstimate>{"SpringForceEstimate", "laws/hosm/observer.hpp",
-                                     "spring force from the estimate"});
-  f(entry<laws::MeasuredSpringForce>{"MeasuredSpringForce", "laws/hosm/measured_spring.hpp", "spring force as measured"});
-  f(entry<laws::SampledTorque<double>>{"SampledTorque", "laws/balance/sampled_torque.hpp", "the 1 kHz sampled torque"});
-  f(entry<laws::Hopfl>{"Hopfl", "laws/frank/hopfl.hpp", "FRANK's leg-length feedback linearisation"});
-  f(entry<laws::HipPfl>{"HipPfl", "laws/frank/hip_pfl.hpp", "FRANK's hip partial feedback linearisation"});
-  f(entry<laws::PlannedHip>{"PlannedHip", "laws/frank/hip_pfl.hpp", "eq. (19) with u~ from a signal"});
-  f(entry<laws::BodyTrim>{"BodyTrim", "laws/frank/hip_pfl.hpp", "integral action on the body angle into u~"});
-  f(entry<laws::LegLengthReference>{"LegLengthReference", "laws/frank/leg_length_reference.hpp",
-                                    "FRANK's leg-length reference"});
-  f(entry<laws::RaibertTouchdown>{"RaibertTouchdown", "laws/frank/raibert_touchdown.hpp", "touchdown leg angle"});
-  f(entry<laws::FrankFlightLaw>{"FrankFlightLaw", "laws/frank/flight_law.hpp", "FRANK's leg placement in flight"});
-  f(entry<laws::FrankCurrents>{"FrankCurrents", "laws/frank/currents.hpp", "FRANK's motor currents and limit"});
-}
-
-// "q[3]: q1 rad, q2 m, q3 rad"; a signal without declared parts: "tc[1]: s".
+// "q[3] (q1 rad, q2 m, q3 rad)"; a signal without declared parts: "tc (s)".
 template <class Sig>
 std::string port_text() {
   std::string s = std::string(Sig::tag::label);
@@ -93,35 +49,105 @@ std::string ports_text(signals<Sigs...>, [[maybe_unused]] std::string_view sep) 
   return s.empty() ? "-" : s;
 }
 
-std::string cell(std::string s) {
+std::string cell(const std::string& s) {
   std::string out;
   for (char c : s) out += (c == '|') ? std::string("\\|") : std::string(1, c);
   return out;
+}
+
+// One row of the block table, for the entry E of family `family` ("laws/balance").
+struct Row {
+  std::string name, family, header, what, feedthrough, inputs, outputs;
+};
+
+template <class E, bool Plant>
+Row row(std::string_view family, std::string_view sep) {
+  using T = typename E::type;
+  std::string feedthrough;
+  if constexpr (Plant)
+    feedthrough = "no (plant)";
+  else
+    feedthrough = T::direct_feedthrough ? "yes" : "no";
+  return Row{type_name<T>(),
+             std::string(family),
+             std::string(E::header),
+             std::string(E::what),
+             feedthrough,
+             ports_text(typename T::inputs{}, sep),
+             ports_text(typename T::outputs{}, sep)};
+}
+
+// f(Row) for every plant and block: the robots families first, then the laws.
+template <class F>
+void for_each_row(std::string_view sep, F&& f) {
+  for_each_type(robots::families{}, [&](auto fam) {
+    using Fam = typename decltype(fam)::type;
+    const std::string family = "robots/" + std::string(Fam::name);
+    for_each_type(typename catalog::plants_of<Fam>::type{},
+                  [&](auto e) { f(row<typename decltype(e)::type, true>(family, sep)); });
+    for_each_type(typename catalog::blocks_of<Fam>::type{},
+                  [&](auto e) { f(row<typename decltype(e)::type, false>(family, sep)); });
+  });
+  for_each_type(laws::families{}, [&](auto fam) {
+    using Fam = typename decltype(fam)::type;
+    const std::string family = "laws/" + std::string(Fam::name);
+    for_each_type(typename catalog::blocks_of<Fam>::type{},
+                  [&](auto e) { f(row<typename decltype(e)::type, false>(family, sep)); });
+  });
+}
+
+// f(cli name, type name, header, what, nq, nv, nu) for every robot model.
+template <class F>
+void for_each_model(F&& f) {
+  std::apply(
+      [&](auto... e) {
+        (f(decltype(e)::name, type_name<typename decltype(e)::model>(), decltype(e)::header, decltype(e)::description,
+           decltype(e)::model::nq, decltype(e)::model::nv, decltype(e)::model::nu),
+         ...);
+      },
+      RobotCatalog{});
+}
+
+void print_markdown() {
+  std::printf("| block | family | header | what | direct feedthrough | inputs | outputs |\n"
+              "|---|---|---|---|---|---|---|\n");
+  for_each_row("<br>", [](const Row& r) {
+    std::printf("| `%s` | %s | `%s` | %s | %s | %s | %s |\n", r.name.c_str(), r.family.c_str(), r.header.c_str(),
+                r.what.c_str(), r.feedthrough.c_str(), cell(r.inputs).c_str(), cell(r.outputs).c_str());
+  });
+  std::printf("\n| robot | model | header | what | nq | nv | nu |\n|---|---|---|---|---|---|---|\n");
+  for_each_model([](const std::string& cli_name, const std::string& type, std::string_view header,
+                    std::string_view what, int nq, int nv, int nu) {
+    std::printf("| `%s` | `%s` | `%s` | %s | %d | %d | %d |\n", cli_name.c_str(), type.c_str(),
+                std::string(header).c_str(), std::string(what).c_str(), nq, nv, nu);
+  });
+}
+
+void print_text() {
+  for_each_row("\n       ", [](const Row& r) {
+    std::printf("%s  (%s, %s): %s\n  direct feedthrough: %s\n  in   %s\n  out  %s\n", r.name.c_str(),
+                r.family.c_str(), r.header.c_str(), r.what.c_str(), r.feedthrough.c_str(), r.inputs.c_str(),
+                r.outputs.c_str());
+  });
+  std::printf("\nrobot models (monopod inspect ROBOT, balance-point ROBOT):\n");
+  for_each_model([](const std::string& cli_name, const std::string& type, std::string_view header,
+                    std::string_view what, int nq, int nv, int nu) {
+    std::printf("%s  (%s, %s): %s\n  nq %d, nv %d, nu %d\n", cli_name.c_str(), type.c_str(), std::string(header).c_str(),
+                std::string(what).c_str(), nq, nv, nu);
+  });
 }
 
 }  // namespace
 
 void add_blocks(CLI::App& app) {
   auto markdown = std::make_shared<bool>(false);
-  auto* cmd = app.add_subcommand("blocks", "List every block and plant with its ports (names, sizes, units)");
-  cmd->add_flag("--markdown", *markdown, "Print the table as Markdown (the README's block list)");
+  auto* cmd = app.add_subcommand("blocks", "List every block, plant and robot model with its ports (names, sizes, units)");
+  cmd->add_flag("--markdown", *markdown, "Print the tables as Markdown (the README's block list)");
   cmd->callback([markdown] {
-    if (*markdown) {
-      std::printf("| block | header | what | inputs | outputs |\n|---|---|---|---|---|\n");
-      catalog([](auto e) {
-        using B = typename decltype(e)::type;
-        std::printf("| `%s` | `%s` | %s | %s | %s |\n", std::string(e.name).c_str(), std::string(e.header).c_str(),
-                    std::string(e.what).c_str(), cell(ports_text(typename B::inputs{}, "<br>")).c_str(),
-                    cell(ports_text(typename B::outputs{}, "<br>")).c_str());
-      });
-      return;
-    }
-    catalog([](auto e) {
-      using B = typename decltype(e)::type;
-      std::printf("%s  (%s): %s\n  in   %s\n  out  %s\n", std::string(e.name).c_str(), std::string(e.header).c_str(),
-                  std::string(e.what).c_str(), ports_text(typename B::inputs{}, "\n       ").c_str(),
-                  ports_text(typename B::outputs{}, "\n       ").c_str());
-    });
+    if (*markdown)
+      print_markdown();
+    else
+      print_text();
   });
 }
 

@@ -1,74 +1,91 @@
-// The robots `inspect` and `balance-point` know: one entry per model, with its CLI name,
-// its parameter set and presets, and how to build it. The commands dispatch over this list
-// and read every size from the model (Model::nq, nv, fixed_dofs); a new robot is one entry
-// here and one type in the list.
+// The robots `inspect` and `balance-point` know: every robot model of the robots families'
+// catalogs (robots::families in <monopod/robots/robots.hpp>), named by its type in kebab
+// case (SpringyDip -> springy-dip) and described by its catalog entry. The commands dispatch
+// over this list and read every size from the model (Model::nq, nv, fixed_dofs). A model
+// added to a family's `models` list is a robot of the CLI: built as Model{params}, with its
+// parameter set's defaults as its one preset, unless robot_cli<Model> below says otherwise.
 #pragma once
 
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <tuple>
+#include <type_traits>
 #include <vector>
 
-#include <monopod/robots/slip/active_slip.hpp>
-#include <monopod/robots/frank/frank.hpp>
-#include <monopod/robots/dip/presets.hpp>
-#include <monopod/robots/dip/rigid_dip.hpp>
-#include <monopod/robots/dip/springy_dip.hpp>
-#include <monopod/robots/dip/static_balance.hpp>
+#include <monopod/robots/robots.hpp>
+
+#include "catalog_names.hpp"
 
 namespace monopod::cli {
 
-struct SpringyDipEntry {
-  static constexpr std::string_view name = "springy-dip";
-  static constexpr std::string_view description = "springy double inverted pendulum (ICRA 2021, Fig. 1)";
-  using params = robots::SpringyDipParams<double>;
-  using model = robots::SpringyDip<double>;
-  static model make(const params& p) { return model{p}; }
+// What the CLI adds to a model: how to build it from its parameters and the name of its
+// one preset (the parameter set's defaults). The DIP family instead shares robots::presets
+// (icra2021, hosm, hosm-failed: dip_presets, read by robot_options.cpp).
+template <class Model>
+struct robot_cli {
+  using params = std::remove_cvref_t<decltype(std::declval<const Model&>().params())>;
+  static constexpr bool dip_presets = false;
+  static constexpr std::string_view preset_name = "default";
+  static Model make(const params& p) { return Model{p}; }
 };
-
+template <>
+struct robot_cli<robots::SpringyDip<double>> {
+  using params = robots::SpringyDipParams<double>;
+  static constexpr bool dip_presets = true;
+  static robots::SpringyDip<double> make(const params& p) { return robots::SpringyDip<double>{p}; }
+};
 // The rigid leg of the ICRA paper: joint 2 locked where the springy robot balances at qa = 0.
-struct RigidDipEntry {
-  static constexpr std::string_view name = "rigid-dip";
-  static constexpr std::string_view description =
-      "the same robot with the leg spring locked at its static balance for qa = 0 (ICRA 2021, Sec. III)";
+template <>
+struct robot_cli<robots::RigidDip<double>> {
   using params = robots::SpringyDipParams<double>;
-  using model = robots::RigidDip<double>;
-  static model make(const params& p) {
+  static constexpr bool dip_presets = true;
+  static robots::RigidDip<double> make(const params& p) {
     const robots::SpringyDip<double> springy{p};
-    return model{springy, robots::balance_point(springy, 0.0, robots::Angle::relative).q(1)};
+    return robots::RigidDip<double>{springy, robots::balance_point(springy, 0.0, robots::Angle::relative).q(1)};
   }
 };
-
-// FRANK, the series-elastic hopper (Terry, Piovan & Byl, Table I): q = (x, y, theta, phi, L, La).
-struct FrankEntry {
-  static constexpr std::string_view name = "frank";
-  static constexpr std::string_view description =
-      "FRANK, the series-elastic hopper (Terry, Piovan & Byl, Fig. 1, Table I); q = (x, y, theta, phi, L, La)";
+template <>
+struct robot_cli<robots::Frank<double>> {
   using params = robots::FrankParams;
-  using model = robots::Frank<double>;
-  static params preset(std::string_view name) {
-    if (name.empty() || name == "table1") return params{};
-    throw std::invalid_argument("unknown preset '" + std::string(name) + "' for frank, accepted: table1");
-  }
-  static model make(const params& p) { return model{p}; }
+  static constexpr bool dip_presets = false;
+  static constexpr std::string_view preset_name = "table1";  // the paper's Table I
+  static robots::Frank<double> make(const params& p) { return robots::Frank<double>{p}; }
 };
-
-// The active SLIP (Terry, Piovan & Byl, eqs. 1-2) in stance: q = (theta, L) about the foot.
-struct ActiveSlipEntry {
-  static constexpr std::string_view name = "active-slip";
-  static constexpr std::string_view description =
-      "the active SLIP (Terry, Piovan & Byl, eqs. 1-2) in stance, FRANK's mB, K, l0; q = (theta, L) about the foot";
+template <>
+struct robot_cli<robots::ActiveSlip<double>> {
   using params = robots::ActiveSlipParams;
-  using model = robots::ActiveSlip<double>;
-  static params preset(std::string_view name) {
-    if (name.empty() || name == "frank") return params{};
-    throw std::invalid_argument("unknown preset '" + std::string(name) + "' for active-slip, accepted: frank");
-  }
-  static model make(const params& p) { return model{p}; }
+  static constexpr bool dip_presets = false;
+  static constexpr std::string_view preset_name = "frank";  // FRANK's mB, K, l0
+  static robots::ActiveSlip<double> make(const params& p) { return robots::ActiveSlip<double>{p}; }
 };
 
-using RobotCatalog = std::tuple<SpringyDipEntry, RigidDipEntry, FrankEntry, ActiveSlipEntry>;
+// One robot of the CLI, from its catalog entry E.
+template <class E>
+struct RobotEntry {
+  using model = typename E::type;
+  using cli = robot_cli<model>;
+  using params = typename cli::params;
+  static inline const std::string name = kebab_case(short_name<model>());
+  static constexpr std::string_view description = E::what;
+  static constexpr std::string_view header = E::header;
+  static model make(const params& p) { return cli::make(p); }
+  static params preset(std::string_view preset)
+    requires(!cli::dip_presets)
+  {
+    if (preset.empty() || preset == cli::preset_name) return params{};
+    throw std::invalid_argument("unknown preset '" + std::string(preset) + "' for " + name +
+                                ", accepted: " + std::string(cli::preset_name));
+  }
+};
+
+template <class List>
+struct robot_entries;
+template <class... E>
+struct robot_entries<type_list<E...>> {
+  using type = std::tuple<RobotEntry<E>...>;
+};
+using RobotCatalog = typename robot_entries<typename catalog::all_models<robots::families>::type>::type;
 
 inline std::vector<std::string> robot_names() {
   std::vector<std::string> names;

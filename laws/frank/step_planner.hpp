@@ -7,3 +7,13 @@
 #include <monopod/laws/frank/step_planner/leg_profile.hpp>
 #include <monopod/laws/frank/step_planner/body.hpp>
 #include <monopod/laws/frank/step_planner/planner.hpp>
+#include <monopod/catalog.hpp>
+
+namespace monopod::laws {
+// The family's catalog: every block of laws/frank/step_planner/.
+struct step_planner_family {
+  static constexpr std::string_view name = "frank/step_planner";
+  using blocks = type_list<catalog::entry<StepPlannerBlock, "laws/frank/step_planner/planner.hpp",
+                                          "the step-length planner: at each take-off, u~ and the leg reference">>;
+};
+}  // namespace monopod::laws

@@ -131,6 +131,28 @@ add_test(NAME readme:block_list_is_generated
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DREADME=${PROJECT_SOURCE_DIR}/README.md -DOUT=${out}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_blocks.cmake)
 set_tests_properties(readme:block_list_is_generated PROPERTIES LABELS unit)
+# Every block, plant and robot model of laws/ and robots/ is in its family's type list, with
+# the header that defines it (catalog_headers.cmake) ...
+add_test(NAME cli:catalog_every_header_is_listed
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DROOT=${PROJECT_SOURCE_DIR}
+                 -DINCLUDE=${PROJECT_SOURCE_DIR}/include/monopod -P ${CMAKE_CURRENT_SOURCE_DIR}/catalog_headers.cmake)
+set_tests_properties(cli:catalog_every_header_is_listed PROPERTIES LABELS unit)
+# ... and a block header that no list names fails it, naming the header and the type.
+set(unlisted ${CMAKE_CURRENT_BINARY_DIR}/catalog_unlisted)
+file(WRITE ${unlisted}/laws/balance/unlisted_gain.hpp
+     "#pragma once\nnamespace monopod::laws {\ntemplate <class S = double>\nstruct UnlistedGain {\n"
+     "  using scalar = S;\n  using inputs = signals<sig::u>;\n  using outputs = signals<sig::qa>;\n};\n}\n")
+add_test(NAME cli:catalog_unlisted_block_fails
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DROOT=${unlisted}
+                 -DINCLUDE=${PROJECT_SOURCE_DIR}/include/monopod -P ${CMAKE_CURRENT_SOURCE_DIR}/catalog_headers.cmake)
+set_tests_properties(cli:catalog_unlisted_block_fails PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "laws/balance/unlisted_gain.hpp defines UnlistedGain \\(a block or plant\\), which is in no family's list")
+# The README's layout tree is made from the catalogs and the scenario list, and every
+# top-level folder is in its Layout section (readme_layout.cmake).
+add_test(NAME readme:layout_is_generated
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${out}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_layout.cmake)
+set_tests_properties(readme:layout_is_generated PROPERTIES LABELS unit)
 
 # The CLI tests check the runs, not the figures: no report.html (tests/browser checks it).
 get_property(cli_tests DIRECTORY PROPERTY TESTS)

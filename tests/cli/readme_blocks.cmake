@@ -1,7 +1,7 @@
 # README.md's block list is `monopod blocks --markdown`, verbatim, between its markers: the
 # ports come from the blocks' declarations, so a port added, renamed or resized in the code
 # fails this test until the README is regenerated:
-#   monopod blocks --markdown   (paste between the markers)
+#   cmake -DCLI=build/bin/monopod -DREADME=README.md -DWRITE=ON -P tests/cli/readme_blocks.cmake
 execute_process(COMMAND ${CLI} blocks --markdown OUTPUT_VARIABLE table RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "monopod blocks --markdown failed (${rc}): ${err}")
@@ -20,6 +20,13 @@ math(EXPR count "${stop} - ${from}")
 string(SUBSTRING "${readme}" ${from} ${count} section)
 string(STRIP "${section}" section)
 string(STRIP "${table}" table)
+if(WRITE)
+  string(SUBSTRING "${readme}" 0 ${from} head)
+  string(SUBSTRING "${readme}" ${stop} -1 tail)
+  file(WRITE ${README} "${head}${table}\n${tail}")
+  message(STATUS "README.md's block list written")
+  return()
+endif()
 if(NOT section STREQUAL table)
   file(WRITE ${OUT}/blocks.md "${table}\n")
   message(FATAL_ERROR "README.md's block list differs from `monopod blocks --markdown` (written to ${OUT}/blocks.md): "
