@@ -7,6 +7,7 @@
 # `static constexpr int nq = <number>` (a robot model). The catalog is `monopod blocks
 # --markdown`: a row's first backquoted cell is the type (the robot table's second), the
 # header is the third cell.
+cmake_minimum_required(VERSION 3.20)  # IN_LIST, string(REPEAT)
 # -DCLI=<monopod> -DROOT=<folder holding laws/ and robots/ to scan> -DINCLUDE=<include/monopod>
 execute_process(COMMAND ${CLI} blocks --markdown OUTPUT_VARIABLE table RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

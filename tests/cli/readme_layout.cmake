@@ -5,15 +5,16 @@
 # source tree is described in the "## Layout" section (a line starting with "    NAME/").
 # Regenerate (1) with
 #   cmake -DCLI=build/bin/monopod -DSRC=. -DWRITE=ON -P tests/cli/readme_layout.cmake
+cmake_minimum_required(VERSION 3.20)  # IN_LIST, string(REPEAT)
 # -DCLI=<monopod> -DSRC=<source tree> [-DOUT=<folder for the expected section>] [-DWRITE=ON]
 set(README ${SRC}/README.md)
 set(width 96)
-set(column 28)
+set(column 34)
 
-# "    NAME" padded to the column, then the words, wrapped at the width.
+# "      NAME" padded to the column, then the words, wrapped at the width.
 function(tree_line out_var name text)
-  string(LENGTH "    ${name}" len)
-  set(line "    ${name}")
+  string(LENGTH "      ${name}" len)
+  set(line "      ${name}")
   if(len GREATER_EQUAL column)
     string(APPEND line " ")
   else()
@@ -100,30 +101,31 @@ foreach(line IN LISTS lines)
   endif()
 endforeach()
 
+# A folder, then one line per header: its types. Folders and headers in alphabetical order.
+list(SORT folders)
 set(section "")
 foreach(folder IN LISTS folders)
   string(MAKE_C_IDENTIFIER "${folder}" fkey)
-  set(text "")
-  foreach(file IN LISTS files_${fkey})
+  string(APPEND section "    ${folder}/\n")
+  set(files ${files_${fkey}})
+  list(SORT files)
+  foreach(file IN LISTS files)
     string(MAKE_C_IDENTIFIER "${folder}/${file}" hkey)
     list(JOIN types_${hkey} ", " types)
-    if(NOT text STREQUAL "")
-      string(APPEND text "; ")
-    endif()
-    string(APPEND text "${file}: ${types}")
+    tree_line(entry "${file}" "${types}")
+    string(APPEND section "${entry}")
   endforeach()
-  tree_line(entry "${folder}/" "${text}")
-  string(APPEND section "${entry}")
 endforeach()
 
 # The scenarios, one folder each (scenario_folders.cmake checks the folders).
+string(APPEND section "    scenarios/\n")
 string(REPLACE "\n" ";" list_lines "${listing}")
 foreach(line IN LISTS list_lines)
   if(line MATCHES "^([a-z0-9-]+) +(.*)$")
     set(s ${CMAKE_MATCH_1})
     string(STRIP "${CMAKE_MATCH_2}" what)
     string(REPLACE "-" "_" folder ${s})
-    tree_line(entry "scenarios/${folder}/" "${s}: ${what}")
+    tree_line(entry "${folder}/" "${s}: ${what}")
     string(APPEND section "${entry}")
   endif()
 endforeach()
