@@ -70,6 +70,16 @@ struct RobotEntry {
   static constexpr std::string_view description = E::what;
   static constexpr std::string_view header = E::header;
   static model make(const params& p) { return cli::make(p); }
+  // The presets --preset accepts for this robot, the first its default.
+  static std::string presets() {
+    if constexpr (cli::dip_presets) {
+      std::string s;
+      for (const auto n : robots::presets::names) s += (s.empty() ? "" : ", ") + std::string(n);
+      return s;
+    } else {
+      return std::string(cli::preset_name);
+    }
+  }
   static params preset(std::string_view preset)
     requires(!cli::dip_presets)
   {
@@ -91,6 +101,14 @@ inline std::vector<std::string> robot_names() {
   std::vector<std::string> names;
   std::apply([&](auto... e) { (names.emplace_back(decltype(e)::name), ...); }, RobotCatalog{});
   return names;
+}
+
+// "springy-dip: icra2021, hosm, hosm-failed; ...; frank: table1": each robot's presets.
+inline std::string robot_presets() {
+  std::string s;
+  std::apply([&](auto... e) { ((s += (s.empty() ? "" : "; ") + decltype(e)::name + ": " + decltype(e)::presets()), ...); },
+             RobotCatalog{});
+  return s;
 }
 
 // Calls f(Entry{}) for the entry called `name` (the CLI has checked that one is).

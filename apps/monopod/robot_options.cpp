@@ -13,8 +13,7 @@ void add_robot_options(CLI::App* cmd, RobotOptions& options) {
   std::string names;
   for (const auto& n : robot_names()) names += (names.empty() ? "" : ", ") + n;
   cmd->add_option("robot", options.robot, "Robot model: " + names)->required()->check(CLI::IsMember(robot_names()));
-  cmd->add_option("--preset", options.preset,
-                  "Parameter set (default: the robot's own): icra2021, hosm, hosm-failed (DIP family); table1 (frank)");
+  cmd->add_option("--preset", options.preset, "Parameter set (default: the robot's first): " + robot_presets());
   cmd->add_option("--set", options.sets, "Override a parameter, NAME=VALUE (repeatable)")->take_all();
 }
 

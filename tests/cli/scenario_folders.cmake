@@ -6,6 +6,7 @@
 # Regenerate with: for s in $(monopod list | grep -o '^[a-z0-9-]*'); do
 #   monopod run $s --print-config > scenarios/$(echo $s | tr - _)/config.toml; done
 # -DCLI=<monopod> -DDIR=<scenarios>
+cmake_minimum_required(VERSION 3.20)  # IN_LIST
 execute_process(COMMAND ${CLI} list OUTPUT_VARIABLE listing)
 string(REPLACE "\n" ";" lines "${listing}")
 set(listed "")
