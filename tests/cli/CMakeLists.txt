@@ -147,6 +147,12 @@ add_test(NAME cli:catalog_unlisted_block_fails
                  -DINCLUDE=${PROJECT_SOURCE_DIR}/include/monopod -P ${CMAKE_CURRENT_SOURCE_DIR}/catalog_headers.cmake)
 set_tests_properties(cli:catalog_unlisted_block_fails PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "laws/balance/unlisted_gain.hpp defines UnlistedGain \\(a block or plant\\),[ \n]+which is in no family's list")
+# ... and so does a row that names a header which does not define its type.
+add_test(NAME cli:catalog_moved_header_fails
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DROOT=${PROJECT_SOURCE_DIR}
+                 -DINCLUDE=${PROJECT_SOURCE_DIR}/include/monopod -DOUT=${out}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/catalog_moved_header.cmake)
+set_tests_properties(cli:catalog_moved_header_fails PROPERTIES LABELS unit)
 # The README's layout tree is made from the catalogs and the scenario list, and every
 # top-level folder is in its Layout section (readme_layout.cmake).
 add_test(NAME readme:layout_is_generated

@@ -9,9 +9,14 @@
 # header is the third cell.
 cmake_minimum_required(VERSION 3.20)  # IN_LIST, string(REPEAT)
 # -DCLI=<monopod> -DROOT=<folder holding laws/ and robots/ to scan> -DINCLUDE=<include/monopod>
-execute_process(COMMAND ${CLI} blocks --markdown OUTPUT_VARIABLE table RESULT_VARIABLE rc ERROR_VARIABLE err)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "monopod blocks --markdown failed (${rc}): ${err}")
+# [-DTABLE=<file>: check that Markdown instead of the CLI's (catalog_moved_header.cmake)]
+if(TABLE)
+  file(READ ${TABLE} table)
+else()
+  execute_process(COMMAND ${CLI} blocks --markdown OUTPUT_VARIABLE table RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "monopod blocks --markdown failed (${rc}): ${err}")
+  endif()
 endif()
 
 # The catalog's rows as NAME@HEADER (NAME without template arguments).
