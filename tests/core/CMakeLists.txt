@@ -1,11 +1,11 @@
 # The core: composition, the closed-loop runner, hybrid events, renaming, the Controller,
 # signal parts, whole-file writes (label unit), and the allocation checks (label alloc).
-monopod_test(NAME core
+monopod_test(NAME core_unit
              SOURCES test_compose.cpp test_closed_loop.cpp test_hybrid.cpp test_rename_controller.cpp
                      test_write_whole_file.cpp test_signal_parts.cpp
              LABEL unit)
 monopod_test(NAME core_alloc SOURCES test_closed_loop_alloc.cpp test_alloc_guard.cpp LABEL alloc)
-foreach(t core core_alloc)
+foreach(t core_unit core_alloc)
   target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 endforeach()
 # Eigen's own heap check must abort a Release build that allocates (WILL_FAIL).

@@ -1,9 +1,9 @@
 # Faults in the hot loop: bad sensor values, singular configurations, integrator
 # divergence, observer and FRANK faults, with floating-point traps on (label fault).
-monopod_test(NAME fault
+monopod_test(NAME fault_hot_loop
              SOURCES test_sensor_faults.cpp test_integrator_divergence.cpp test_observer_faults.cpp test_frank_faults.cpp
              LABEL fault)
-target_include_directories(fault PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_include_directories(fault_hot_loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 monopod_test(NAME fault_soak SOURCES test_soak.cpp LABEL soak)
 if(NOT TARGET fault_soak)
   return()  # not in the sanitizer build

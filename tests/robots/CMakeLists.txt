@@ -2,7 +2,7 @@
 # model concept and the generic contact plant, dual numbers through the models, state
 # column names, FRANK (model, energies, impact maps, the hybrid plant) and the active SLIP
 # (eqs. 1-2: H and C against the Lagrangian, energy, eq. 13, flight) (label unit).
-monopod_test(NAME robots
+monopod_test(NAME robots_unit
              SOURCES test_springy_dip.cpp test_rigid_and_params.cpp test_static_balance.cpp test_model.cpp
                      test_dual.cpp test_state_columns.cpp test_frank.cpp test_frank_plant.cpp test_active_slip.cpp
              LABEL unit)
