@@ -81,6 +81,42 @@ class HipPfl {
     kappa = g * mB * l1 * Jth / det;
   }
 
+  // The stance's (theta, phi) rows linearised about a stance trajectory: small theta, phi,
+  // theta', phi' with L, L', L'' of the trajectory (the leg's, prescribed by HOPFL) held at
+  // their values. The rows of robots/frank/frank.hpp with the foot pinned,
+  //   J_th theta'' + c_tp c phi'' + C_theta = -N Kt u,  c_tp c theta'' + J_ph phi'' + mB l1 s_tp L'' + C_phi = N Kt u,
+  // give, to first order (s_tp = theta - phi, c_tp = 1; L'' and L' are zeroth order, so
+  // mB l1 s_tp L'' and the 2 L' theta' products are first-order terms, not higher-order ones),
+  //   theta'' = A_th theta + B_th theta' + Omega_theta u + Xi (phi - theta)
+  //   phi''   = A_ph theta + B_ph theta' + Omega_phi u + Kp (phi - theta)
+  // with a = ml d + mB L, G = g + L'' (the hip's acceleration along the leg adds to gravity):
+  //   A_th = g (a J_ph - c mB l1)/det,  B_th = -2 mB L' (L J_ph - c l1)/det,  Xi = -G mB l1 c/det,
+  //   A_ph = g (J_th mB l1 - c a)/det,  B_ph = -2 mB L' (J_th l1 - c L)/det,  Kp = G mB l1 J_th/det.
+  // Without leg mass (ml = Jl = 0) A_th = g/L and B_th = -2 L'/L (the SLIP's, eq. 2) and
+  // A_ph = B_ph = 0. With L'' = 0, Xi and Kp are `coefficients`' xi and kappa: the reduction
+  // at rest, which eq. (19) uses. Checked against a finite-difference linearisation of the
+  // model (laws_frank_step_planner).
+  struct StanceLinearisation {
+    double A_th = 0, B_th = 0, Xi = 0, Om_th = 0, A_ph = 0, B_ph = 0, Kp = 0, Om_ph = 0;
+  };
+  StanceLinearisation linearisation(double L, double dL, double ddL) const {
+    const auto& r = jets_.model().params();
+    const double Jth = r.ml * r.d_leg * r.d_leg + r.Jl + r.mB * L * L;
+    const double Jph = r.mB * r.l1 * r.l1 + r.JB;
+    const double c = r.mB * L * r.l1, a = r.ml * r.d_leg + r.mB * L;
+    const double det = Jth * Jph - c * c, nkt = r.N * r.Kt, G = r.g + ddL;
+    StanceLinearisation o;
+    o.A_th = r.g * (a * Jph - c * r.mB * r.l1) / det;
+    o.B_th = -2.0 * r.mB * dL * (L * Jph - c * r.l1) / det;
+    o.Xi = -G * r.mB * r.l1 * c / det;
+    o.Om_th = -nkt * (Jph + c) / det;
+    o.A_ph = r.g * (Jth * r.mB * r.l1 - c * a) / det;
+    o.B_ph = -2.0 * r.mB * dL * (Jth * r.l1 - c * L) / det;
+    o.Kp = G * r.mB * r.l1 * Jth / det;
+    o.Om_ph = nkt * (Jth + c) / det;
+    return o;
+  }
+
   // Eq. (19), scalar-generic so that it can be evaluated on dual-number jets. u_tilde0
   // replaces the parameter u~0 (a planner's per-hop value; laws/frank/step_planner/planner.hpp).
   template <class T>

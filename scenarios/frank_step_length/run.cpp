@@ -130,18 +130,12 @@ void write_approx(const RunResult& r, const scenarios::FrankStepLengthParams& o,
   s.v = a->x_after.segment<6>(6);
   laws::StanceBodyApprox<16> body;
   pred.predict(s, p.result.plan, &body);
-  const laws::SlipLegProfile prof{o.robot.l0, o.profile, s.v(F::iL), p.result.plan};
-  std::array<laws::FrankStepPredictor::Series, laws::SlipLegProfile::max_pieces> series;
-  prof.angle_series(s.q(F::itheta), s.v(F::itheta), p.result.plan.u_tilde, o.robot.g, laws::SlipLegProfile::max_pieces - 1, series);
   const laws::FlightBodyConstants fb{o.robot};
   sim::write_whole_file(file, [&](std::ostream& f) {
     f << "t [s],phase [-],theta_approx [rad],phi_approx [rad]\n";
     f.precision(10);
-    for (std::size_t i = 0; i < body.t.size(); ++i) {
-      double th, dth;
-      prof.angle(series, body.t[i], th, dth);
-      f << a->t + body.t[i] << ",stance," << th << ',' << body.phi[i] << '\n';
-    }
+    for (std::size_t i = 0; i < body.t.size(); ++i)
+      f << a->t + body.t[i] << ",stance," << body.theta[i] << ',' << body.phi[i] << '\n';
     const double t_end = c ? c->t : b->t + 0.3;
     const Vec6 q0 = b->x_after.head<6>(), v0 = b->x_after.segment<6>(6);
     for (const auto& w : r.rows)

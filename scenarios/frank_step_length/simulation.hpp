@@ -423,13 +423,7 @@ inline ApproxErrors body_errors(const RunResult& r, const FrankStepLengthParams&
     const double th_sim = b->x_before(F::itheta), ph_sim = b->x_before(F::iphi);
     out.planner_stance = std::max({out.planner_stance, std::abs(pr.phi_to - ph_sim), std::abs(pr.theta_to - th_sim)});
     out.eq21 = std::max(out.eq21, std::abs(body.phi.back() - ph_sim));
-    const laws::SlipLegProfile prof{o.robot.l0, o.profile, s.v(F::iL), p.result.plan};
-    const double T = prof.takeoff_time();
-    std::array<laws::FrankStepPredictor::Series, laws::SlipLegProfile::max_pieces> series;
-    prof.angle_series(s.q(F::itheta), s.v(F::itheta), p.result.plan.u_tilde, o.robot.g, prof.piece_at(T), series);
-    double th, dth;
-    prof.angle(series, T, th, dth);
-    out.theta_series = std::max(out.theta_series, std::abs(th - th_sim));
+    out.theta_series = std::max(out.theta_series, std::abs(body.theta.back() - th_sim));
   }
   return out;
 }

@@ -314,3 +314,146 @@ TEST_CASE("BodyTrim: integral of the body angle into u~0, bounded, held on a bad
   CHECK(get<sig::u_tilde>(out) == 5.0);
   CHECK(any(get<sig::trim_status>(out)));
 }
+
+namespace {
+// (theta'', phi'') of the model's stance rows (the 6x6 H and C, foot pinned) with L, L', L''
+// prescribed and the hip current u [A] given: open loop, no small-angle step.
+Eigen::Vector2d stance_rows_accel(const F& robot, const Eigen::Matrix<double, 5, 1>& x, double L, double dL, double ddL) {
+  const auto& r = robot.params();
+  Vec6 q, v;
+  q << 0.0, 0.0, x(0), x(1), L, 0.0;
+  v << 0.0, 0.0, x(2), x(3), dL, 0.0;
+  const auto H = robot.mass_matrix(q);
+  const auto C = robot.bias(q, v);
+  const double nkt = r.N * r.Kt;
+  const double b0 = -nkt * x(4) - C(F::itheta) - H(F::itheta, F::iL) * ddL;
+  const double b1 = nkt * x(4) - C(F::iphi) - H(F::iphi, F::iL) * ddL;
+  const double a = H(2, 2), b = H(2, 3), d = H(3, 3), det = a * d - b * b;
+  return {(d * b0 - b * b1) / det, (a * b1 - b * b0) / det};
+}
+// The Jacobian of stance_rows_accel in (theta, phi, theta', phi', u) at 0, central differences.
+Eigen::Matrix<double, 2, 5> stance_rows_jacobian(const F& robot, double L, double dL, double ddL) {
+  Eigen::Matrix<double, 2, 5> J;
+  for (int j = 0; j < 5; ++j) {
+    const double h = j == 4 ? 1e-4 : 1e-6;
+    Eigen::Matrix<double, 5, 1> xp = Eigen::Matrix<double, 5, 1>::Zero(), xm = xp;
+    xp(j) = h;
+    xm(j) = -h;
+    J.col(j) = (stance_rows_accel(robot, xp, L, dL, ddL) - stance_rows_accel(robot, xm, L, dL, ddL)) / (2 * h);
+  }
+  return J;
+}
+Eigen::Matrix<double, 2, 5> derived_jacobian(const laws::HipPfl::StanceLinearisation& s) {
+  Eigen::Matrix<double, 2, 5> J;
+  J << s.A_th - s.Xi, s.Xi, s.B_th, 0.0, s.Om_th, s.A_ph - s.Kp, s.Kp, s.B_ph, 0.0, s.Om_ph;
+  return J;
+}
+}  // namespace
+
+// Eqs. (17)-(18) derived again: HipPfl::linearisation against a central-difference
+// linearisation of the model's stance rows (L, L', L'' held: the leg on its planned path) about
+// theta = phi = 0. Entry by entry to 1e-6 of the row's scale; the reduction at rest (g in xi and
+// kappa: HipPfl::coefficients, what eq. 19 uses) fails the same check by a factor g/(g + L'').
+TEST_CASE("eqs. (17)-(18): the stance linearisation against finite differences of the model") {
+  const robots::FrankParams r;
+  const F robot{r};
+  const laws::HipPfl hip{r, printed_hip()};
+  double worst = 0, worst_rest = 0;
+  for (double L : {0.44, 0.49, 0.54})
+    for (double dL : {-1.3, 0.0, 0.9})
+      for (double ddL : {0.0, 12.0, 30.0}) {
+        const auto lin = hip.linearisation(L, dL, ddL);
+        const Eigen::Matrix<double, 2, 5> fd = stance_rows_jacobian(robot, L, dL, ddL), J = derived_jacobian(lin);
+        for (int i = 0; i < 2; ++i) {
+          const double scale = fd.row(i).cwiseAbs().maxCoeff();
+          const double e = (J.row(i) - fd.row(i)).cwiseAbs().maxCoeff() / scale;
+          CHECK(e < 1e-6);
+          worst = std::max(worst, e);
+        }
+        // the reduction at rest
+        double om, xi, omp, ka;
+        hip.coefficients(L, om, xi, omp, ka);
+        CHECK(std::abs(om - lin.Om_th) < 1e-12 * std::abs(om));
+        CHECK(std::abs(omp - lin.Om_ph) < 1e-12 * std::abs(omp));
+        const double k_rest = std::abs(ka - fd(1, 1)) / std::abs(fd(1, 1)), x_rest = std::abs(xi - fd(0, 1)) / std::abs(fd(0, 1));
+        if (ddL == 0.0) {
+          CHECK(k_rest < 1e-6);
+          CHECK(x_rest < 1e-6);
+        } else {
+          CHECK(k_rest > 0.5);  // 12 m/s^2 beside g: kappa and xi are off by more than half
+          CHECK(x_rest > 0.5);
+          worst_rest = std::max({worst_rest, k_rest, x_rest});
+        }
+      }
+  MESSAGE("derived vs finite differences: worst " << worst << " of the row's scale; the reduction at rest off by up to "
+                                                  << worst_rest << " (relative) where L'' != 0");
+  // without leg mass the leg rows are the SLIP's (eq. 2) and the body's own terms vanish
+  robots::FrankParams r0 = r;
+  r0.ml = 1e-12;
+  r0.Jl = 1e-12;
+  const laws::HipPfl hip0{r0, printed_hip()};
+  const auto s = hip0.linearisation(0.5, -1.0, 10.0);
+  CHECK(std::abs(s.A_th - r.g / 0.5) < 1e-9);
+  CHECK(std::abs(s.B_th - 2.0 * 1.0 / 0.5) < 1e-9);
+  CHECK(std::abs(s.A_ph) < 1e-9);
+  CHECK(std::abs(s.B_ph) < 1e-9);
+  CHECK(std::abs(s.Kp + 0.5 / r.l1 * s.Xi) < 1e-9 * std::abs(s.Kp));  // eq. (18)'s -(L/l1) xi
+}
+
+// Eq. (21) evaluated as the paper does (two passes: phi = phi0, integrate twice, evaluate again
+// on that guess, integrate twice) against eq. (21) integrated exactly (RK4 on the 16-interval
+// grid, itself checked against 1024 intervals), along a planned stance with the series' theta.
+TEST_CASE("eq. (21): the paper's two passes against the integrated equation") {
+  const robots::FrankParams r;
+  const laws::HipPfl hip{r, printed_hip()};
+  const laws::SlipProfileParams pp;
+  double worst_pass2[2] = {0, 0}, worst_quad = 0, worst_conv = 0, worst_rk = 0;
+  int n = 0;
+  for (double Ltd : {-0.8, -1.2})
+    for (double ut : {-6.0, 0.0, 6.0})
+      for (double th0 : {-0.08, -0.04})
+        for (double ph0 : {-0.01, 0.015}) {
+          const laws::SlipPlan plan{0.02, 0.08, ut};
+          const laws::SlipLegProfile prof{r.l0, pp, Ltd, plan};
+          const double T = prof.takeoff_time();
+          std::array<laws::SlipSeries<1>, laws::SlipLegProfile::max_pieces> series;
+          prof.angle_series(th0, 1.0, ut, r.g, prof.piece_at(T), series);
+          const auto theta_at = [&](double tau, double& a, double& da) { prof.angle(series, tau, a, da); };
+          const auto leg_at = [&](double tau) { return prof.at(tau); };
+          for (int variant = 0; variant < 2; ++variant) {
+            laws::StanceApproxOptions o;
+            o.leg_acceleration = o.leg_mass_terms = variant == 1;  // 0: eq. (21) as derived at rest
+            laws::StanceBodyApprox<16> exact, two, six, ten;
+            laws::StanceBodyApprox<1024> fine;
+            o.evaluations = 0;
+            exact.solve(hip, T, ph0, 0.2, ut, theta_at, leg_at, o);
+            fine.solve(hip, T, ph0, 0.2, ut, theta_at, leg_at, o);
+            o.evaluations = 2;
+            two.solve(hip, T, ph0, 0.2, ut, theta_at, leg_at, o);
+            o.evaluations = 6;
+            six.solve(hip, T, ph0, 0.2, ut, theta_at, leg_at, o);
+            o.evaluations = 10;
+            ten.solve(hip, T, ph0, 0.2, ut, theta_at, leg_at, o);
+            worst_rk = std::max({worst_rk, std::abs(exact.phi.back() - fine.phi.back()),
+                                 std::abs(exact.theta.back() - fine.theta.back())});
+            worst_pass2[variant] = std::max(worst_pass2[variant], std::abs(two.phi.back() - exact.phi.back()));
+            // the passes converge (Picard) to the trapezoidal solution of the grid, which is
+            // within the grid's quadrature error of the exact one
+            worst_conv = std::max(worst_conv, std::abs(six.phi.back() - ten.phi.back()));
+            worst_quad = std::max(worst_quad, std::abs(ten.phi.back() - fine.phi.back()));
+          }
+          ++n;
+        }
+  MESSAGE(n << " stances: phi at take-off, two passes vs integrated: " << worst_pass2[0] * 180 / M_PI
+            << " deg (coefficients at rest), " << worst_pass2[1] * 180 / M_PI
+            << " deg (linearised about the trajectory); 6 vs 10 passes " << worst_conv * 180 / M_PI
+            << " deg; 10 passes (the grid's trapezoidal solution) vs integrated " << worst_quad * 180 / M_PI
+            << " deg; RK4 16 vs 1024 intervals " << worst_rk * 180 / M_PI << " deg");
+  // RK4 on 16 intervals: L''' steps at the profile's corners (and theta at the series' pieces),
+  // which the grid does not resolve; 1e-4 rad is 0.006 deg
+  CHECK(worst_rk < 1e-4);
+  CHECK(worst_conv < 1e-6);
+  CHECK(worst_quad < 2e-3);
+  // what the paper's two passes leave grows with the body's term: g + L'' makes it 3-4 times g's
+  CHECK(worst_pass2[1] > 5 * worst_pass2[0]);
+}

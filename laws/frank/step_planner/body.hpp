@@ -59,33 +59,109 @@ struct FlightBodyConstants {
   }
 };
 
-// Eq. (21) on a fixed grid of M intervals, the paper's two evaluations.
+// What the stance approximation keeps (docs/modeling.md "FRANK: step-length control", where
+// each choice is measured against the full simulation).
+struct StanceApproxOptions {
+  // Eqs. (17)-(18) linearised about the stance trajectory: xi and kappa carry g + L''(t)
+  // (HipPfl::linearisation) instead of g (the reduction at rest). Eq. (19) keeps g: the law
+  // then leaves (Xi - xi)(phi - theta) on the leg, which enters theta through eq. (20).
+  bool leg_acceleration = true;
+  // The leg mass's share of the rows: theta'' = A_th theta + B_th theta' instead of the
+  // SLIP's g theta / L - 2 L' theta' / L, and eq. (18)'s A_ph theta + B_ph theta'.
+  bool leg_mass_terms = true;
+  // Passes of eq. (21) (the paper: 2, "two evaluations, four integrations"); 0: eq. (21)
+  // (with eq. 20's correction) integrated as the linear ODE it is, RK4 on the grid.
+  int evaluations = 0;
+};
+
+// Eq. (21) (and eq. 20's correction) on a fixed grid of M intervals. theta(t) = theta_SLIP(t)
+// + dtheta(t): theta_SLIP the series (eq. 12 with u~, eq. 20), dtheta what the hip law does
+// not cancel (zero when both options are off: the paper's eq. 20 as printed),
+//   dtheta'' = (g/L) dtheta - (2 L'/L) dtheta' + (A_th - g/L) theta + (B_th + 2 L'/L) theta' + (Xi - xi)(phi - theta)
+//   phi''    = (Omega_phi/Omega_theta) u~ + (Kp - xi Omega_phi/Omega_theta)(phi - theta) + A_ph theta + B_ph theta'
+// (xi, Omega_theta: eq. 19's; with the options off Kp = kappa and this is eq. 21 as derived:
+// the paper's -xi (L/l1 + Omega_phi/Omega_theta), kappa -> -(L/l1) xi without leg mass).
 template <int M = 16>
 struct StanceBodyApprox {
-  std::array<double, M + 1> t{}, phi{}, dphi{};
-  // theta_at(tau, theta, dtheta), leg_at(tau) -> L; hip: coefficients.
+  std::array<double, M + 1> t{}, phi{}, dphi{}, theta{}, dtheta{};
+  // theta_at(tau, theta, dtheta): the series; leg_at(tau) -> (L, L', L'', ...).
   template <class ThetaAt, class LegAt>
   void solve(const HipPfl& hip, double T, double phi0, double dphi0, double u_tilde, ThetaAt&& theta_at, LegAt&& leg_at,
-             int evaluations = 2) {
-    std::array<double, M + 1> a{}, b{}, th{};
-    for (int k = 0; k <= M; ++k) {
-      const double tk = T * k / M;
-      t[static_cast<std::size_t>(k)] = tk;
-      double om, xi, omp, ka, dth;
-      hip.coefficients(leg_at(tk), om, xi, omp, ka);
-      a[static_cast<std::size_t>(k)] = omp / om * u_tilde;
-      b[static_cast<std::size_t>(k)] = ka - xi * omp / om;
-      theta_at(tk, th[static_cast<std::size_t>(k)], dth);
-      phi[static_cast<std::size_t>(k)] = phi0;  // first evaluation: phi = phi0
-    }
+             const StanceApproxOptions& opt = {}) {
+    const double g = hip.jets().model().params().g;
+    const bool coupled = opt.leg_acceleration || opt.leg_mass_terms;
+    // The right-hand sides at one instant: (dtheta'', phi'') from (dtheta, dtheta', phi, phi').
+    struct Coef {
+      double ths = 0, dths = 0;        // the series
+      double a = 0, b = 0, Ath = 0, Bth = 0, Aph = 0, Bph = 0, Xr = 0, gl = 0, vl = 0;
+    };
+    const auto coef = [&](double tau) {
+      Coef c;
+      theta_at(tau, c.ths, c.dths);
+      const auto Lv = leg_at(tau);
+      const double L = Lv(0), dL = Lv(1), ddL = opt.leg_acceleration ? Lv(2) : 0.0;
+      const auto lin = hip.linearisation(L, dL, ddL);
+      double om, xi, omp, ka;
+      hip.coefficients(L, om, xi, omp, ka);  // eq. (19)'s
+      c.a = omp / om * u_tilde;
+      c.b = lin.Kp - xi * omp / om;
+      c.gl = g / L;
+      c.vl = -2.0 * dL / L;
+      if (opt.leg_mass_terms) {
+        c.Ath = lin.A_th - c.gl;
+        c.Bth = lin.B_th - c.vl;
+        c.Aph = lin.A_ph;
+        c.Bph = lin.B_ph;
+      }
+      c.Xr = lin.Xi - xi;
+      return c;
+    };
+    // y = (dtheta, phi, dtheta', phi')
+    const auto rhs = [&](const Coef& c, const Eigen::Vector4d& y) {
+      const double th = c.ths + y(0), dth = c.dths + y(2), d = y(1) - th;
+      const double ddth = coupled ? c.gl * y(0) + c.vl * y(2) + c.Ath * th + c.Bth * dth + c.Xr * d : 0.0;
+      return Eigen::Vector4d{y(2), y(3), ddth, c.a + c.b * d + c.Aph * th + c.Bph * dth};
+    };
     const double h = T / M;
-    for (int e = 0; e < evaluations; ++e) {
-      std::array<double, M + 1> rhs{};
-      for (std::size_t k = 0; k <= M; ++k) rhs[k] = a[k] + b[k] * (phi[k] - th[k]);
-      dphi[0] = dphi0;
-      for (std::size_t k = 1; k <= M; ++k) dphi[k] = dphi[k - 1] + 0.5 * h * (rhs[k - 1] + rhs[k]);
-      phi[0] = phi0;
-      for (std::size_t k = 1; k <= M; ++k) phi[k] = phi[k - 1] + 0.5 * h * (dphi[k - 1] + dphi[k]);
+    std::array<Coef, M + 1> cn{};
+    for (int k = 0; k <= M; ++k) {
+      t[static_cast<std::size_t>(k)] = T * k / M;
+      cn[static_cast<std::size_t>(k)] = coef(t[static_cast<std::size_t>(k)]);
+    }
+    std::array<Eigen::Vector4d, M + 1> y;
+    if (opt.evaluations <= 0) {
+      y[0] = Eigen::Vector4d{0.0, phi0, 0.0, dphi0};
+      for (std::size_t k = 0; k < static_cast<std::size_t>(M); ++k) {
+        const Coef cm = coef(t[k] + 0.5 * h);
+        const Eigen::Vector4d k1 = rhs(cn[k], y[k]);
+        const Eigen::Vector4d k2 = rhs(cm, y[k] + 0.5 * h * k1);
+        const Eigen::Vector4d k3 = rhs(cm, y[k] + 0.5 * h * k2);
+        const Eigen::Vector4d k4 = rhs(cn[k + 1], y[k] + h * k3);
+        y[k + 1] = y[k] + h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      }
+    } else {
+      // The paper's passes: evaluate with the current guess (first: phi = phi0, dtheta = 0),
+      // integrate twice (trapezoidal), repeat.
+      for (auto& v : y) v = Eigen::Vector4d{0.0, phi0, 0.0, dphi0};
+      for (int e = 0; e < opt.evaluations; ++e) {
+        std::array<Eigen::Vector4d, M + 1> f;
+        for (std::size_t k = 0; k <= static_cast<std::size_t>(M); ++k) f[k] = rhs(cn[k], y[k]);
+        std::array<Eigen::Vector4d, M + 1> z;
+        z[0] = Eigen::Vector4d{0.0, phi0, 0.0, dphi0};
+        for (std::size_t k = 1; k <= static_cast<std::size_t>(M); ++k) {
+          z[k](2) = z[k - 1](2) + 0.5 * h * (f[k - 1](2) + f[k](2));
+          z[k](3) = z[k - 1](3) + 0.5 * h * (f[k - 1](3) + f[k](3));
+          z[k](0) = z[k - 1](0) + 0.5 * h * (z[k - 1](2) + z[k](2));
+          z[k](1) = z[k - 1](1) + 0.5 * h * (z[k - 1](3) + z[k](3));
+        }
+        y = z;
+      }
+    }
+    for (std::size_t k = 0; k <= static_cast<std::size_t>(M); ++k) {
+      phi[k] = y[k](1);
+      dphi[k] = y[k](3);
+      theta[k] = cn[k].ths + y[k](0);
+      dtheta[k] = cn[k].dths + y[k](2);
     }
   }
 };

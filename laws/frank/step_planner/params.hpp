@@ -57,6 +57,14 @@ struct StepPlannerParams {
     (bool, paper_stance, false, "", any,
      "stance predicted as the paper does (theta: eq. 12 series + eq. 20; phi: eq. 21); false: the leg and body rows of "
      "the model integrated along the planned L(t) (RK4, stance_steps)"),
+    (bool, body_leg_acceleration, true, "", any,
+     "paper_stance: eqs. (17), (18), (21) linearised about the stance trajectory, g + L'' in xi and kappa (false: g, "
+     "the reduction at rest)"),
+    (bool, body_leg_mass_terms, true, "", any,
+     "paper_stance: the leg mass's share of the theta and phi rows kept (false: theta'' the SLIP's, as eq. 17 prints)"),
+    (int, body_evaluations, 0, "-", in(0, 10),
+     "paper_stance: passes of eq. (21) (the paper: 2); 0: eq. (21) with eq. (20)'s correction integrated (RK4, 16 "
+     "steps)"),
     (int, stance_steps, 8, "-", in(2, 100), "RK4 steps of the reduced stance prediction"),
     (double, La0_nominal, 0.02, "m", in(-0.1, 0.1), "La0 before the first plan"),
     (double, ts_nominal, 0.08, "s", in(0.0, 0.3), "t_s before the first plan"))

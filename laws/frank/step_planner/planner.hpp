@@ -98,6 +98,15 @@ class FrankStepPredictor {
     return reference_paths_ ? prof.takeoff_time_bisection() : prof.takeoff_time();
   }
 
+  // What paper_stance's eqs. (20)-(21) keep (the planner parameters body_*).
+  StanceApproxOptions stance_options() const {
+    StanceApproxOptions o;
+    o.leg_acceleration = p_.body_leg_acceleration;
+    o.leg_mass_terms = p_.body_leg_mass_terms;
+    o.evaluations = p_.body_evaluations;
+    return o;
+  }
+
   // Eq. (22) from the hip's forward velocity.
   double touchdown_angle(const Vec6& q, const Vec6& v) const {
     return p_.theta0 + p_.K * (p_.xr_dot - robot_.hip_velocity(q, v)(0));
@@ -171,8 +180,9 @@ class FrankStepPredictor {
       body.solve(
           hip_, T, td.q(F::iphi), td.v(F::iphi), plan.u_tilde,
           [&](double tau, double& a, double& da) { prof.angle(series, tau, a, da); },
-          [&](double tau) { return prof.length(tau); });
-      prof.angle(series, T, th, dth);
+          [&](double tau) { return prof.at(tau); }, stance_options());
+      th = body.theta.back();
+      dth = body.dtheta.back();
       ph = body.phi.back();
       dph = body.dphi.back();
     }
