@@ -175,7 +175,7 @@ inline StepRunSummary summarize_steps(const std::vector<EventRow>& events, const
     h.step_ref_m = seq.at(static_cast<int>(k) - 1);
     if (plans && k - 1 < plans->size() && std::isfinite((*plans)[k - 1].S_ref)) h.step_ref_m = (*plans)[k - 1].S_ref;
     h.step_m = td[k + 1]->x_after(F::ix) - td[k]->x_after(F::ix);
-    h.error_pct = 100.0 * std::abs(h.step_m - h.step_ref_m) / h.step_ref_m;
+    h.error_pct = 100.0 * std::abs(h.step_m - h.step_ref_m) / std::abs(h.step_ref_m);
     h.speed_mps = h.step_m / (td[k + 1]->t - td[k]->t);
     h.phi_td_deg = td[k + 1]->x_after(F::iphi) * 180.0 / std::numbers::pi;
     if (plans && k - 1 < plans->size()) {
@@ -222,7 +222,7 @@ inline StepRunSummary summarize_steps(const std::vector<EventRow>& events, const
           fsum += h.error_pct;
           fmax = std::max(fmax, h.error_pct);
         }
-        if (std::isfinite(h.step_predicted_m)) pe = std::max(pe, 100.0 * std::abs(h.step_m - h.step_predicted_m) / h.step_ref_m);
+        if (std::isfinite(h.step_predicted_m)) pe = std::max(pe, 100.0 * std::abs(h.step_m - h.step_predicted_m) / std::abs(h.step_ref_m));
         if (std::isfinite(h.phi_td_predicted_deg)) {
           const double e = h.phi_td_deg - h.phi_td_predicted_deg;
           ++nb;

@@ -19,12 +19,13 @@
 //     phi(t) = phi0 + (h t + c1 (theta(t) - theta0)) / c2,   h = c2 phi0' - c1 theta0',
 // which needs only the touchdown leg angle, not the leg's path.
 //
-// Stance (eqs. 17-21). The coefficients Omega_theta, xi, Omega_phi, kappa of eqs. (17)-(18)
-// are HipPfl::coefficients (laws/frank/hip_pfl.hpp). Under eq. (19) with a constant u~:
-//     phi'' = (Omega_phi / Omega_theta) u~ + (kappa - xi Omega_phi / Omega_theta)(phi - theta(t))  (21)
-// (the paper's -xi (L/l1 + Omega_phi/Omega_theta): kappa -> -(L/l1) xi without leg mass),
-// solved as the paper does: evaluate with phi = phi0, integrate twice, evaluate again on that
-// guess, integrate twice (two evaluations, four integrations; trapezoidal on a fixed grid).
+// Stance (eqs. 17-21). Eqs. (17)-(18) linearised about the stance trajectory (L, L', L'' are
+// not small; HipPfl::linearisation): xi and kappa carry g + L'' (the hip's acceleration along
+// the leg), and the leg mass adds its share to the SLIP terms. Eq. (19) uses the reduction at
+// rest (g), so it leaves (Xi - xi)(phi - theta) on the leg; StanceBodyApprox integrates that
+// correction of eq. (20) with eq. (21) (below). The paper's two evaluations are the option
+// evaluations = 2; they miss by up to 0.5 deg once the body's term carries g + L''
+// (docs/modeling.md "FRANK: step-length control", with the measurements).
 #pragma once
 
 #include <array>
