@@ -26,6 +26,24 @@ TEST_CASE("step planner: a planning call allocates nothing") {
   CHECK(res.evaluations > 20);  // the survey ran
 }
 
+TEST_CASE("step planner on the paper's approximations (eqs. 12, 20, 21): a planning call allocates nothing") {
+  const robots::FrankParams r;
+  laws::HipPflParams hip;
+  hip.k_phi = hip.k_dphi = hip.k_iphi = 0.0;
+  for (int evaluations : {0, 2}) {
+    laws::StepPlannerParams p;
+    p.paper_stance = true;
+    p.body_evaluations = evaluations;
+    const laws::FrankStepPlanner planner{laws::FrankStepPredictor{r, laws::SlipProfileParams{}, p, hip}};
+    Eigen::Matrix<double, 6, 1> q, v;
+    q << 0.0, 0.01, 0.05, -0.02, r.l0, 0.0;
+    v << 0.3, 1.8, 0.3, -0.1, 0.0, 0.0;
+    laws::FrankStepPlanner::Result res;
+    CHECK_NO_ALLOC(res = planner.plan(q, v, 0.2));
+    CHECK(res.ok);
+  }
+}
+
 TEST_CASE("step planner block: a take-off under the feasible-range reference rule allocates nothing") {
   const robots::FrankParams r;
   laws::HipPflParams hip;
