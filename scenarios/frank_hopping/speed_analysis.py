@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Where frank-hopping's forward speed comes from, per hop, from DIR/log.csv and DIR/events.csv.
 
-Usage: speed_analysis.py DIR [--hops N] [--theta0 RAD --K GAIN --xr SPEED]
+Usage: speed_analysis.py DIR [--hops N] [--run forward]
 
 Over the last N forward hops (default 20): the hop's average speed (step / period), the CoM's
 forward speed in flight (ballistic, constant), the hip's forward speed in flight (what eq. 22
@@ -59,7 +59,8 @@ def main():
     mean = lambda k: sum(o[k] for o in out) / len(out)
     deg = 180 / math.pi
     print("hops %d" % len(out))
-    print("speed (step / period)        %.4f m/s" % mean("avg"))
+    sd = math.sqrt(sum((o["avg"] - mean("avg")) ** 2 for o in out) / len(out))
+    print("speed (step / period)        %.4f m/s +- %.4f (std over the hops)" % (mean("avg"), sd))
     print("CoM forward speed, flight    %.4f m/s" % mean("com_fl"))
     print("hip forward speed, flight    %.4f m/s (mean over the flight)" % mean("hip_fl"))
     print("hip forward speed, at TD     %.4f m/s" % mean("hip_td"))
