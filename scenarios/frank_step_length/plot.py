@@ -67,11 +67,11 @@ def fig4(d):
         ax.plot([log["t"][i] for i in idx], [log[key][i] * deg for i in idx], "b-", lw=2, label="full simulation")
         for phase, st in (("stance", "go--"), ("flight", "g--")):
             j = [k for k, p in enumerate(a["phase"]) if p == phase]
-            lab = {"stance": "stance approx. (theta: eqs. 12, 20; phi: eq. 21)",
+            lab = {"stance": "stance approx. (eqs. 12, 20, 21 about the stance)",
                    "flight": "flight approx. (phi: eq. 16 along the simulated theta)"}[phase]
             ax.plot([a["t"][k] for k in j], [a[col][k] * deg for k in j], st, ms=3, label=lab)
         ax.set_ylabel(f"{key} [deg]")
-        ax.legend(fontsize=7)
+        ax.legend(fontsize=7, loc="upper right" if key == "theta" else "upper left")
     a1.set_title("Leg and body angles: approximations vs full simulation (one hop)")
     a2.set_xlabel("t [s]")
     fig.tight_layout()

@@ -6,9 +6,9 @@
 //     the exact impact maps and the model's leg and body rows along the planned L(t); the
 //     rest is HOPFL's tracking and the flight servo);
 //   - the approximations: eq. (16) at touchdown within 0.1 deg (measured 0.004 deg); the
-//     planner's stance model at take-off within 1 deg (measured 0.12 deg); eq. (21) and the
-//     series' theta are reported, not bounded (several degrees: they neglect the L''
-//     coupling, docs/modeling.md);
+//     planner's stance model at take-off within 1 deg (measured 0.19 deg); eq. (21) and the
+//     series' theta (eqs. 17-21 linearised about the stance trajectory) within 0.5 deg
+//     (measured 0.19 and 0.09 deg on the full default run, docs/modeling.md);
 //   - the planner's bounds: every call within its prediction bound;
 //   - the reference rule (feasible): every measured reference inside the feasible range at
 //     its period's first take-off, step iv planning every measured hop, the step error below
@@ -52,6 +52,12 @@ TEST_CASE("frank-step-length: the planner in the loop, shortened") {
   CHECK(*s.planner_stance_max_error < 1.0);
   MESSAGE("eq. (21) " << s.body_approx_stance_max_error.value_or(NAN) << " deg, eqs. (12)+(20) theta "
                       << s.stance_theta_approx_max_error.value_or(NAN) << " deg");
+  // eqs. (17)-(21) linearised about the stance trajectory (docs/modeling.md): both take-off
+  // angles within 0.5 deg of the simulation (full default run: 0.19 and 0.09 deg)
+  REQUIRE(s.body_approx_stance_max_error);
+  REQUIRE(s.stance_theta_approx_max_error);
+  CHECK(*s.body_approx_stance_max_error < 0.5);
+  CHECK(*s.stance_theta_approx_max_error < 0.5);
   REQUIRE(s.slip_approx_max_error);
   CHECK(*s.slip_approx_max_error < 2.0);
   const int bound = laws::FrankStepPlanner{scenarios::frank_step_detail::predictor(o)}.evaluation_bound();
