@@ -9,8 +9,10 @@
 //      touchdown time where the CoM meets the height the configuration puts it at;
 //   2. the touchdown impact map of the model (Frank::touchdown_velocity), exact;
 //   3. stance: L(t) the SLIP profile of the plan (laws/frank/step_planner/leg_profile.hpp), which HOPFL
-//      enforces; theta(t) the SLIP series (eq. 12) with u~ (eq. 20); phi(t) eq. (21); take-off
-//      where L returns to l0;
+//      enforces; theta(t) and phi(t) either the leg and body rows of the model integrated along
+//      L(t) (default) or, with paper_stance, the SLIP series (eq. 12) with u~ (eq. 20) and
+//      eq. (21), linearised about the stance trajectory (body.hpp); take-off where L returns
+//      to l0;
 //   4. the take-off impact map (Frank::takeoff_velocity), exact; eq. (22) for theta_TD of
 //      TD_(i+2) from the hip velocity after it; flight as in 1.
 //   S = x_foot(TD_(i+2)) - x_foot(TD_(i+1)); also phi at TD_(i+2) and the CoM's apex height.
