@@ -457,3 +457,47 @@ TEST_CASE("eq. (21): the paper's two passes against the integrated equation") {
   // what the paper's two passes leave grows with the body's term: g + L'' makes it 3-4 times g's
   CHECK(worst_pass2[1] > 5 * worst_pass2[0]);
 }
+
+// Eqs. (20)-(21) as assembled (StanceBodyApprox, the correction of eq. 20 with eq. 21)
+// against the model's nonlinear stance rows under eq. (19) (FrankStepPredictor::reduced_stance)
+// at small angles, where the linearisation is exact to second order: the series at order 3
+// (its truncation below the comparison's scale) and both integrated finely. The reduction at
+// rest fails the same comparison.
+TEST_CASE("eqs. (20)-(21) against the model's stance rows at small angles") {
+  const robots::FrankParams r;
+  laws::StepPlannerParams p;
+  p.stance_steps = 100;
+  const laws::FrankStepPredictor pred{r, laws::SlipProfileParams{}, p, printed_hip()};
+  double worst[2] = {0, 0};
+  const double s = 1e-3;  // angle scale [rad]
+  for (double Ltd : {-0.8, -1.2})
+    for (double La0 : {0.0, 0.04})
+      for (double ut : {-3.0, 4.0})
+        for (double ph0 : {-1.0, 2.0}) {
+          const laws::SlipPlan plan{La0, 0.08, ut * s};
+          const laws::SlipLegProfile prof{r.l0, laws::SlipProfileParams{}, Ltd, plan};
+          const double T = prof.takeoff_time();
+          laws::FrankStepPredictor::Touchdown td;
+          td.ok = true;
+          td.q << 0.0, 0.0, -2.0 * s, ph0 * s, r.l0, 0.0;
+          td.v << 0.0, 0.0, 10.0 * s, -3.0 * s, Ltd, 0.0;
+          double th, dth, ph, dph;
+          pred.reduced_stance(td, prof, plan.u_tilde, T, th, dth, ph, dph);
+          std::array<laws::SlipSeries<3>, laws::SlipLegProfile::max_pieces> series;
+          prof.angle_series(td.q(F::itheta), td.v(F::itheta), plan.u_tilde, r.g, prof.piece_at(T), series);
+          for (int variant = 0; variant < 2; ++variant) {
+            laws::StanceApproxOptions o;
+            o.leg_acceleration = o.leg_mass_terms = variant == 1;
+            laws::StanceBodyApprox<256> b;
+            b.solve(
+                pred.hip(), T, td.q(F::iphi), td.v(F::iphi), plan.u_tilde,
+                [&](double tau, double& a, double& da) { prof.angle(series, tau, a, da); },
+                [&](double tau) { return prof.at(tau); }, o);
+            worst[variant] = std::max({worst[variant], std::abs(b.theta.back() - th) / s, std::abs(b.phi.back() - ph) / s});
+          }
+        }
+  MESSAGE("take-off angles vs the model's rows, relative to the 1e-3 rad scale: " << worst[1]
+          << " linearised about the stance, " << worst[0] << " reduced at rest");
+  CHECK(worst[1] < 0.005);
+  CHECK(worst[0] > 10 * worst[1]);
+}
