@@ -19,6 +19,13 @@
 //     H and C on the (theta, phi) rows and (theta, phi, L) columns to 1e-12, and a prediction
 //     with them equals the one with the 6x6 model (with_reference_paths) to round-off
 //     (1e-12 m in S, 1e-12 rad in the angles) over the grid of plans.
+//   - eqs. (17)-(18) linearised about the stance trajectory (HipPfl::linearisation) against
+//     central differences of the model's stance rows (L, L', L'' held) to 1e-6 of each row's
+//     scale; the reduction at rest (g, not g + L'') fails the same check where L'' != 0.
+//   - eq. (21): the paper's two passes against the equation integrated (RK4), the passes'
+//     convergence, RK4's grid error.
+//   - eqs. (20)-(21) as assembled against the model's nonlinear stance rows under eq. (19) at
+//     small angles (0.5 % of the angle scale; the reduction at rest is off by far more).
 #include <doctest/doctest.h>
 
 #include <cmath>
