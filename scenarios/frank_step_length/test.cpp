@@ -86,6 +86,27 @@ TEST_CASE("frank-step-length: the planner in the loop, shortened") {
   CHECK(s.raibert.step_length_error_mean_pct);
 }
 
+// The planner on the paper's approximations (eqs. 12, 20, 21 linearised about the stance
+// trajectory): completes the shortened run (with the reduction at rest it fell at its first
+// planned hop), step error mean below 5 % (full default run: 1.50 %).
+TEST_CASE("frank-step-length: the planner on the paper's approximations, shortened") {
+  scenarios::FrankStepLengthParams o;
+  o.hops = 10;
+  o.warmup_hops = 3;
+  o.raibert_variant = false;
+  o.paper_planner_variant = true;
+  const auto r = scenarios::simulate_frank_step_length(o);
+  REQUIRE(r.paper_ran);
+  const auto s = scenarios::summarize(r, o);
+  MESSAGE("paper's approximations: " << s.paper_planned.hops << " hops, step error mean "
+                                     << s.paper_planned.step_length_error_mean_pct.value_or(NAN) << " %, max "
+                                     << s.paper_planned.step_length_error_max_pct.value_or(NAN) << " %");
+  CHECK_FALSE(s.paper_planned.fell);
+  CHECK(s.paper_planned.hops == o.hops);
+  REQUIRE(s.paper_planned.step_length_error_mean_pct);
+  CHECK(*s.paper_planned.step_length_error_mean_pct < 5.0);
+}
+
 TEST_CASE("frank-step-length: the SLIP series against the active SLIP model (Fig. 3's grid)") {
   const scenarios::FrankStepLengthParams o;
   const auto g = scenarios::frank_step_detail::slip_series_grid_error(o);
