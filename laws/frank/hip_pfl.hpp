@@ -10,10 +10,11 @@
 //     Omega_theta = -N Kt (J_ph + c) / det,  xi = -g mB l1 c / det,
 //     Omega_phi   =  N Kt (J_th + c) / det,  kappa = g mB l1 J_th / det
 // (kappa -> -(L/l1) xi as the leg's mass and inertia vanish, the paper's eq. 18). The law
-// cancels the body's pull on the leg (theta'' ~ theta''_SLIP + u~). With u~ constant the
-// body angle is unstable in stance (phi - theta grows at about 3.4 rad/s on FRANK at rest, faster in
-// stance, where L'' adds to g: HipPfl::linearisation); the paper
-// picks u~ per hop with its planner. Here u~ may also feed back the body angle: the law gives
+// cancels the body's pull on the leg at rest (theta'' ~ theta''_SLIP + u~); in stance, where
+// L'' adds to g, it leaves (Xi - xi)(phi - theta) (HipPfl::linearisation; the step planner's
+// approximations carry it, laws/frank/step_planner/body.hpp). With u~ constant the body angle
+// is unstable in stance (phi - theta grows at about 3.4 rad/s on FRANK at rest, faster with
+// g + L''); the paper picks u~ per hop with its planner. Here u~ may also feed back the body angle: the law gives
 // phi'' ~ (Omega_phi/Omega_theta) u~ + (kappa - xi Omega_phi/Omega_theta)(phi - theta), and
 // Omega_phi/Omega_theta = -r < 0, so u~ = k_phi phi + k_dphi phi' holds the body when
 // r k_phi exceeds the destabilising term (docs/modeling.md "FRANK").
