@@ -29,6 +29,7 @@ def main():
     ap.add_argument("--png", required=True)
     ap.add_argument("--json")
     ap.add_argument("--limit", type=float, default=3.0)
+    ap.add_argument("--title")
     a = ap.parse_args()
     rows = list(csv.DictReader(open(a.dir + "/runs.csv")))
     xs = sorted({round(float(r["planner.xr_dot"]), 6) for r in rows})
@@ -76,7 +77,7 @@ def main():
         ax.set_yticks(ys)
         ax.set_xlabel("speed command x_r' [m/s] (planner.xr_dot)")
         ax.set_ylabel("reference fraction f (reference_fractions)")
-    fig.suptitle("frank-step-length: %d runs of %d hops, defaults otherwise" % (len(cell), max(int(c["hops"]) for c in cell.values()) + 3))
+    fig.suptitle(a.title or "frank-step-length: %d runs, defaults otherwise" % len(cell))
     fig.tight_layout()
     fig.savefig(a.png, dpi=110)
     print("%d runs: survived %d, fell %d; mean error <= %g %% in %d cells: %s" % (
