@@ -175,7 +175,7 @@ inline StepRunSummary summarize_steps(const std::vector<EventRow>& events, const
     h.step_ref_m = seq.at(static_cast<int>(k) - 1);
     if (plans && k - 1 < plans->size() && std::isfinite((*plans)[k - 1].S_ref)) h.step_ref_m = (*plans)[k - 1].S_ref;
     h.step_m = td[k + 1]->x_after(F::ix) - td[k]->x_after(F::ix);
-    h.error_pct = 100.0 * std::abs(h.step_m - h.step_ref_m) / h.step_ref_m;
+    h.error_pct = 100.0 * std::abs(h.step_m - h.step_ref_m) / std::abs(h.step_ref_m);
     h.speed_mps = h.step_m / (td[k + 1]->t - td[k]->t);
     h.phi_td_deg = td[k + 1]->x_after(F::iphi) * 180.0 / std::numbers::pi;
     if (plans && k - 1 < plans->size()) {
@@ -222,7 +222,7 @@ inline StepRunSummary summarize_steps(const std::vector<EventRow>& events, const
           fsum += h.error_pct;
           fmax = std::max(fmax, h.error_pct);
         }
-        if (std::isfinite(h.step_predicted_m)) pe = std::max(pe, 100.0 * std::abs(h.step_m - h.step_predicted_m) / h.step_ref_m);
+        if (std::isfinite(h.step_predicted_m)) pe = std::max(pe, 100.0 * std::abs(h.step_m - h.step_predicted_m) / std::abs(h.step_ref_m));
         if (std::isfinite(h.phi_td_predicted_deg)) {
           const double e = h.phi_td_deg - h.phi_td_predicted_deg;
           ++nb;
@@ -423,13 +423,7 @@ inline ApproxErrors body_errors(const RunResult& r, const FrankStepLengthParams&
     const double th_sim = b->x_before(F::itheta), ph_sim = b->x_before(F::iphi);
     out.planner_stance = std::max({out.planner_stance, std::abs(pr.phi_to - ph_sim), std::abs(pr.theta_to - th_sim)});
     out.eq21 = std::max(out.eq21, std::abs(body.phi.back() - ph_sim));
-    const laws::SlipLegProfile prof{o.robot.l0, o.profile, s.v(F::iL), p.result.plan};
-    const double T = prof.takeoff_time();
-    std::array<laws::FrankStepPredictor::Series, laws::SlipLegProfile::max_pieces> series;
-    prof.angle_series(s.q(F::itheta), s.v(F::itheta), p.result.plan.u_tilde, o.robot.g, prof.piece_at(T), series);
-    double th, dth;
-    prof.angle(series, T, th, dth);
-    out.theta_series = std::max(out.theta_series, std::abs(th - th_sim));
+    out.theta_series = std::max(out.theta_series, std::abs(body.theta.back() - th_sim));
   }
   return out;
 }

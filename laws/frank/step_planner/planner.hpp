@@ -9,8 +9,10 @@
 //      touchdown time where the CoM meets the height the configuration puts it at;
 //   2. the touchdown impact map of the model (Frank::touchdown_velocity), exact;
 //   3. stance: L(t) the SLIP profile of the plan (laws/frank/step_planner/leg_profile.hpp), which HOPFL
-//      enforces; theta(t) the SLIP series (eq. 12) with u~ (eq. 20); phi(t) eq. (21); take-off
-//      where L returns to l0;
+//      enforces; theta(t) and phi(t) either the leg and body rows of the model integrated along
+//      L(t) (default) or, with paper_stance, the SLIP series (eq. 12) with u~ (eq. 20) and
+//      eq. (21), linearised about the stance trajectory (body.hpp); take-off where L returns
+//      to l0;
 //   4. the take-off impact map (Frank::takeoff_velocity), exact; eq. (22) for theta_TD of
 //      TD_(i+2) from the hip velocity after it; flight as in 1.
 //   S = x_foot(TD_(i+2)) - x_foot(TD_(i+1)); also phi at TD_(i+2) and the CoM's apex height.
@@ -98,6 +100,15 @@ class FrankStepPredictor {
     return reference_paths_ ? prof.takeoff_time_bisection() : prof.takeoff_time();
   }
 
+  // What paper_stance's eqs. (20)-(21) keep (the planner parameters body_*).
+  StanceApproxOptions stance_options() const {
+    StanceApproxOptions o;
+    o.leg_acceleration = p_.body_leg_acceleration;
+    o.leg_mass_terms = p_.body_leg_mass_terms;
+    o.evaluations = p_.body_evaluations;
+    return o;
+  }
+
   // Eq. (22) from the hip's forward velocity.
   double touchdown_angle(const Vec6& q, const Vec6& v) const {
     return p_.theta0 + p_.K * (p_.xr_dot - robot_.hip_velocity(q, v)(0));
@@ -171,8 +182,9 @@ class FrankStepPredictor {
       body.solve(
           hip_, T, td.q(F::iphi), td.v(F::iphi), plan.u_tilde,
           [&](double tau, double& a, double& da) { prof.angle(series, tau, a, da); },
-          [&](double tau) { return prof.length(tau); });
-      prof.angle(series, T, th, dth);
+          [&](double tau) { return prof.at(tau); }, stance_options());
+      th = body.theta.back();
+      dth = body.dtheta.back();
       ph = body.phi.back();
       dph = body.dphi.back();
     }
