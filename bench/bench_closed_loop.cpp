@@ -1,6 +1,6 @@
 // BM_ClosedLoopStepRK4: one tick of sim::ClosedLoop = one RK4 step of dt = 1e-4 s of
 // ContactPlant<SpringyDip> on compliant ground under the full balance controller in
-// Mode::continuous (the controller evaluated at each RK4 stage, its preview window
+// ControllerEvaluation::continuous (the controller evaluated at each RK4 stage, its preview window
 // advanced once per tick), standing near the balanced pose. BM_MuJoCoStepRK4: the same
 // loop on MuJoCo's RK4 (support/mujoco_loop.hpp). Both restart from the same state every
 // kCycle ticks, so they simulate the same 0.4 s of balancing over and over.
@@ -31,7 +31,7 @@ using HoldLoop = sim::ClosedLoop<Plant, HoldChain, integrators::Rk4<NX>>;
 constexpr long kHoldCycle = 1024;  // 0.1 s: the unbalanced robot has barely started to tip
 
 Loop make_loop() {
-  Loop loop{plant(), make_controller<kWindow>(kDt), integrators::Rk4<NX>{}, {kDt, sim::Mode::continuous, 1}};
+  Loop loop{plant(), make_controller<kWindow>(kDt), integrators::Rk4<NX>{}, {kDt, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, standing_state());
   loop.state().controller = primed_controller_state(loop.controller(), 0.0, kDt);
   return loop;
@@ -102,7 +102,7 @@ static void BM_MuJoCoStepRK4(benchmark::State& state) {
 BENCHMARK(BM_MuJoCoStepRK4);
 
 static void BM_ClosedLoopStepRK4PlantOnly(benchmark::State& state) {
-  HoldLoop loop{plant(), as_chain(balanced_torque()), integrators::Rk4<NX>{}, {kDt, sim::Mode::continuous, 1}};
+  HoldLoop loop{plant(), as_chain(balanced_torque()), integrators::Rk4<NX>{}, {kDt, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, standing_state());
   const auto start = loop.state();
   long k = 0;

@@ -8,11 +8,11 @@
 //   Compiled only when that header exists.
 // BM_ClosedLoopLanding2s: the stand-in the bench brief specifies for when the scenario is
 //   missing, kept because it is the closed loop alone: 2 simulated seconds,
-//   DormandPrince54 at rtol 1e-6, tick 1 ms, Mode::continuous, landing from a vertical
+//   DormandPrince54 at rtol 1e-6, tick 1 ms, ControllerEvaluation::continuous, landing from a vertical
 //   touchdown at -1.35 m/s with the joints at the balance point and the foot just touching.
 //   Command qc = 0 and the paper's landing poles (-20, -7, -7) with zeros (-7, -7): with
 //   the tracking poles (-20, -20, -20) this landing bounces the robot over within 0.6 s.
-// BM_ClosedLoopLanding2sZeroOrderHold: the same in Mode::zero_order_hold.
+// BM_ClosedLoopLanding2sZeroOrderHold: the same in ControllerEvaluation::zero_order_hold.
 #include <benchmark/benchmark.h>
 
 #if __has_include(<scenarios/springy_leg/simulation.hpp>)
@@ -54,10 +54,10 @@ void set_counters(benchmark::State& state, double simulated_per_iter, const inte
 }
 }  // namespace
 
-static void landing(benchmark::State& state, sim::Mode mode) {
+static void landing(benchmark::State& state, sim::ControllerEvaluation evaluation) {
   integrators::AdaptiveOptions opts;
   opts.rtol = 1e-6;
-  Loop loop{plant(), landing_controller(), Integrator{opts}, {kTick, mode, 1}};
+  Loop loop{plant(), landing_controller(), Integrator{opts}, {kTick, evaluation, 1}};
   const auto primed = primed_controller_state(loop.controller(), 0.0, kTick);
   integrators::StepStats last{};
   Fault faults = Fault::none;
@@ -76,11 +76,11 @@ static void landing(benchmark::State& state, sim::Mode mode) {
   if ((static_cast<unsigned>(faults) & static_cast<unsigned>(Fault::integrator_failure)) != 0u)
     state.SkipWithError("the integrator failed");
 }
-static void BM_ClosedLoopLanding2s(benchmark::State& state) { landing(state, sim::Mode::continuous); }
+static void BM_ClosedLoopLanding2s(benchmark::State& state) { landing(state, sim::ControllerEvaluation::continuous); }
 BENCHMARK(BM_ClosedLoopLanding2s)->Unit(benchmark::kMillisecond);
 // The same with the controller sampled once per tick and held (firmware-style): how much
 // of the run is the controller's re-evaluation at every integrator stage.
-static void BM_ClosedLoopLanding2sZeroOrderHold(benchmark::State& state) { landing(state, sim::Mode::zero_order_hold); }
+static void BM_ClosedLoopLanding2sZeroOrderHold(benchmark::State& state) { landing(state, sim::ControllerEvaluation::zero_order_hold); }
 BENCHMARK(BM_ClosedLoopLanding2sZeroOrderHold)->Unit(benchmark::kMillisecond);
 
 #ifdef MONOPOD_BENCH_HAVE_SPRINGY_LEG

@@ -4,7 +4,7 @@
 # difference by K, so that setup (Tc tables, priming, process start) cancels out.
 #   bench/callgrind.sh [BUILD_DIR] [K]        default: build, 2000
 # Paths: balance = one BalanceTick (window 2048, 1 kHz); rk4 = one BM_ClosedLoopStepRK4
-# step (RK4, dt 1e-4, controller in Mode::continuous); rk4plant = the same step with a
+# step (RK4, dt 1e-4, controller in ControllerEvaluation::continuous); rk4plant = the same step with a
 # constant torque (BM_ClosedLoopStepRK4PlantOnly). Set ANNOTATE=1 to also print the
 # functions with the most inclusive instructions for the K-tick run.
 set -euo pipefail

@@ -38,7 +38,7 @@ int balance(long k_max) {
 
 int rk4(long k_max) {
   constexpr double dt = 1e-4;
-  sim::ClosedLoop loop{plant(), make_controller<kWindow>(dt), integrators::Rk4<NX>{}, {dt, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{plant(), make_controller<kWindow>(dt), integrators::Rk4<NX>{}, {dt, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, standing_state());
   for (long k = 0; k < k_max; ++k) loop.step();
   std::printf("%.17g\n", loop.state().x(2));
@@ -46,7 +46,7 @@ int rk4(long k_max) {
 }
 int rk4plant(long k_max) {
   constexpr double dt = 1e-4;
-  sim::ClosedLoop loop{plant(), as_chain(balanced_torque()), integrators::Rk4<NX>{}, {dt, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{plant(), as_chain(balanced_torque()), integrators::Rk4<NX>{}, {dt, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, standing_state());
   for (long k = 0; k < k_max; ++k) loop.step();
   std::printf("%.17g\n", loop.state().x(2));

@@ -28,6 +28,7 @@
 #include <Eigen/Core>
 
 #include <monopod/integrators/step_status.hpp>
+#include <monopod/integrators/stepper.hpp>
 
 namespace monopod::integrators {
 

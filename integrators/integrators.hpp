@@ -5,6 +5,7 @@
 #pragma once
 
 #include <monopod/integrators/step_status.hpp>
+#include <monopod/integrators/stepper.hpp>
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/trapezoidal.hpp>

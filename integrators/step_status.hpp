@@ -1,9 +1,8 @@
 // Types shared by every monopod integrator: the step status, the work counters, the
 // options of the adaptive steppers, the record of the last step (with its cubic Hermite
-// interpolant, used for event location), and the system concept.
-//
-// A system is any callable  f(S t, const Eigen::Matrix<S, N, 1>& x, Eigen::Matrix<S, N, 1>& dxdt)
-// that writes dx/dt at (t, x). It may be a lambda or a struct; a struct may also offer
+// interpolant, used for event location). The system and stepper concepts are in
+// <monopod/concepts.hpp>: a system is any callable f(S t, const Eigen::Matrix<S, N, 1>& x,
+// Eigen::Matrix<S, N, 1>& dxdt) that writes dx/dt at (t, x); a struct may also offer
 // f.jacobian(t, x, J) (J = df/dx, N x N), which ImplicitTrapezoidal then uses instead of
 // finite differences. Time t is in seconds; the state's units are the system's own.
 //
@@ -114,14 +113,6 @@ struct StepRecord {
   }
 };
 
-template <class F, int N, class S>
-concept System = std::invocable<F&, S, const Eigen::Matrix<S, N, 1>&, Eigen::Matrix<S, N, 1>&>;
-
-// Optional analytic Jacobian: f.jacobian(t, x, J) writes df/dx.
-template <class F, int N, class S>
-concept HasJacobian = requires(F& f, S t, const Eigen::Matrix<S, N, 1>& x,
-                               Eigen::Matrix<S, N, N>& J) { f.jacobian(t, x, J); };
-
 namespace detail {
 
 // RMS of e_i / (atol + rtol * max(|a_i|, |b_i|)): the error norm of HNW I, II.4 (4.11).
@@ -139,20 +130,6 @@ template <int N, class S>
   }
   using std::sqrt;
   return sqrt(sum / S(N));
-}
-
-// The one concept check at every public step function, as one readable line.
-template <class F, int N, class S>
-constexpr void check_system() {
-  static_assert(System<F, N, S>,
-                "monopod::integrators: the system must be callable as f(S t, const "
-                "Eigen::Matrix<S,N,1>& x, Eigen::Matrix<S,N,1>& dxdt) with the stepper's N and S");
-}
-
-template <int N, class S>
-constexpr void check_size() {
-  static_assert(N > 0, "monopod::integrators: the state size N must be a positive compile-time "
-                       "constant (no Eigen::Dynamic)");
 }
 
 // Repeated stepper.step(f, t, x, t_end) until t == t_end exactly: the advance_to of every

@@ -63,6 +63,7 @@
 #include <Eigen/LU>
 
 #include <monopod/integrators/step_status.hpp>
+#include <monopod/integrators/stepper.hpp>
 
 namespace monopod::integrators {
 

@@ -42,9 +42,10 @@
 // Everything is templated on the scalar (dual numbers give derivatives), fixed-size Eigen
 // only, no allocation.
 //
-// Each requirement is a named concept; check_robot_model<M>() asserts them one by one with
-// a one-line message ("monopod: robot model: missing mass_matrix(q)"), and is what entry
-// points such as ContactPlant call.
+// Each requirement is a named concept (model_has_mass_matrix, ...; in <monopod/concepts.hpp>
+// with the other concepts); check_robot_model<M>() asserts them one by one with a one-line
+// message ("monopod: robot model: missing mass_matrix(q)"), and is what entry points such
+// as ContactPlant call.
 #pragma once
 
 #include <array>
@@ -55,105 +56,10 @@
 
 #include <Eigen/Core>
 
+#include <monopod/concepts.hpp>
 #include <monopod/signal.hpp>
 
 namespace monopod::robots {
-
-template <class M>
-using model_config_t = Eigen::Matrix<typename M::Scalar, M::nq, 1>;
-template <class M>
-using model_velocity_t = Eigen::Matrix<typename M::Scalar, M::nv, 1>;
-template <class M>
-using model_input_t = Eigen::Matrix<typename M::Scalar, M::nu, 1>;
-// Contact forces, one column (fx, fy) [N] per contact point.
-template <class M>
-using model_contact_forces_t = Eigen::Matrix<typename M::Scalar, 2, M::contact_points>;
-
-// ---------------------------------------------------------------- the requirements
-template <class M>
-concept model_has_sizes = requires {
-  typename M::Scalar;
-  requires std::same_as<std::remove_cv_t<decltype(M::nq)>, int>;
-  requires std::same_as<std::remove_cv_t<decltype(M::nv)>, int>;
-  requires std::same_as<std::remove_cv_t<decltype(M::nu)>, int>;
-  requires M::nq >= 0 && M::nv >= 0 && M::nu >= 0;
-};
-
-template <class M>
-concept model_has_mass_matrix = requires(const M& m, const model_config_t<M>& q) {
-  { m.mass_matrix(q) } -> std::convertible_to<Eigen::Matrix<typename M::Scalar, M::nv, M::nv>>;
-};
-
-template <class M>
-concept model_has_bias = requires(const M& m, const model_config_t<M>& q, const model_velocity_t<M>& v) {
-  { m.bias(q, v) } -> std::convertible_to<model_velocity_t<M>>;
-};
-
-template <class M>
-concept model_has_passive_forces =
-    requires(const M& m, const model_config_t<M>& q, const model_velocity_t<M>& v) {
-      { m.passive_forces(q, v) } -> std::convertible_to<model_velocity_t<M>>;
-    };
-
-template <class M>
-concept model_has_actuation = requires(const M& m) {
-  { m.actuation() } -> std::convertible_to<Eigen::Matrix<typename M::Scalar, M::nv, M::nu>>;
-};
-
-template <class M>
-concept model_has_contact_points = requires(const M& m, const model_config_t<M>& q, int i) {
-  requires std::same_as<std::remove_cv_t<decltype(M::contact_points)>, int>;
-  requires M::contact_points >= 0;
-  { m.contact_position(q, i) } -> std::convertible_to<Eigen::Matrix<typename M::Scalar, 2, 1>>;
-  { m.contact_jacobian(q, i) } -> std::convertible_to<Eigen::Matrix<typename M::Scalar, 2, M::nv>>;
-};
-
-template <class M>
-concept model_has_com = requires(const M& m, const model_config_t<M>& q) {
-  { m.com(q) } -> std::convertible_to<Eigen::Matrix<typename M::Scalar, 2, 1>>;
-};
-
-template <class M>
-concept model_has_energies =
-    requires(const M& m, const model_config_t<M>& q, const model_velocity_t<M>& v) {
-      { m.kinetic_energy(q, v) } -> std::convertible_to<typename M::Scalar>;
-      { m.potential_energy(q) } -> std::convertible_to<typename M::Scalar>;
-    };
-
-// The optional fast path.
-template <class M>
-concept model_has_forward_dynamics =
-    requires(const M& m, const model_config_t<M>& q, const model_velocity_t<M>& v,
-             const model_input_t<M>& u, const model_contact_forces_t<M>& f) {
-      { m.forward_dynamics(q, v, u, f) } -> std::convertible_to<model_velocity_t<M>>;
-    };
-
-template <class M>
-concept RobotModel = model_has_sizes<M> && model_has_mass_matrix<M> && model_has_bias<M> &&
-                     model_has_passive_forces<M> && model_has_actuation<M> &&
-                     model_has_contact_points<M> && model_has_com<M> && model_has_energies<M>;
-
-// One static_assert per requirement, each one line; the sizes first because every other
-// check is phrased in them. Returns RobotModel<M>.
-template <class M>
-consteval bool check_robot_model() {
-  if constexpr (!model_has_sizes<M>) {
-    static_assert(model_has_sizes<M>,
-                  "monopod: robot model: missing Scalar or static constexpr int nq, nv, nu (>= 0)");
-    return false;
-  } else {
-    static_assert(model_has_mass_matrix<M>, "monopod: robot model: missing mass_matrix(q)");
-    static_assert(model_has_bias<M>, "monopod: robot model: missing bias(q, v)");
-    static_assert(model_has_passive_forces<M>, "monopod: robot model: missing passive_forces(q, v)");
-    static_assert(model_has_actuation<M>, "monopod: robot model: missing actuation() (nv x nu)");
-    static_assert(model_has_contact_points<M>,
-                  "monopod: robot model: missing contact_points, contact_position(q, i) or contact_jacobian(q, i)");
-    static_assert(model_has_com<M>, "monopod: robot model: missing com(q)");
-    static_assert(model_has_energies<M>,
-                  "monopod: robot model: missing kinetic_energy(q, v) or potential_energy(q)");
-    return RobotModel<M>;
-  }
-}
 
 // ---------------------------------------------------------------- algorithms
 namespace detail {
@@ -232,12 +138,6 @@ template <RobotModel M>
 }
 
 // ---------------------------------------------------------------- column names
-template <class M>
-concept model_names_coordinates = requires {
-  requires M::coordinates.size() == static_cast<std::size_t>(M::nq);
-  { M::coordinates[0].name } -> std::convertible_to<const char*>;
-};
-
 // The columns of (q, v): each coordinate, then its rate ("d" + name, unit + "/s"; a unit of
 // "-" gives "1/s").
 template <class M>

@@ -5,6 +5,7 @@
 
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/laws/balance.hpp>
+#include <monopod/laws/primitives.hpp>
 #include <monopod/monopod.hpp>
 #include <monopod/robots/contact/contact_plant.hpp>
 #include <monopod/robots/dip/presets.hpp>
@@ -33,7 +34,7 @@ int main() {
   integrators::AdaptiveOptions tolerances;
   tolerances.rtol = 1e-6;
   sim::ClosedLoop loop{plant, controller, integrators::DormandPrince54<decltype(plant)::state_size>{tolerances},
-                       {tick, sim::Mode::continuous, 1}};
+                       {tick, sim::ControllerEvaluation::continuous, 1}};
 
   // Start balanced, foot at the depth where the ground carries the weight. reset() also
   // primes the command and the preview window for t = 0.

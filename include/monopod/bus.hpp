@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include <monopod/signal.hpp>
+#include <monopod/type_list.hpp>
 
 namespace monopod {
 
@@ -30,32 +31,6 @@ struct slot {
   value_t<Sig, S> value = zero_value<value_t<Sig, S>>();
 };
 
-// Index of the first signal in Sigs... with tag Tag, or -1.
-template <class Tag, class... Sigs>
-constexpr int index_of_tag() {
-  constexpr bool hits[] = {std::is_same_v<typename Sigs::tag, Tag>..., false};
-  for (int i = 0; i < static_cast<int>(sizeof...(Sigs)); ++i)
-    if (hits[i]) return i;
-  return -1;
-}
-
-template <int I, class... Sigs>
-struct nth;
-template <class First, class... Rest>
-struct nth<0, First, Rest...> {
-  using type = First;
-};
-template <int I, class First, class... Rest>
-struct nth<I, First, Rest...> : nth<I - 1, Rest...> {};
-
-template <class... Sigs>
-constexpr bool tags_unique() {
-  constexpr int n = sizeof...(Sigs);
-  constexpr int idx[] = {index_of_tag<typename Sigs::tag, Sigs...>()..., 0};
-  for (int i = 0; i < n; ++i)
-    if (idx[i] != i) return false;
-  return true;
-}
 }  // namespace detail
 
 // Compile-time diagnostics. Their names appear in the compiler's note, with the block

@@ -11,8 +11,9 @@
 // Each call to step() advances one controller tick of length `tick`:
 //   1. y = plant outputs at (t, x); the controller evaluates on the bus -> plant inputs u.
 //   2. x is integrated over [t, t + tick], one integrator step at a time:
-//        Mode::zero_order_hold: u held at its tick-start value (a sampled controller);
-//        Mode::continuous:      the controller is re-evaluated at every right-hand-side
+//        ControllerEvaluation::zero_order_hold: u held at its tick-start value (a sampled
+//                               controller);
+//        ControllerEvaluation::continuous: the controller is re-evaluated at every right-hand-side
 //                               evaluation on a scratch bus, with its discrete state held
 //                               (the papers' continuous controller; discrete parts such as
 //                               a preview ring buffer still advance once per tick).
@@ -25,9 +26,13 @@
 //      max_events_per_tick events per tick: one more is Fault::event_overflow (a Zeno
 //      chatter is an error, not a hang), and the run stops.
 //   3. Discrete controller state advances one tick (update), from the tick-start bus.
-// Adaptive integrators step with step(f, t, x, t_limit) up to the tick end and forget their
-// first-same-as-last derivative at each tick (the input may jump); fixed-step integrators
-// take `substeps` equal steps per tick.
+// The integrator is a stepper (concepts.hpp, integrators/stepper.hpp): an adaptive one steps
+// with step(f, t, x, t_limit) up to the tick end and forgets its first-same-as-last
+// derivative at each tick (the input may jump); a fixed-step one takes `substeps` equal
+// steps per tick. Events are located on the stepper's dense output (last_step()) or, for a
+// stepper without one, on the cubic Hermite interpolant through the step's end points.
+//
+// The parts: the wiring checks (wiring.hpp), the guard set (guard_set.hpp), the runner here.
 //
 // Faults: a non-finite plant input from the controller is replaced by zero and flagged
 // (Fault::nonfinite_output); an integrator failure leaves time, plant and controller state
@@ -44,17 +49,26 @@
 #include <type_traits>
 
 #include <monopod/compose.hpp>
+#include <monopod/concepts.hpp>
+#include <monopod/guard_set.hpp>
 #include <monopod/hybrid.hpp>
 #include <monopod/integrators/step_status.hpp>
+#include <monopod/integrators/stepper.hpp>
 #include <monopod/plant.hpp>
+#include <monopod/type_list.hpp>
+#include <monopod/wiring.hpp>
 
 namespace monopod::sim {
 
-enum class Mode { zero_order_hold, continuous };
+// How the controller is evaluated within a tick: once at its start, the plant inputs held
+// (zero_order_hold, a sampled controller as on firmware), or at every right-hand-side
+// evaluation of the integrator (continuous, the papers' controller). Not to be confused
+// with the plant's hybrid mode (State::mode, an int that guards' resets change).
+enum class ControllerEvaluation { zero_order_hold, continuous };
 
 struct LoopOptions {
   double tick = 1e-3;  // controller period, s
-  Mode mode = Mode::zero_order_hold;
+  ControllerEvaluation evaluation = ControllerEvaluation::zero_order_hold;
   int substeps = 1;    // fixed-step integrators: steps per tick
   int max_events_per_tick = 16;  // guard crossings located in one tick before event_overflow
   double event_time_tolerance = 1e-12;  // s, bracket width at which an event is located
@@ -72,51 +86,6 @@ struct LoopOptions {
 };
 
 namespace detail {
-template <class List, class Extra>
-struct append_list;
-template <class... A, class X>
-struct append_list<signals<A...>, X> {
-  using type = signals<A..., X>;
-};
-
-template <class S, class List>
-struct loop_bus;
-template <class S, class... Sigs>
-struct loop_bus<S, signals<Sigs...>> {
-  using type = bus<S, Sigs...>;
-};
-
-// A block input must come from the chain or from the plant's outputs (or be time).
-template <class Block, class Sig, class ChainOutputs, class PlantOutputs>
-constexpr bool check_provided() {
-  using Tag = typename Sig::tag;
-  constexpr bool from_plant = monopod::detail::list_has_tag<Tag, PlantOutputs>::value;
-  constexpr bool ok = std::is_same_v<Tag, tag::t> || from_plant ||
-                      monopod::detail::list_has_tag<Tag, ChainOutputs>::value;
-  static_assert(ok || check::signal_is_provided<Block, Sig>::value,
-                "monopod: missing signal: a block reads a signal that neither the plant nor a block provides");
-  if constexpr (from_plant) {
-    using Found = typename monopod::detail::signal_with_tag<Tag, PlantOutputs>::type;
-    static_assert(Found::size == Sig::size || check::signal_sizes_agree<Block, Sig, Found>::value,
-                  "monopod: size mismatch: a block's port and the signal it connects to differ in size");
-    return Found::size == Sig::size;
-  } else {
-    return ok;
-  }
-}
-template <class Block, class ChainOutputs, class PlantOutputs, class... Ins>
-constexpr bool check_block_provided(signals<Ins...>) {
-  return (check_provided<Block, Ins, ChainOutputs, PlantOutputs>() && ...);
-}
-template <class ChainT, class PlantOutputs, class... Bs>
-constexpr bool check_all_provided(const std::tuple<Bs...>*) {
-  return (check_block_provided<Bs, typename ChainT::outputs, PlantOutputs>(typename Bs::inputs{}) && ...);
-}
-template <class PlantT, class ChainOutputs, class... Ins>
-constexpr bool check_plant_inputs(signals<Ins...>) {
-  return (check_provided<PlantT, Ins, ChainOutputs, signals<>>() && ...);
-}
-
 template <class T>
 bool all_finite(const T& v) {
   if constexpr (std::is_arithmetic_v<T>) {
@@ -137,23 +106,6 @@ void set_zero(T& v) {
 }
 }  // namespace detail
 
-template <class Integ, class F, class X>
-concept AdaptiveIntegrator = requires(Integ& i, F& f, double& t, X& x) {
-  i.step(f, t, x, t);
-  i.last_step();
-};
-
-namespace check {
-template <class Integrator, int IntegratorSize, int LoopSize>
-struct integrator_sized_for_loop {
-  static constexpr bool value = false;
-};
-template <class P>
-struct plant_declares_state_size {
-  static constexpr bool value = false;
-};
-}  // namespace check
-
 // The size of the vector a loop integrates: the plant's state plus the controller blocks'
 // continuous states. Size an integrator with it: DormandPrince54<sim::state_size<P, C>>.
 template <class P, class Controller>
@@ -162,10 +114,9 @@ inline constexpr int state_size = P::state_size + decltype(as_chain(std::declval
 template <class P, class Controller, class Integrator>
 class ClosedLoop {
  public:
-  static_assert(Plant<P> || check::plant_declares_state_size<P>::value,
-                "monopod: plant concept: a plant must declare scalar, inputs, outputs and "
-                "`static constexpr int state_size`");
   using chain_type = decltype(as_chain(std::declval<Controller>()));
+  using wiring = LoopWiring<P, chain_type, Integrator>;
+  static constexpr bool wiring_ok = wiring::ok;
   using scalar = typename P::scalar;
   static constexpr int plant_size = P::state_size;
   static constexpr int continuous_size = chain_type::continuous_size;
@@ -174,24 +125,15 @@ class ClosedLoop {
   using plant_vector_type = plant_vector<P>;
   using event_type = Event<plant_vector_type>;
   static constexpr int max_time_events = 8;
-  static constexpr bool integrator_size_ok = [] {
-    if constexpr (requires { Integrator::size; }) {
-      static_assert(Integrator::size == size ||
-                        check::integrator_sized_for_loop<Integrator, Integrator::size, size>::value,
-                    "monopod: integrator size: the integrator's N is not the loop's state size "
-                    "(plant state + controller continuous states); use sim::state_size<Plant, Controller>");
-      return Integrator::size == size;
-    } else {
-      return true;
-    }
-  }();
+  using guard_set_type = GuardSet<P, size, max_time_events>;
+  using time_events_type = typename guard_set_type::time_events_type;
   // The bus carries time, the plant's outputs and every controller output.
   // (Deduplicated by tag: a wiring error is reported by its own check, not by the bus.)
   using signal_list = typename monopod::detail::subtract_unique<
       typename monopod::detail::concat<signals<sig::t>, typename P::outputs,
                                        typename chain_type::outputs>::type,
       signals<>>::type;
-  using bus_type = typename detail::loop_bus<scalar, signal_list>::type;
+  using bus_type = bus_of<scalar, signal_list>;
 
   struct State {
     double t = 0.0;
@@ -205,25 +147,12 @@ class ClosedLoop {
     long ticks = 0;
     double t_start = 0.0;       // s, the reset time: tick k starts at t_start + k tick (no drift)
     long events = 0;            // events located since reset
-    std::array<TimeEvent, max_time_events> time_events{};
-    int time_event_count = 0;
+    time_events_type time_events{};
   };
-
-  // Every controller input is provided, every plant input is produced, sizes agree, and
-  // the chain's own joins passed. Evaluation code is instantiated only when true, so a
-  // wiring error gives its one static_assert and nothing else.
-  static constexpr bool wiring_ok = [] {
-    if constexpr (chain_type::wiring_ok) {
-      return detail::check_all_provided<chain_type, typename P::outputs>(
-                 static_cast<const typename chain_type::blocks_type*>(nullptr)) &&
-             detail::check_plant_inputs<P, typename chain_type::outputs>(typename P::inputs{});
-    } else {
-      return false;
-    }
-  }();
 
   ClosedLoop(P plant, Controller controller, Integrator integrator, LoopOptions options = {})
       : plant_{std::move(plant)},
+        guards_{plant_},
         controller_{as_chain(std::move(controller))},
         options_{options},
         state_{State{0.0, vector::Zero(), 0, {}, {}, std::move(integrator)}} {
@@ -236,27 +165,20 @@ class ClosedLoop {
   // (Chain::prime), the integrator restarted, the time events kept.
   void reset(double t0, const plant_vector_type& x0, int mode = 0) {
     Integrator integ = std::move(state_.integrator);
-    const auto events = state_.time_events;
-    const int n_events = state_.time_event_count;
+    const time_events_type events = state_.time_events;
     state_ = State{t0, vector::Zero(), mode, controller_.initial_state(), {}, std::move(integ)};
     state_.time_events = events;
-    state_.time_event_count = n_events;
     state_.t_start = t0;
     state_.x.template head<plant_size>() = x0;
     if constexpr (continuous_size > 0) state_.x.template tail<continuous_size>() = controller_.initial_continuous();
-    restart_integrator();
+    integrators::restart(state_.integrator);
     controller_.prime(state_.controller, state_.bus, t0, options_.tick);
     refresh_outputs();
   }
 
   // A time event: a guard g = t - T located like any other (e.g. a pole switch). Not for
   // the hot loop; throws std::length_error when max_time_events are already set.
-  void add_time_event(const char* name, double t) {
-    if (state_.time_event_count >= max_time_events)
-      throw std::length_error("time events = " + std::to_string(state_.time_event_count + 1) +
-                              ", should be <= " + std::to_string(max_time_events));
-    state_.time_events[static_cast<std::size_t>(state_.time_event_count++)] = TimeEvent{name, t};
-  }
+  void add_time_event(const char* name, double t) { state_.time_events.add(name, t); }
 
   // Advances one tick. Returns the faults raised during it (Fault::none when clean).
   Fault step() {
@@ -291,6 +213,7 @@ class ClosedLoop {
   const bus_type& bus() const noexcept { return state_.bus; }
   const P& plant() const noexcept { return plant_; }
   const chain_type& controller() const noexcept { return controller_; }
+  const guard_set_type& guards() const noexcept { return guards_; }
   const Integrator& integrator() const noexcept { return state_.integrator; }
   Integrator& integrator() noexcept { return state_.integrator; }
   const LoopOptions& options() const noexcept { return options_; }
@@ -300,6 +223,9 @@ class ClosedLoop {
   auto continuous_state() const { return state_.x.template tail<continuous_size>(); }
 
  private:
+  using crossing_type = typename guard_set_type::crossing_type;
+  using record_type = integrators::StepRecord<size, scalar>;
+
   template <class Observer>
   static void notify_tick(Observer& o, const ClosedLoop& l) {
     if constexpr (requires { o.on_tick(l); }) {
@@ -311,10 +237,6 @@ class ClosedLoop {
   template <class Observer>
   static void notify_event(Observer& o, const ClosedLoop& l, const event_type& e) {
     if constexpr (requires { o.on_event(l, e); }) o.on_event(l, e);
-  }
-
-  void restart_integrator() {
-    if constexpr (requires { state_.integrator.reset(); }) state_.integrator.reset();
   }
 
   template <class Observer>
@@ -412,116 +334,19 @@ class ClosedLoop {
     }
   }
 
-  // ---- guards ---------------------------------------------------------------------------
-  static constexpr int plant_guard_count = static_cast<int>(std::tuple_size_v<decltype(detail::guards_of(std::declval<const P&>()))>);
-
-  // Value of guard k (plant guards first, then time events) at (t, x).
-  double guard_value(int k, double t, const vector& x) const {
-    if (k >= plant_guard_count) return t - state_.time_events[static_cast<std::size_t>(k - plant_guard_count)].t;
-    double v = 0.0;
-    const auto on = [&](const plant_vector_type& xp) {
-      for_each_guard([&](int i, const auto& g) {
-        if (i == k) v = detail::guard_value(g, t, xp, state_.mode);
-      });
-    };
-    if constexpr (continuous_size == 0) {
-      on(x);
-    } else {
-      on(x.template head<plant_size>());
-    }
-    return v;
-  }
-  template <class F>
-  void for_each_guard(F&& f) const {
-    if constexpr (plant_guard_count > 0) {
-      std::apply([&](const auto&... g) {
-        int i = 0;
-        (f(i++, g), ...);
-      }, guards_);
-    }
-  }
-  bool guard_watched(int k) const {
-    if (k >= plant_guard_count) return true;
-    bool on = true;
-    for_each_guard([&](int i, const auto& g) {
-      if (i == k) on = detail::guard_active(g, state_.mode);
-    });
-    return on;
-  }
-  integrators::Direction guard_direction(int k) const {
-    if (k >= plant_guard_count) return integrators::Direction::rising;
-    integrators::Direction d = integrators::Direction::either;
-    for_each_guard([&](int i, const auto& g) {
-      if (i == k) d = std::remove_cvref_t<decltype(g)>::direction;
-    });
-    return d;
-  }
-  const char* guard_name(int k) const {
-    if (k >= plant_guard_count) return state_.time_events[static_cast<std::size_t>(k - plant_guard_count)].name;
-    const char* n = "";
-    for_each_guard([&](int i, const auto& g) {
-      if (i == k) n = std::remove_cvref_t<decltype(g)>::name;
-    });
-    return n;
-  }
-  int guard_count() const { return plant_guard_count + state_.time_event_count; }
-
-  // Does guard k stop the integration at its crossing? Those with a reset do (the state
-  // jumps), as do time events (the controller may switch there) and guards declaring
-  // `static constexpr bool cuts = true`. A witness does not: it is located and reported,
-  // and the step stands as taken, so watching costs no accuracy and no extra steps.
-  bool guard_cuts(int k) const {
-    if (k >= plant_guard_count) return true;
-    bool cuts = false;
-    for_each_guard([&](int i, const auto& g) {
-      using G = std::remove_cvref_t<decltype(g)>;
-      if (i != k) return;
-      if constexpr (requires { G::cuts; }) cuts = G::cuts;
-      if constexpr (requires(plant_vector_type& x, int& m) { g.reset(0.0, x, m); }) cuts = true;
-    });
-    return cuts;
-  }
-
-  struct Crossing {
-    int guard = 0;
-    double t = 0.0;
-    vector x = vector::Zero();
-  };
-  static constexpr int max_guards = plant_guard_count + max_time_events;
-
-  // Every guard crossing over the step record r, located and sorted by time; n of them.
-  int crossings(const integrators::StepRecord<size, scalar>& r, std::array<Crossing, max_guards>& out) const {
-    int n = 0;
-    for (int k = 0; k < guard_count(); ++k) {
-      if (!guard_watched(k)) continue;
-      const double g0 = guard_value(k, r.t0, r.x0), g1 = guard_value(k, r.t1, r.x1);
-      const auto dir = guard_direction(k);
-      if (!detail::crossed(g0, g1, dir)) continue;
-      const auto hit = integrators::locate_event(
-          r, [&](double t, const vector& x) { return guard_value(k, t, x); }, dir,
-          options_.event_time_tolerance, 64);
-      if (!hit.found) continue;
-      int i = n++;
-      for (; i > 0 && out[static_cast<std::size_t>(i - 1)].t > hit.t; --i)
-        out[static_cast<std::size_t>(i)] = out[static_cast<std::size_t>(i - 1)];
-      out[static_cast<std::size_t>(i)] = Crossing{k, hit.t, hit.x};
-    }
-    return n;
-  }
-
+  // ---- events ---------------------------------------------------------------------------
   // Reports the crossings of one accepted step in time order, up to and including the
   // first that cuts; that one is applied (x cut back to it, reset, integrator restarted).
   // Returns the number reported, or -1 on overflow; `cut_at` is the time cut back to.
   template <class Observer>
-  int handle_step(const integrators::StepRecord<size, scalar>& r, int& events, bool& cut, double& cut_at,
-                  Observer& observe) {
-    std::array<Crossing, max_guards> found;
-    const int n = crossings(r, found);
+  int handle_step(const record_type& r, int& events, bool& cut, double& cut_at, Observer& observe) {
+    std::array<crossing_type, guard_set_type::max_guards> found;
+    const int n = guards_.crossings(r, state_.mode, state_.time_events, options_.event_time_tolerance, found);
     cut = false;
     for (int i = 0; i < n; ++i) {
-      const Crossing& c = found[static_cast<std::size_t>(i)];
+      const crossing_type& c = found[static_cast<std::size_t>(i)];
       if (++events > options_.max_events_per_tick) return -1;
-      if (guard_cuts(c.guard)) {
+      if (guards_.cuts(c.guard)) {
         apply_event(c, observe);
         cut = true;
         cut_at = c.t;
@@ -533,59 +358,50 @@ class ClosedLoop {
   }
 
   // The event record of crossing c, before any reset (mode and x as they are at c).
-  event_type event_at(const Crossing& c) const {
+  event_type event_at(const crossing_type& c) const {
     event_type e;
     e.t = c.t;
-    e.guard = c.guard < plant_guard_count ? c.guard : -1 - (c.guard - plant_guard_count);
-    e.name = guard_name(c.guard);
+    e.guard = guard_set_type::event_index(c.guard);
+    e.name = guards_.name(c.guard, state_.time_events);
     e.mode_before = e.mode_after = state_.mode;
     e.x_before = e.x_after = c.x.template head<plant_size>();
     return e;
   }
 
   template <class Observer>
-  void report_witness(const Crossing& c, Observer& observe) {
+  void report_witness(const crossing_type& c, Observer& observe) {
     const event_type e = event_at(c);
     ++state_.events;
     notify_event(observe, static_cast<const ClosedLoop&>(*this), e);
   }
 
-  // Any crossing between two points (cheap pre-test before building a record).
-  bool any_crossing(double ta, const vector& xa, double tb, const vector& xb) const {
-    for (int k = 0; k < guard_count(); ++k)
-      if (guard_watched(k) && detail::crossed(guard_value(k, ta, xa), guard_value(k, tb, xb), guard_direction(k)))
-        return true;
-    return false;
-  }
-
   template <class Observer>
-  void apply_event(const Crossing& c, Observer& observe) {
+  void apply_event(const crossing_type& c, Observer& observe) {
     event_type e = event_at(c);
     state_.x = c.x;
     plant_vector_type xp = e.x_before;
     int mode = state_.mode;
-    for_each_guard([&](int i, const auto& g) {
-      if (i == c.guard) detail::guard_reset(g, c.t, xp, mode);
-    });
+    guards_.reset(c.guard, c.t, xp, mode);
     state_.x.template head<plant_size>() = xp;
     state_.mode = mode;
     e.x_after = xp;
     e.mode_after = mode;
     ++state_.events;
-    restart_integrator();
+    integrators::restart(state_.integrator);
     if constexpr (requires { state_.integrator.invalidate_jacobian(); }) {
       if (e.mode_after != e.mode_before || e.x_after != e.x_before) state_.integrator.invalidate_jacobian();
     }
     notify_event(observe, static_cast<const ClosedLoop&>(*this), e);
   }
 
+  // ---- integration over one tick --------------------------------------------------------
   template <class Observer>
   Fault integrate(double t0, double t1, const vector& x_start, Observer& observe) {
-    if constexpr (!wiring_ok || !integrator_size_ok) {
+    if constexpr (!wiring_ok) {
       return Fault::integrator_failure;
     } else {
       auto rhs = [this, t0, &x_start](double t, const vector& x, vector& dx) {
-        if (options_.mode == Mode::continuous) {
+        if (options_.evaluation == ControllerEvaluation::continuous) {
           // The first stage of a tick is the point the tick-start bus was computed at.
           const bool at_tick_start = t == t0 && x == x_start;
           if (!at_tick_start) evaluate_on(scratch_, t, x);
@@ -597,18 +413,32 @@ class ClosedLoop {
       double t = t0;
       int events = 0;
       auto& integ = state_.integrator;
-      const bool has_guards = guard_count() > 0;
-      if constexpr (AdaptiveIntegrator<Integrator, decltype(rhs), vector>) {
-        restart_integrator();
+      const bool has_guards = guards_.count(state_.time_events) > 0;
+      if constexpr (integrators::AdaptiveStepper<Integrator, vector>) {
+        integrators::restart(integ);
         while (t < t1) {
-          const auto status = integ.step(rhs, t, state_.x, t1);
-          state_.status = status;
-          if (status != integrators::StepStatus::ok) return Fault::integrator_failure;
-          if (!has_guards) continue;
-          bool cut = false;
-          double cut_at = t;
-          if (handle_step(integ.last_step(), events, cut, cut_at, observe) < 0) return Fault::event_overflow;
-          if (cut) t = cut_at;
+          [[maybe_unused]] const double ta = t;
+          if constexpr (dense_output) {
+            const integrators::StepStatus status = integ.step(rhs, t, state_.x, t1);
+            state_.status = status;
+            if (status != integrators::StepStatus::ok) return Fault::integrator_failure;
+            if (!has_guards) continue;
+            bool cut = false;
+            double cut_at = t;
+            if (handle_step(integ.last_step(), events, cut, cut_at, observe) < 0) return Fault::event_overflow;
+            if (cut) t = cut_at;
+          } else {
+            const vector xa = state_.x;
+            const integrators::StepStatus status = integ.step(rhs, t, state_.x, t1);
+            state_.status = status;
+            if (status != integrators::StepStatus::ok) return Fault::integrator_failure;
+            if (!has_guards || !guards_.any_crossing(ta, xa, t, state_.x, state_.mode, state_.time_events)) continue;
+            bool cut = false;
+            double cut_at = t;
+            if (handle_step(integrators::step_record(rhs, ta, xa, t, state_.x), events, cut, cut_at, observe) < 0)
+              return Fault::event_overflow;
+            if (cut) t = cut_at;
+          }
         }
         return Fault::none;
       } else {
@@ -619,26 +449,18 @@ class ClosedLoop {
           while (t < tb) {
             const double ta = t;
             const vector xa = state_.x;
-            const auto status = integ.step(rhs, t, state_.x, tb - t);
-            if (static_cast<int>(status) != 0) {
-              if constexpr (std::is_same_v<std::remove_cvref_t<decltype(status)>, integrators::StepStatus>)
-                state_.status = status;
+            const integrators::StepStatus status = integ.step(rhs, t, state_.x, tb - t);
+            if (status != integrators::StepStatus::ok) {
+              state_.status = status;
               return Fault::integrator_failure;
             }
             t = tb;
-            if (!has_guards || !any_crossing(ta, xa, t, state_.x)) continue;
-            // A fixed-step integrator keeps no record: build the Hermite one from the ends.
-            integrators::StepRecord<size, scalar> r;
-            r.t0 = ta;
-            r.t1 = t;
-            r.x0 = xa;
-            r.x1 = state_.x;
-            rhs(ta, xa, r.f0);
-            rhs(t, state_.x, r.f1);
-            r.valid = true;
+            if (!has_guards || !guards_.any_crossing(ta, xa, t, state_.x, state_.mode, state_.time_events)) continue;
+            // A fixed step keeps no record: the Hermite one from the ends (stepper.hpp).
             bool cut = false;
             double cut_at = t;
-            if (handle_step(r, events, cut, cut_at, observe) < 0) return Fault::event_overflow;
+            if (handle_step(integrators::step_record(rhs, ta, xa, t, state_.x), events, cut, cut_at, observe) < 0)
+              return Fault::event_overflow;
             if (cut) t = cut_at;
           }
         }
@@ -646,9 +468,10 @@ class ClosedLoop {
       }
     }
   }
+  static constexpr bool dense_output = integrators::DenseOutputStepper<Integrator>;
 
   P plant_;
-  decltype(detail::guards_of(std::declval<const P&>())) guards_ = detail::guards_of(plant_);  // built once
+  guard_set_type guards_;  // the plant's guards, built once
   chain_type controller_;
   LoopOptions options_;
   State state_;

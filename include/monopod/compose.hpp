@@ -1,12 +1,15 @@
 // Series composition of blocks: a | b | c.
 //
 // A Chain<Bs...> is flat (a fold over an index sequence, never nested): `chain | block`
-// appends. It evaluates every block on one shared bus: first the blocks without direct
-// feedthrough (their outputs come from state), then the others in the written order.
+// appends. It evaluates every block on one shared bus, in an order sorted at compile time
+// from the blocks' read/write table: first the blocks without direct feedthrough (their
+// outputs come from state), then the others, each after the blocks whose outputs it reads
+// (a topological sort; a chain written in that order is evaluated as written). So
+// `use | source` computes what `source | use` does.
 // The checks at the join, each one static_assert with a one-line message:
 //   - size mismatch: two blocks give one tag different sizes;
-//   - algebraic loop: a block reads a signal produced by itself or a later block that has
-//     direct feedthrough (close such feedback through UnitDelay or a stateful block);
+//   - algebraic loop: a cycle of direct-feedthrough blocks, each reading the next one's
+//     output (close such feedback through UnitDelay or a stateful block);
 //   - duplicate output: two blocks write the same signal;
 //   - scalar mismatch: blocks use different scalar types.
 // A signal that nothing in the chain produces is an external input; the closed-loop runner
@@ -22,6 +25,7 @@
 #include <utility>
 
 #include <monopod/block.hpp>
+#include <monopod/type_list.hpp>
 
 namespace monopod {
 
@@ -41,62 +45,9 @@ struct scalars_agree {
 }  // namespace check
 
 namespace detail {
-// ---- type-list helpers over signals<...> --------------------------------------------
-template <class... Ls>
-struct concat;
-template <>
-struct concat<> {
-  using type = signals<>;
-};
-template <class... A>
-struct concat<signals<A...>> {
-  using type = signals<A...>;
-};
-template <class... A, class... B, class... Rest>
-struct concat<signals<A...>, signals<B...>, Rest...> : concat<signals<A..., B...>, Rest...> {};
-
-template <class Tag, class List>
-struct list_has_tag;
-template <class Tag, class... Sigs>
-struct list_has_tag<Tag, signals<Sigs...>>
-    : std::bool_constant<(std::is_same_v<Tag, typename Sigs::tag> || ...)> {};
-
-// Signals of In whose tag is not in Out, first occurrence kept.
-template <class In, class Out, class Acc = signals<>>
-struct subtract_unique;
-template <class Out, class Acc>
-struct subtract_unique<signals<>, Out, Acc> {
-  using type = Acc;
-};
-template <class First, class... Rest, class Out, class... Acc>
-struct subtract_unique<signals<First, Rest...>, Out, signals<Acc...>>
-    : subtract_unique<signals<Rest...>, Out,
-                      std::conditional_t<list_has_tag<typename First::tag, Out>::value ||
-                                             list_has_tag<typename First::tag, signals<Acc...>>::value,
-                                         signals<Acc...>, signals<Acc..., First>>> {};
-
-// Index of the block (in Bs...) whose outputs carry Tag, or -1.
-template <class Tag, class... Bs>
-constexpr int producer_of() {
-  constexpr bool hits[] = {list_has_tag<Tag, typename Bs::outputs>::value..., false};
-  for (int i = 0; i < static_cast<int>(sizeof...(Bs)); ++i)
-    if (hits[i]) return i;
-  return -1;
-}
-
-template <class Tag, class List>
-struct signal_with_tag;
-template <class Tag, class First, class... Rest>
-struct signal_with_tag<Tag, signals<First, Rest...>>
-    : std::conditional<std::is_same_v<Tag, typename First::tag>, First,
-                       typename signal_with_tag<Tag, signals<Rest...>>::type> {};
-template <class Tag>
-struct signal_with_tag<Tag, signals<>> {
-  using type = void;
-};
-
-// Checks one input Sig of the K-th block Reader against the chain's producers.
-template <int K, class Reader, class Sig, class... Bs>
+// Checks one input Sig of block Reader against the chain's producers: the sizes agree.
+// (Order is not checked here: the chain evaluates producers first, see evaluation_graph.)
+template <class Reader, class Sig, class... Bs>
 constexpr bool check_input() {
   constexpr int j = producer_of<typename Sig::tag, Bs...>();
   if constexpr (j >= 0) {
@@ -104,19 +55,15 @@ constexpr bool check_input() {
     using Produced = typename signal_with_tag<typename Sig::tag, typename Producer::outputs>::type;
     static_assert(Produced::size == Sig::size || check::signal_sizes_agree<Reader, Sig, Produced>::value,
                   "monopod: size mismatch: a block's port and the signal it connects to differ in size");
-    constexpr bool no_loop = j < K || !Producer::direct_feedthrough;
-    static_assert(no_loop || check::no_algebraic_loop<Reader, Sig, Producer>::value,
-                  "monopod: algebraic loop: a block reads a signal that it or a later direct-feedthrough "
-                  "block computes; close the loop through monopod::UnitDelay");
-    return no_loop && Produced::size == Sig::size;
+    return Produced::size == Sig::size;
   } else {
     return true;
   }
 }
 
-template <int K, class Reader, class... Bs, class... Ins>
+template <class Reader, class... Bs, class... Ins>
 constexpr bool check_block_inputs(signals<Ins...>) {
-  return (check_input<K, Reader, Ins, Bs...>() && ...);
+  return (check_input<Reader, Ins, Bs...>() && ...);
 }
 
 // Outputs of block K must not be written by any earlier block.
@@ -135,8 +82,8 @@ constexpr bool check_block_outputs(signals<Outs...>) {
 
 template <class... Bs, std::size_t... K>
 constexpr bool check_chain(std::index_sequence<K...>) {
-  return ((check_block_inputs<static_cast<int>(K), Bs, Bs...>(typename Bs::inputs{}) &&
-           check_block_inputs<static_cast<int>(K), Bs, Bs...>(typename optional_inputs_of<Bs>::type{}) &&
+  return ((check_block_inputs<Bs, Bs...>(typename Bs::inputs{}) &&
+           check_block_inputs<Bs, Bs...>(typename optional_inputs_of<Bs>::type{}) &&
            check_block_outputs<static_cast<int>(K), Bs, Bs...>(typename Bs::outputs{})) && ...);
 }
 
@@ -217,17 +164,108 @@ struct dependency_table {
   }
 };
 
-template <class T, class... Bs>
-constexpr int count_type() {
-  return (static_cast<int>(std::is_same_v<T, Bs>) + ... + 0);
+// The evaluation order, sorted from the read/write table. Block k must be evaluated after
+// block j when k has direct feedthrough and reads a signal j writes (needs[k][j]); a block
+// without direct feedthrough computes its outputs from its state, so it needs nothing and
+// all of them go first, in the written order. The blocks with direct feedthrough follow in
+// a topological order of `needs` that keeps the written order wherever the table allows
+// (Kahn's algorithm taking the lowest ready index), so a chain written in dependency order
+// is evaluated exactly as written. A cycle of `needs` is an algebraic loop: block k is on
+// one when it reaches itself (reach[k][k], the transitive closure).
+template <class... Bs>
+struct evaluation_graph {
+  static constexpr std::size_t n = sizeof...(Bs);
+  using matrix = std::array<std::array<bool, n>, n>;
+  static constexpr std::array<bool, n> feedthrough{feedthrough_of<Bs>()...};
+
+  static constexpr matrix needs = [] {
+    matrix m{};
+    for (std::size_t k = 0; k < n; ++k)
+      for (std::size_t j = 0; j < n; ++j) m[k][j] = feedthrough[k] && dependency_table<Bs...>::reads[k][j];
+    return m;
+  }();
+  static constexpr matrix reach = [] {
+    matrix r = needs;
+    for (std::size_t m = 0; m < n; ++m)
+      for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t j = 0; j < n; ++j) r[k][j] = r[k][j] || (r[k][m] && r[m][j]);
+    return r;
+  }();
+
+  // The first block on a cycle, or -1; and a block it reads from on that cycle.
+  static constexpr int looped = [] {
+    for (std::size_t k = 0; k < n; ++k)
+      if (reach[k][k]) return static_cast<int>(k);
+    return -1;
+  }();
+  static constexpr int looped_producer = [] {
+    if (looped < 0) return -1;
+    const auto k = static_cast<std::size_t>(looped);
+    for (std::size_t j = 0; j < n; ++j)
+      if (needs[k][j] && (j == k || reach[j][k])) return static_cast<int>(j);
+    return -1;
+  }();
+
+  // order[i]: the index of the i-th block to evaluate (on a cycle, the remaining blocks in
+  // written order; the chain then refuses to compile).
+  static constexpr std::array<std::size_t, n> order = [] {
+    std::array<std::size_t, n> o{};
+    std::array<bool, n> placed{};
+    std::size_t count = 0;
+    for (std::size_t k = 0; k < n; ++k)
+      if (!feedthrough[k]) {
+        o[count++] = k;
+        placed[k] = true;
+      }
+    for (std::size_t pass = 0; pass < n; ++pass) {
+      for (std::size_t k = 0; k < n; ++k) {
+        if (placed[k]) continue;
+        bool ready = true;
+        for (std::size_t j = 0; j < n; ++j)
+          if (needs[k][j] && !placed[j]) ready = false;
+        if (ready) {
+          o[count++] = k;
+          placed[k] = true;
+          break;  // rescan from the lowest index: the written order wins ties
+        }
+      }
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      if (!placed[k]) o[count++] = k;
+    return o;
+  }();
+};
+
+// The first readable signal of Reader that Producer writes.
+template <class Reader, class Producer, class List = readable_t<Reader>>
+struct first_read_from;
+template <class Reader, class Producer, class First, class... Rest>
+struct first_read_from<Reader, Producer, signals<First, Rest...>>
+    : std::conditional<list_has_tag<typename First::tag, typename Producer::outputs>::value, First,
+                       typename first_read_from<Reader, Producer, signals<Rest...>>::type> {};
+template <class Reader, class Producer>
+struct first_read_from<Reader, Producer, signals<>> {
+  using type = void;
+};
+
+// One line for an algebraic loop, naming a block on the cycle, the signal it reads and the
+// block on the cycle that writes it.
+template <class... Bs>
+constexpr bool check_no_algebraic_loop() {
+  using graph = evaluation_graph<Bs...>;
+  if constexpr (graph::looped >= 0) {
+    using Reader = std::tuple_element_t<static_cast<std::size_t>(graph::looped), std::tuple<Bs...>>;
+    using Producer = std::tuple_element_t<static_cast<std::size_t>(graph::looped_producer), std::tuple<Bs...>>;
+    using Sig = typename first_read_from<Reader, Producer>::type;
+    static_assert(check::no_algebraic_loop<Reader, Sig, Producer>::value,
+                  "monopod: algebraic loop: a block reads a signal computed from its own output through "
+                  "direct-feedthrough blocks, close the loop through monopod::UnitDelay or a stateful block");
+    return false;
+  } else {
+    return true;
+  }
 }
-template <class T, class... Bs>
-constexpr int index_of_type() {
-  constexpr bool hits[] = {std::is_same_v<T, Bs>..., false};
-  for (int i = 0; i < static_cast<int>(sizeof...(Bs)); ++i)
-    if (hits[i]) return i;
-  return -1;
-}
+
 }  // namespace detail
 
 // A string usable as a template argument: chain.named<"preview_filter">().
@@ -297,7 +335,8 @@ class Chain {
  private:
   static constexpr bool compute_wiring() {
     if constexpr (blocks_ok) {
-      return detail::check_chain<Bs...>(std::index_sequence_for<Bs...>{});
+      return detail::check_chain<Bs...>(std::index_sequence_for<Bs...>{}) &&
+             detail::check_no_algebraic_loop<Bs...>();
     } else {
       return false;
     }
@@ -317,6 +356,10 @@ class Chain {
   // Blocks fed by sources alone (see detail::dependency_table): prime() warms them up.
   static constexpr std::array<bool, sizeof...(Bs)> plant_independent =
       detail::dependency_table<Bs...>::plant_independent();
+  // The order evaluate() runs the blocks in: those without direct feedthrough, then the
+  // others sorted by what they read (detail::evaluation_graph).
+  static constexpr std::array<std::size_t, sizeof...(Bs)> evaluation_order =
+      detail::evaluation_graph<Bs...>::order;
 
   struct state {
     std::tuple<typename detail::state_or_empty<Bs>::type...> blocks;
@@ -355,8 +398,7 @@ class Chain {
   template <class Bus>
   void evaluate(const state& s, const cvector& z, Bus& bus, double t) const {
     if constexpr (wiring_ok) {
-      evaluate_pass<false, false>(s, z, bus, t, std::index_sequence_for<Bs...>{});
-      evaluate_pass<true, false>(s, z, bus, t, std::index_sequence_for<Bs...>{});
+      evaluate_in_order<false>(s, z, bus, t, std::index_sequence_for<Bs...>{});
     }
   }
 
@@ -394,8 +436,7 @@ class Chain {
       for (int k = n; k >= 1; --k) {
         const double t = t0 - k * tick;
         if constexpr (Bus::template has<sig::t>) get<sig::t>(bus) = t;
-        evaluate_pass<false, true>(s, z, bus, t, std::index_sequence_for<Bs...>{});
-        evaluate_pass<true, true>(s, z, bus, t, std::index_sequence_for<Bs...>{});
+        evaluate_in_order<true>(s, z, bus, t, std::index_sequence_for<Bs...>{});
         update_all<true>(s, bus, t, tick, std::index_sequence_for<Bs...>{});
       }
     }
@@ -462,14 +503,14 @@ class Chain {
         }(),
         ...);
   }
-  template <bool Feedthrough, bool OnlyIndependent, class Bus, std::size_t... K>
-  void evaluate_pass(const state& s, const cvector& z, Bus& bus, double t, std::index_sequence<K...>) const {
-    (evaluate_one<Feedthrough, OnlyIndependent, K>(s, z, bus, t), ...);
+  template <bool OnlyIndependent, class Bus, std::size_t... I>
+  void evaluate_in_order(const state& s, const cvector& z, Bus& bus, double t, std::index_sequence<I...>) const {
+    (evaluate_one<OnlyIndependent, evaluation_order[I]>(s, z, bus, t), ...);
   }
-  template <bool Feedthrough, bool OnlyIndependent, std::size_t K, class Bus>
+  template <bool OnlyIndependent, std::size_t K, class Bus>
   void evaluate_one(const state& s, const cvector& z, Bus& bus, double t) const {
     using B = std::tuple_element_t<K, blocks_type>;
-    if constexpr (B::direct_feedthrough == Feedthrough && (!OnlyIndependent || plant_independent[K])) {
+    if constexpr (!OnlyIndependent || plant_independent[K]) {
       const port_view<B, Bus, detail::readable_t<B>, false> in{bus};
       const port_view<B, Bus, typename B::outputs, true> out{bus};
       constexpr int nz = continuous_size_of<B>();

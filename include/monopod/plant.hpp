@@ -1,4 +1,5 @@
-// The plant concept: a continuous-time system x' = f(t, x, u), y = h(t, x).
+// The plant interface: a continuous-time system x' = f(t, x, u), y = h(t, x). The concept
+// and its one-line check (check_plant<P>()) are in <monopod/concepts.hpp>.
 //
 // A plant declares
 //     using scalar = S;  static constexpr int state_size = NX;
@@ -11,20 +12,11 @@
 // `u` and `y` are port views, as for blocks. Contact states, if any, are part of x.
 #pragma once
 
-#include <concepts>
-
 #include <monopod/bus.hpp>
+#include <monopod/concepts.hpp>
 #include <monopod/types.hpp>
 
 namespace monopod {
-
-template <class P>
-concept Plant = requires {
-  typename P::scalar;
-  typename P::inputs;
-  typename P::outputs;
-  { P::state_size } -> std::convertible_to<int>;
-};
 
 template <class P>
 using plant_vector = Vec<typename P::scalar, P::state_size>;

@@ -4,7 +4,7 @@
 // It is how a block is inserted on a signal without editing either neighbour. A torque
 // limit between the torque map and the plant:
 //     ... | rename<sig::tau3, tag::tau3_raw>(laws::TorqueMap<double>{robot})
-//         | Saturation<signal<tag::tau3_raw, 1>, sig::tau3>{-5.0, 5.0}
+//         | Saturation<signal<tag::tau3_raw, 1>, sig::tau3>{-5.0, 5.0}   // laws/primitives
 // The torque map now writes tau3_raw, the saturation reads it and writes tau3, the plant
 // reads tau3 as before. The wrapped block is unchanged: its get<sig::tau3>(out) lands on
 // the renamed slot of the bus through a mapping view, at no run-time cost.
@@ -148,35 +148,5 @@ constexpr auto rename(B block) {
                 "monopod: rename: the new tag is already one of the block's ports");
   return Renamed<B, FromTag, ToTag>{std::move(block)};
 }
-
-// Saturation<In, Out>: y = clamp(x, lo, hi) elementwise, a limit inserted on a signal.
-// Ports: in In, out Out (same size); direct feedthrough; stateless. A NaN input gives the
-// safe value 0 clamped into [lo, hi] (never passed on).
-template <class In, class Out, class S = double>
-struct Saturation {
-  static_assert(In::size == Out::size, "monopod: Saturation: input and output sizes differ");
-  using scalar = S;
-  using inputs = signals<In>;
-  using outputs = signals<Out>;
-  static constexpr bool direct_feedthrough = true;
-  struct state {};
-  S lo = S(-1), hi = S(1);
-
-  state initial_state() const { return {}; }
-  template <class I, class O>
-  void output(const state&, const I& in, O& out, double) const {
-    const auto& x = get<In>(in);
-    auto& y = get<Out>(out);
-    const auto clamp1 = [&](const S& v) {
-      const S safe = v == v ? v : S(0);
-      return safe < lo ? lo : (safe > hi ? hi : safe);
-    };
-    if constexpr (In::size == 1) {
-      y = clamp1(x);
-    } else {
-      for (int i = 0; i < In::size; ++i) y(i) = clamp1(x(i));
-    }
-  }
-};
 
 }  // namespace monopod

@@ -49,27 +49,6 @@
 namespace monopod::robots {
 
 namespace detail {
-// The wiring the plant needs beyond the model concept, one message each.
-template <class M>
-concept plant_has_actuation_signal = requires { typename M::actuation_signal; } &&
-                                     (M::actuation_signal::size == M::nu);
-template <class M>
-concept plant_has_sensor_signals = requires { typename M::sensor_signals; };
-
-template <class M>
-consteval bool check_contact_plant_model() {
-  if constexpr (!check_robot_model<M>()) {
-    return false;
-  } else {
-    static_assert(M::nq == M::nv, "monopod: contact plant: the model needs nq == nv (q' = v)");
-    static_assert(plant_has_actuation_signal<M>,
-                  "monopod: contact plant: the model needs using actuation_signal = a signal of size nu");
-    static_assert(plant_has_sensor_signals<M>,
-                  "monopod: contact plant: the model needs using sensor_signals = signals<...> and sense(q, v, F, y)");
-    return M::nq == M::nv && plant_has_actuation_signal<M> && plant_has_sensor_signals<M>;
-  }
-}
-
 inline constexpr std::array<const char*, 4> touchdown_names{"touchdown", "touchdown1", "touchdown2",
                                                             "touchdown3"};
 inline constexpr std::array<const char*, 4> liftoff_names{"liftoff", "liftoff1", "liftoff2", "liftoff3"};
@@ -77,7 +56,7 @@ inline constexpr std::array<const char*, 4> liftoff_names{"liftoff", "liftoff1",
 
 template <class Model>
 class ContactPlant {
-  static constexpr bool model_ok = detail::check_contact_plant_model<Model>();
+  static constexpr bool model_ok = check_contact_plant_model<Model>();  // concepts.hpp
 
  public:
   using model_type = Model;

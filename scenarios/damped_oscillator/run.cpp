@@ -14,7 +14,7 @@ scenarios::Outcome<scenarios::DampedOscillatorSummary> scenarios::DampedOscillat
     const DampedOscillatorParams& p, const std::filesystem::path& out) {
   const toy::DampedOscillator plant{};
   const toy::PdLaw law{p.kp, p.kd, p.reference};
-  sim::ClosedLoop loop{plant, law, integrators::Rk4<2>{}, {p.tick, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{plant, law, integrators::Rk4<2>{}, {p.tick, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, Vec<double, 2>::Zero());
   const auto rows = static_cast<std::size_t>(p.duration / p.tick) + 2;
   sim::Logger<sig::t, toy::position, toy::velocity, toy::force> log{rows};

@@ -119,7 +119,7 @@ RunResult run(const FrankHoppingParams& o, const laws::RaibertParams& raibert, i
   io.atol = o.atol;
   io.h_max = o.tick;
   sim::ClosedLoop loop{plant, controller(o, raibert), integrators::DormandPrince54<Plant::state_size>{io},
-                       {o.tick, sim::Mode::continuous, 1}};
+                       {o.tick, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(t0, x0, mode0);
   RunResult r;
   const double t_max = t0 + 1.5 * touchdowns_wanted + 2.0;

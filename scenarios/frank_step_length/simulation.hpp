@@ -94,7 +94,7 @@ inline RunResult run_planned(const FrankStepLengthParams& o) {
   io.atol = o.atol;
   io.h_max = o.tick;
   sim::ClosedLoop loop{plant, controller(o), integrators::DormandPrince54<Plant::state_size>{io},
-                       {o.tick, sim::Mode::continuous, 1}};
+                       {o.tick, sim::ControllerEvaluation::continuous, 1}};
   using Loop = decltype(loop);
   loop.reset(0.0, drop_state(o), robots::frank_flight);
   RunResult r;

@@ -188,7 +188,7 @@ HosmVariantRun run_variant(const HosmSpringFailureParams& o, const P& plant, con
   integrators::AdaptiveOptions io;
   io.rtol = o.rtol;
   io.atol = o.atol;
-  sim::ClosedLoop loop{plant, chain, Integrator{io}, {o.tick, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{plant, chain, Integrator{io}, {o.tick, sim::ControllerEvaluation::continuous, 1}};
   loop.add_time_event("track_start", o.t_track);
   const X x0 = hosm_touchdown(plant.model(), o);
   loop.reset(0.0, x0);
@@ -431,7 +431,7 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
     io.rtol = o.rtol;
     io.atol = o.atol;
     sim::ClosedLoop rl{rigid_plant, rigid_ctrl, integrators::ImplicitTrapezoidal<10>{io},
-                       {o.tick, sim::Mode::continuous, 1}};
+                       {o.tick, sim::ControllerEvaluation::continuous, 1}};
     rl.reset(o.t_track, xr);
     res.rigid.reserve(static_cast<std::size_t>((res.t_end - o.t_track) / o.tick) + 8);
     const auto rec = [&](const auto& l) {

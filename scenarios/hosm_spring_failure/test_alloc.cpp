@@ -21,7 +21,7 @@ TEST_CASE("a closed-loop tick with the HOSM observer allocates nothing") {
   io.rtol = o.rtol;
   io.atol = o.atol;
   sim::ClosedLoop loop{plant, ctrl, integrators::ImplicitTrapezoidal<FailPlant::state_size>{io},
-                       {o.tick, sim::Mode::continuous, 1}};
+                       {o.tick, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, scenarios::hosm_touchdown(plant.model(), o));
   CHECK_NO_ALLOC(for (int k = 0; k < 60; ++k) CHECK(loop.step() == Fault::none));
   CHECK(loop.state().x(FailPlant::scale_index) == o.failure_fraction);  // the failure happened inside
@@ -40,7 +40,7 @@ TEST_CASE("a closed-loop tick with the flight foot-placement law switched in all
   io.rtol = o.rtol;
   io.atol = o.atol;
   sim::ClosedLoop loop{plant, ctrl, integrators::ImplicitTrapezoidal<hd::PhasePlant::state_size>{io},
-                       {o.tick, sim::Mode::continuous, 1}};
+                       {o.tick, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, scenarios::hosm_touchdown(plant.model(), o));
   // 0.3 s: the stance with the failure, the located lift-off at about 0.15 s, then flight
   CHECK_NO_ALLOC(for (int k = 0; k < 300; ++k) CHECK(loop.step() == Fault::none));
@@ -61,7 +61,7 @@ TEST_CASE("a closed-loop tick with the take-off law and the flight law switched 
   io.rtol = o.rtol;
   io.atol = o.atol;
   sim::ClosedLoop loop{plant, ctrl, integrators::ImplicitTrapezoidal<hd::PhasePlant::state_size>{io},
-                       {o.tick, sim::Mode::continuous, 1}};
+                       {o.tick, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, scenarios::hosm_touchdown(plant.model(), o));
   // 0.1 s: the failure and the spring's largest compression (the rebound phase from about 0.075 s)
   bool rebound = false;

@@ -131,8 +131,8 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   const int inner = sampled_mode ? o.inner_rate : 1;
   const double loop_tick = o.tick / inner;
   const sim::LoopOptions lopt{loop_tick,
-                              o.controller == SpringyLegController::continuous ? sim::Mode::continuous
-                                                                               : sim::Mode::zero_order_hold,
+                              o.controller == SpringyLegController::continuous ? sim::ControllerEvaluation::continuous
+                                                                               : sim::ControllerEvaluation::zero_order_hold,
                               1};
 
   // ---- springy leg, one hybrid run: landing with poles (-20, -7, -7), then from the pole

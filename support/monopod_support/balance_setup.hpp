@@ -17,6 +17,7 @@
 #include <monopod/closed_loop.hpp>
 #include <monopod/compose.hpp>
 #include <monopod/controller.hpp>
+#include <monopod/laws/primitives/constant.hpp>
 #include <monopod/robots/contact/compliant.hpp>
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>

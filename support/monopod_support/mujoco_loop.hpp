@@ -11,7 +11,7 @@
 //                 qpos/qvel exactly as monopod integrates x(10);
 //   mjcb_control  evaluates the monopod controller chain at the stage's state (plant
 //                 outputs, then the chain) and writes tau3 to qfrc_applied[4]: the
-//                 Mode::continuous controller, evaluated at each of the 4 RK4 stages.
+//                 ControllerEvaluation::continuous controller, evaluated at each of the 4 RK4 stages.
 // Once per step, as sim::ClosedLoop does per tick: the tick-start evaluation and the
 // controller's discrete update (the preview window advance).
 // MuJoCo's callbacks are process-wide function pointers, so the active loop is a global.

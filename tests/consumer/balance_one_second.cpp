@@ -22,7 +22,7 @@ int main() {
   integrators::AdaptiveOptions tol;
   tol.rtol = 1e-6;
   sim::ClosedLoop loop{plant, controller, integrators::DormandPrince54<decltype(plant)::state_size>{tol},
-                       {tick, sim::Mode::continuous, 1}};
+                       {tick, sim::ControllerEvaluation::continuous, 1}};
   const auto balance = robots::balance_point(robot, 0.0, robots::Angle::relative);
   Eigen::Matrix<double, 5, 1> q, dq = Eigen::Matrix<double, 5, 1>::Zero();
   q << 0.0, -2.02e-4, balance.q;

@@ -24,15 +24,15 @@ double exact_position(const toy::DampedOscillator& p, const toy::PdLaw& l, doubl
   return x_ss - x_ss * std::exp(-sigma * t) * (std::cos(wd * t) + sigma / wd * std::sin(wd * t));
 }
 
-auto make_loop(sim::Mode mode, double tick, int substeps) {
-  sim::ClosedLoop loop{toy::DampedOscillator{}, toy::PdLaw{}, integrators::Rk4<2>{}, {tick, mode, substeps}};
+auto make_loop(sim::ControllerEvaluation evaluation, double tick, int substeps) {
+  sim::ClosedLoop loop{toy::DampedOscillator{}, toy::PdLaw{}, integrators::Rk4<2>{}, {tick, evaluation, substeps}};
   loop.reset(0.0, Vec<double, 2>::Zero());
   return loop;
 }
 }  // namespace
 
 TEST_CASE("continuous mode follows the closed-form closed loop to RK4 accuracy") {
-  auto loop = make_loop(sim::Mode::continuous, 1e-3, 1);
+  auto loop = make_loop(sim::ControllerEvaluation::continuous, 1e-3, 1);
   loop.run_until(3.0);
   CHECK(loop.state().t == doctest::Approx(3.0));
   CHECK(loop.state().ticks == 3000);
@@ -43,7 +43,7 @@ TEST_CASE("continuous mode follows the closed-form closed loop to RK4 accuracy")
 
 TEST_CASE("zero-order hold differs from continuous by O(tick) and converges as tick shrinks") {
   auto err_at = [](double tick) {
-    auto loop = make_loop(sim::Mode::zero_order_hold, tick, 4);
+    auto loop = make_loop(sim::ControllerEvaluation::zero_order_hold, tick, 4);
     loop.run_until(3.0);
     return std::abs(loop.state().x(0) - exact_position({}, {}, 3.0));
   };
@@ -54,7 +54,7 @@ TEST_CASE("zero-order hold differs from continuous by O(tick) and converges as t
 }
 
 TEST_CASE("a copied loop is an independent simulation") {
-  auto a = make_loop(sim::Mode::continuous, 1e-3, 1);
+  auto a = make_loop(sim::ControllerEvaluation::continuous, 1e-3, 1);
   a.run_until(0.5);
   auto b = a;
   a.run_until(1.0);
@@ -65,7 +65,7 @@ TEST_CASE("a copied loop is an independent simulation") {
 
 TEST_CASE("a non-finite controller output is zeroed and flagged, not passed to the plant") {
   sim::ClosedLoop loop{toy::DampedOscillator{}, toy::PdLaw{std::numeric_limits<double>::quiet_NaN(), 3.0, 1.0},
-                       integrators::Rk4<2>{}, {1e-3, sim::Mode::zero_order_hold, 1}};
+                       integrators::Rk4<2>{}, {1e-3, sim::ControllerEvaluation::zero_order_hold, 1}};
   loop.reset(0.0, Vec<double, 2>{0.1, 0.0});
   const Fault f = loop.step();
   CHECK(f == Fault::nonfinite_output);
@@ -74,9 +74,9 @@ TEST_CASE("a non-finite controller output is zeroed and flagged, not passed to t
 }
 
 TEST_CASE("bad loop options are rejected with the value named") {
-  CHECK_THROWS_WITH_AS(make_loop(sim::Mode::continuous, -1.0, 1), "tick = -1.000000, should be a finite number > 0 (s)",
+  CHECK_THROWS_WITH_AS(make_loop(sim::ControllerEvaluation::continuous, -1.0, 1), "tick = -1.000000, should be a finite number > 0 (s)",
                        std::invalid_argument);
-  CHECK_THROWS_WITH_AS(make_loop(sim::Mode::continuous, 1e-3, 0), "substeps = 0, should be >= 1", std::invalid_argument);
+  CHECK_THROWS_WITH_AS(make_loop(sim::ControllerEvaluation::continuous, 1e-3, 0), "substeps = 0, should be >= 1", std::invalid_argument);
 }
 
 
@@ -92,7 +92,7 @@ struct FailingPlant : toy::DampedOscillator {
 }  // namespace
 
 TEST_CASE("an integrator failure stops the run with time, plant and controller at the tick start") {
-  sim::ClosedLoop loop{FailingPlant{}, toy::PdLaw{}, integrators::Rk4<2>{}, {1e-3, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{FailingPlant{}, toy::PdLaw{}, integrators::Rk4<2>{}, {1e-3, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, Vec<double, 2>::Zero());
   const Fault f = loop.run_until(0.1);
   CHECK(f == Fault::integrator_failure);

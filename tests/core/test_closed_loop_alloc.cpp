@@ -15,15 +15,15 @@
 
 namespace {
 using namespace monopod;
-auto make_loop(sim::Mode mode, double tick, int substeps) {
-  sim::ClosedLoop loop{toy::DampedOscillator{}, toy::PdLaw{}, integrators::Rk4<2>{}, {tick, mode, substeps}};
+auto make_loop(sim::ControllerEvaluation evaluation, double tick, int substeps) {
+  sim::ClosedLoop loop{toy::DampedOscillator{}, toy::PdLaw{}, integrators::Rk4<2>{}, {tick, evaluation, substeps}};
   loop.reset(0.0, Vec<double, 2>::Zero());
   return loop;
 }
 }  // namespace
 
 TEST_CASE("the logger records named signals without allocating and writes CSV") {
-  auto loop = make_loop(sim::Mode::continuous, 1e-3, 1);
+  auto loop = make_loop(sim::ControllerEvaluation::continuous, 1e-3, 1);
   sim::Logger<sig::t, sig::q<1>, sig::tau<1>> log{100};
   CHECK_NO_ALLOC(loop.run_until(0.05, [&](const auto& l) { log.record(l.bus()); }));
   CHECK(log.rows() == 50);
@@ -42,8 +42,8 @@ TEST_CASE("the logger records named signals without allocating and writes CSV") 
 }
 
 TEST_CASE("a closed-loop step of the toy pipeline makes zero heap allocations") {
-  auto cont = make_loop(sim::Mode::continuous, 1e-3, 1);
-  auto zoh = make_loop(sim::Mode::zero_order_hold, 1e-3, 3);
+  auto cont = make_loop(sim::ControllerEvaluation::continuous, 1e-3, 1);
+  auto zoh = make_loop(sim::ControllerEvaluation::zero_order_hold, 1e-3, 3);
   CHECK_NO_ALLOC(cont.step());
   CHECK_NO_ALLOC(zoh.step());
   CHECK_NO_ALLOC(for (int k = 0; k < 100; ++k) cont.step());

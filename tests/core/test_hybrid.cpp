@@ -9,6 +9,7 @@
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
+#include <monopod/laws/primitives/constant.hpp>
 #include <monopod/monopod.hpp>
 
 namespace {
@@ -113,7 +114,7 @@ std::vector<double> impact_times(double h0, double e, int n) {
 }
 
 template <class Integrator>
-EventRecorder drop(Integrator integ, double t_end, sim::LoopOptions o = {1e-2, sim::Mode::continuous, 1}) {
+EventRecorder drop(Integrator integ, double t_end, sim::LoopOptions o = {1e-2, sim::ControllerEvaluation::continuous, 1}) {
   sim::ClosedLoop loop{BouncingBall{}, Idle{}, std::move(integ), o};
   loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
   EventRecorder rec;
@@ -157,7 +158,7 @@ TEST_CASE("a witness guard is reported and changes nothing") {
 TEST_CASE("a Zeno ball ends in event_overflow, not a hang") {
   // The impacts accumulate at t1 (1 + e) / (1 - e) = 4.07 s for e = 0.8; one tick of 0.5 s
   // around it holds more than max_events_per_tick impacts.
-  sim::LoopOptions o{0.5, sim::Mode::continuous, 1};
+  sim::LoopOptions o{0.5, sim::ControllerEvaluation::continuous, 1};
   o.max_events_per_tick = 8;
   integrators::AdaptiveOptions io;
   io.h_min = 1e-14;
@@ -170,7 +171,7 @@ TEST_CASE("a Zeno ball ends in event_overflow, not a hang") {
 }
 
 TEST_CASE("time events are located like guards and reported with their name") {
-  sim::ClosedLoop loop{BouncingBall{}, Idle{}, integrators::DormandPrince54<2>{}, {1e-2, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{BouncingBall{}, Idle{}, integrators::DormandPrince54<2>{}, {1e-2, sim::ControllerEvaluation::continuous, 1}};
   loop.add_time_event("switch", 0.123456789);
   loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
   EventRecorder rec;
@@ -184,7 +185,7 @@ TEST_CASE("a continuous-state block is joined to the plant's state and integrate
   // The observer watches the ball from z(0) = 0: between impacts y is quadratic, so check
   // against an independent integration of the same three-state system (fine fixed-step RK4
   // by hand, with the impact times from the closed form).
-  sim::ClosedLoop loop{BouncingBall{}, FirstOrderObserver{}, integrators::DormandPrince54<3>{}, {1e-3, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{BouncingBall{}, FirstOrderObserver{}, integrators::DormandPrince54<3>{}, {1e-3, sim::ControllerEvaluation::continuous, 1}};
   static_assert(decltype(loop)::size == 3 && sim::state_size<BouncingBall, FirstOrderObserver> == 3);
   loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
   loop.run_until(1.0);
@@ -207,7 +208,7 @@ TEST_CASE("a continuous-state block is joined to the plant's state and integrate
 }
 
 TEST_CASE("a copied state continues bit-identically, integrator buffers included") {
-  sim::ClosedLoop loop{BouncingBall{}, FirstOrderObserver{}, integrators::ImplicitTrapezoidal<3>{}, {1e-3, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{BouncingBall{}, FirstOrderObserver{}, integrators::ImplicitTrapezoidal<3>{}, {1e-3, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
   loop.run_until(0.3);
   const auto saved = loop.state();
@@ -221,7 +222,7 @@ TEST_CASE("a copied state continues bit-identically, integrator buffers included
 }
 
 TEST_CASE("an EventLog keeps every event, bounded by its capacity") {
-  sim::ClosedLoop loop{BouncingBall{}, Idle{}, integrators::DormandPrince54<2>{}, {1e-2, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{BouncingBall{}, Idle{}, integrators::DormandPrince54<2>{}, {1e-2, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
   sim::EventLog<Vec<double, 2>> log{3};
   struct {

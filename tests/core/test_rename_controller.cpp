@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <monopod/integrators/rk4.hpp>
+#include <monopod/laws/primitives.hpp>
 #include <monopod/monopod.hpp>
 #include <monopod/robots/toy/damped_oscillator.hpp>
 
@@ -76,7 +77,7 @@ TEST_CASE("a torque limit inserted between a law and the plant by renaming the l
   auto controller = rename<sig::tau<1>, tau_raw>(toy::PdLaw{}) | Saturation<tau_raw_sig, sig::tau<1>>{-2.0, 2.0};
   using C = decltype(controller);
   static_assert(std::is_same_v<C::outputs, signals<tau_raw_sig, sig::tau<1>>>);
-  sim::ClosedLoop loop{toy::DampedOscillator{}, controller, integrators::Rk4<2>{}, {1e-3, sim::Mode::zero_order_hold, 1}};
+  sim::ClosedLoop loop{toy::DampedOscillator{}, controller, integrators::Rk4<2>{}, {1e-3, sim::ControllerEvaluation::zero_order_hold, 1}};
   loop.reset(0.0, Vec<double, 2>::Zero());
   loop.step();
   CHECK(get<tau_raw_sig>(loop.bus()) == doctest::Approx(12.0));  // kp (r - q) at rest, r = 1
@@ -148,7 +149,7 @@ TEST_CASE("Switch: the second branch drives the outputs from its time on, both s
   auto sw = switch_at(0.5, toy::PdLaw{12.0, 3.0, 1.0} | UnitDelay<sig::tau<1>>{}, toy::PdLaw{12.0, 3.0, 0.0} | UnitDelay<sig::tau<1>>{});
   using Sw = decltype(sw);
   static_assert(std::is_same_v<Sw::inputs, signals<sig::q<1>, sig::dq<1>>> && Sw::direct_feedthrough);
-  sim::ClosedLoop loop{toy::DampedOscillator{}, sw, integrators::Rk4<2>{}, {1e-2, sim::Mode::zero_order_hold, 1}};
+  sim::ClosedLoop loop{toy::DampedOscillator{}, sw, integrators::Rk4<2>{}, {1e-2, sim::ControllerEvaluation::zero_order_hold, 1}};
   loop.add_time_event("switch", 0.5);
   loop.reset(0.0, Vec<double, 2>::Zero());
   loop.run_until(0.5);

@@ -1,6 +1,7 @@
 // A gain scheduler reads the torque that the PD law after it computes in the same tick.
 // Through UnitDelay (the control build) the loop is legal; directly it is an algebraic loop.
 #include "euler.hpp"
+#include <monopod/laws/primitives/unit_delay.hpp>
 #include <monopod/robots/toy/damped_oscillator.hpp>
 
 namespace failtest {

@@ -1,4 +1,5 @@
 // Asking a chain for a block type it does not hold.
+#include <monopod/laws/primitives/unit_delay.hpp>
 #include <monopod/robots/toy/damped_oscillator.hpp>
 
 int main() {

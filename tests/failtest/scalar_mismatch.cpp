@@ -1,4 +1,5 @@
 // A float block chained to a double block.
+#include <monopod/laws/primitives/unit_delay.hpp>
 #include <monopod/robots/toy/damped_oscillator.hpp>
 
 int main() {

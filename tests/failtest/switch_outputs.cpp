@@ -1,4 +1,5 @@
 // A Switch whose branches write different signals.
+#include <monopod/laws/primitives/unit_delay.hpp>
 #include <monopod/robots/toy/damped_oscillator.hpp>
 
 int main() {

@@ -63,7 +63,7 @@ std::vector<Sensors> sample_ticks() {
   io.rtol = opts.rtol;
   io.atol = opts.atol;
   sim::ClosedLoop loop{plant, fh::controller(opts, raibert()), integrators::DormandPrince54<FPlant::state_size>{io},
-                       {opts.tick, sim::Mode::continuous, 1}};
+                       {opts.tick, sim::ControllerEvaluation::continuous, 1}};
   Vec6 q = Vec6::Zero(), v = Vec6::Zero();
   q(F::iy) = opts.drop_height;
   q(F::iL) = opts.robot.l0;

@@ -33,7 +33,7 @@ SpringyPlant::vector drop_start() {
 TEST_CASE("explicit RK4 far beyond its stability limit: a fault with its status, the state left at the last good step") {
   const auto plant = make_plant(15.0);
   sim::ClosedLoop loop{plant, ConstantTorque{0.0}, integrators::Rk4<SpringyPlant::state_size>{},
-                       {2e-3, sim::Mode::continuous, 1}};
+                       {2e-3, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, drop_start());
   sim::Logger<sig::t, sig::q<3>, sig::dq<3>, sig::foot> log{2000};
   const Fault f = loop.run_until(1.0, [&](const auto& l) { log.record(l.bus()); });
@@ -58,14 +58,14 @@ TEST_CASE_TEMPLATE("an adaptive stepper given a far too large first step recover
   o.atol = 1e-10;
   o.h_initial = 0.1;  // the contact's time scale is about 0.1 ms
   o.h_max = 0.1;
-  sim::ClosedLoop loop{plant, ConstantTorque{0.0}, Stepper{o}, {0.1, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{plant, ConstantTorque{0.0}, Stepper{o}, {0.1, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, drop_start());
   const Fault f = loop.run_until(0.1);
   CHECK(f == Fault::none);
   CHECK(loop.integrator().stats().rejected > 0);  // it did have to cut
   // Reference: RK4 at 2 us over the same 0.1 s (the fall, touchdown and contact).
   sim::ClosedLoop ref{plant, ConstantTorque{0.0}, integrators::Rk4<SpringyPlant::state_size>{},
-                      {2e-6, sim::Mode::continuous, 1}};
+                      {2e-6, sim::ControllerEvaluation::continuous, 1}};
   ref.reset(0.0, drop_start());
   REQUIRE(ref.run_until(0.1) == Fault::none);
   const double err = (loop.state().x.template head<10>() - ref.state().x.template head<10>()).cwiseAbs().maxCoeff();

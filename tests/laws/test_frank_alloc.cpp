@@ -21,7 +21,7 @@ TEST_CASE("frank: a tick of the HOPFL hopping pipeline allocates nothing, events
   io.rtol = o.rtol;
   io.atol = o.atol;
   sim::ClosedLoop loop{plant, controller(o, rp), integrators::DormandPrince54<scenarios::frank_hopping_detail::Plant::state_size>{io},
-                       {o.tick, sim::Mode::continuous, 1}};
+                       {o.tick, sim::ControllerEvaluation::continuous, 1}};
   Vec6 q = Vec6::Zero(), v = Vec6::Zero();
   q(F::iy) = o.drop_height;
   q(F::iL) = o.robot.l0;

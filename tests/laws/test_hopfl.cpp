@@ -176,7 +176,7 @@ TEST_CASE("Hopfl: the closed-loop leg-length error decays at the designed poles"
   integrators::AdaptiveOptions o;
   o.rtol = 1e-11;
   o.atol = 1e-13;
-  sim::ClosedLoop loop{plant, chain, integrators::DormandPrince54<14>{o}, {1e-3, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{plant, chain, integrators::DormandPrince54<14>{o}, {1e-3, sim::ControllerEvaluation::continuous, 1}};
   Vec6 q = Vec6::Zero(), v = Vec6::Zero();
   q(Frank<double>::itheta) = 0.05;
   q(Frank<double>::iphi) = 0.02;

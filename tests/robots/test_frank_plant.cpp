@@ -64,7 +64,7 @@ TEST_CASE("FrankPlant: touchdown and take-off of a drop located to 1e-6 s") {
   integrators::AdaptiveOptions o;
   o.rtol = 1e-10;
   o.atol = 1e-12;
-  sim::ClosedLoop loop{plant, SeaHold{robot}, integrators::DormandPrince54<14>{o}, {1e-3, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{plant, SeaHold{robot}, integrators::DormandPrince54<14>{o}, {1e-3, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, FrankPlant<double>::pack(q, v), robots::frank_flight);
   Recorder rec;
   const Fault f = loop.run_until(0.6, rec);

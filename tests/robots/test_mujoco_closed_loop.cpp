@@ -20,7 +20,7 @@ using HoldChain = decltype(as_chain(ConstantTorque{}));
 // difference seen over `steps` ticks.
 template <class Chain, class Start>
 double max_state_difference(const Chain& chain, const Plant::vector& x0, int steps, Start start, Plant::vector* end) {
-  sim::ClosedLoop a{plant(), chain, integrators::Rk4<NX>{}, {kDt, sim::Mode::continuous, 1}};
+  sim::ClosedLoop a{plant(), chain, integrators::Rk4<NX>{}, {kDt, sim::ControllerEvaluation::continuous, 1}};
   a.reset(0.0, x0);
   a.state().controller = start(a.controller());
   MujocoLoop<Chain> b(a.controller(), kDt);

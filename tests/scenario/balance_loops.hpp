@@ -31,7 +31,7 @@ auto make_loop(const Robot& robot, const laws::Schedule<double, 16>& schedule) {
   auto ctrl = laws::icra_balance<2048>(robot, schedule, tick);  // poles and zeros at -20
   using Plant = decltype(plant);
   sim::ClosedLoop loop{plant, ctrl, integrators::DormandPrince54<Plant::state_size>{io},
-                       {tick, sim::Mode::continuous, 1}};
+                       {tick, sim::ControllerEvaluation::continuous, 1}};
   const auto bp = robots::balance_point(robot, 0.0, robots::Angle::relative);
   typename Plant::qvector q, dq;
   if constexpr (Plant::nq == 5) {  // springy leg: q = (x, y, q1, q2, q3)

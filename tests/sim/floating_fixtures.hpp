@@ -2,6 +2,7 @@
 // floating plant, and a standing start.
 #pragma once
 
+#include <monopod/laws/primitives/constant.hpp>
 #include <monopod/monopod.hpp>
 #include <monopod/robots/contact/contact_plant.hpp>
 #include <monopod/robots/dip/presets.hpp>

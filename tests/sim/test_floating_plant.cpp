@@ -25,7 +25,7 @@ SpringyPlant::vector flying_start(double height) {
 TEST_CASE("in flight the CoM follows the free-fall parabola and energy is conserved") {
   const SpringyPlant plant = make_plant(0.0);
   sim::ClosedLoop loop{plant, ConstantTorque{}, integrators::Rk4<SpringyPlant::state_size>{},
-                       {1e-3, sim::Mode::continuous, 4}};
+                       {1e-3, sim::ControllerEvaluation::continuous, 4}};
   const auto x0 = flying_start(5.0);
   loop.reset(0.0, x0);
   const auto& r = plant.robot();
@@ -50,7 +50,7 @@ TEST_CASE("standing on the ground, the contact carries the robot's weight") {
   integrators::AdaptiveOptions opts;
   opts.rtol = 1e-8;
   sim::ClosedLoop loop{plant, ConstantTorque{}, integrators::DormandPrince54<SpringyPlant::state_size>{opts},
-                       {1e-3, sim::Mode::continuous, 1}};
+                       {1e-3, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, standing_start());
   // 20 ms: the foot settles into the ground long before the unbalanced robot tips far.
   loop.run_until(0.02);

@@ -11,6 +11,7 @@
 
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
+#include <monopod/laws/primitives/constant.hpp>
 #include <monopod/monopod.hpp>
 #include <monopod/robots/dip/passive_failure.hpp>
 #include <monopod/robots/dip/presets.hpp>
@@ -75,7 +76,7 @@ TEST_CASE("spring failure: located to 1e-6 s against a fine fixed-step reference
   io.rtol = 1e-6;
   io.atol = 1e-7;
   sim::ClosedLoop loop{plant, as_chain(Constant<sig::tau3>{}), integrators::ImplicitTrapezoidal<FailPlant::state_size>{io},
-                       {1e-3, sim::Mode::continuous, 1}};
+                       {1e-3, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, x0);
   Recorder rec;
   loop.run_until(0.04, rec);
