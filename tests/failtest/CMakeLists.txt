@@ -14,7 +14,7 @@ monopod_failtest(missing_signal "static assertion failed: monopod: missing signa
 monopod_failtest(size_mismatch "static assertion failed: monopod: size mismatch"
                  "signal_sizes_agree<toy::PdLaw, monopod::signal<monopod::tag::q, 1>, monopod::signal<monopod::tag::q, 2> >")
 monopod_failtest(algebraic_loop "static assertion failed: monopod: algebraic loop: .*, close the loop through monopod::UnitDelay"
-                 "no_algebraic_loop<failtest::UsesTorque")
+                 "no_algebraic_loop<failtest::UsesTorque, monopod::signal<monopod::tag::tau, 1>, failtest::ScaledPd>")
 monopod_failtest(undeclared_port "static assertion failed: monopod: undeclared port"
                  "port_is_declared<failtest::Sneaky")
 monopod_failtest(duplicate_output "static assertion failed: monopod: duplicate output"
@@ -39,11 +39,15 @@ monopod_failtest(duplicate_bus_signal "static assertion failed: monopod: duplica
                  "signals_are_unique<monopod::bus<double, monopod::signal<monopod::tag::q, 1>, monopod::signal<monopod::tag::q, 2> >")
 monopod_failtest(model_missing_mass_matrix "static assertion failed: monopod: robot model: missing mass_matrix\\(q\\)"
                  "check_robot_model() [with M = failtest::PointMass];ContactPlant<failtest::PointMass>")
+monopod_failtest(model_missing_sense "static assertion failed: monopod: contact plant: the model needs sense\\(q, v, F, y\\)"
+                 "check_contact_plant_model() [with M = failtest::PointMass];ContactPlant<failtest::PointMass>")
+monopod_failtest(stepper_concept "static assertion failed: monopod: stepper concept"
+                 "stepper_has_step<failtest::IntEuler>")
 monopod_failtest(switch_outputs "static assertion failed: monopod: Switch: the two branches must write the same signals"
                  "switch_branches_write_the_same_signals<monopod::Chain<toy::PdLaw>, monopod::Chain<monopod::UnitDelay<monopod::signal<monopod::tag::q, 1>")
 monopod_failtest(controller_continuous "static assertion failed: monopod: Controller: a sampled controller holds discrete blocks only"
                  "sampled_controller_has_no_continuous_state<monopod::Chain<failtest::Integral> >")
 monopod_failtest(block_name_lookup "static assertion failed: monopod: block lookup: the chain must hold exactly one block of the name"
                  "chain_holds_block_named_once<monopod::Chain<failtest::NamedLaw>")
-monopod_failtest(optional_input_order "static assertion failed: monopod: algebraic loop: .*, close the loop through monopod::UnitDelay"
-                 "no_algebraic_loop<failtest::ReadsIfThere")
+monopod_failtest(optional_input_loop "static assertion failed: monopod: algebraic loop: .*, close the loop through monopod::UnitDelay"
+                 "no_algebraic_loop<failtest::ReadsIfThere, monopod::signal<failtest::shared, 1>, failtest::Publishes>")

@@ -1,6 +1,7 @@
-// A block's optional input (a shared model evaluation) written by a block after it: the
-// chain checks optional inputs like inputs when some block produces them, so this is an
-// algebraic loop. In the control build the producer comes first.
+// A block's optional input (a shared model evaluation) is a dependency like an input when
+// some block of the chain writes it: written after its reader, the producer is evaluated
+// first (the control build). When the producer in turn reads what the reader computes,
+// the two form a cycle of direct-feedthrough blocks, an algebraic loop.
 #include "euler.hpp"
 #include <monopod/robots/toy/damped_oscillator.hpp>
 
@@ -10,7 +11,11 @@ MONOPOD_SIGNAL_TAG(shared, "-", "a value computed once per evaluation");
 MONOPOD_SIGNAL_TAG(gain, "-", "a scheduled gain");
 struct Publishes {
   using scalar = double;
+#ifdef MONOPOD_FAILTEST
+  using inputs = signals<sig::q<1>, signal<gain, 1>>;
+#else
   using inputs = signals<sig::q<1>>;
+#endif
   using outputs = signals<signal<shared, 1>>;
   static constexpr bool direct_feedthrough = true;
   struct state {};
@@ -40,11 +45,7 @@ struct ReadsIfThere {
 }  // namespace failtest
 
 int main() {
-#ifdef MONOPOD_FAILTEST
   auto controller = monopod::Chain<failtest::ReadsIfThere, failtest::Publishes, toy::PdLaw>{{}, {}, {}};
-#else
-  auto controller = monopod::Chain<failtest::Publishes, failtest::ReadsIfThere, toy::PdLaw>{{}, {}, {}};
-#endif
   monopod::sim::ClosedLoop loop{toy::DampedOscillator{}, controller, toy::Euler{}};
   loop.reset(0.0, monopod::Vec<double, 2>::Zero());
   return static_cast<int>(loop.step());
