@@ -234,22 +234,34 @@ concept RobotModel = model_has_sizes<M> && model_has_mass_matrix<M> && model_has
                      model_has_passive_forces<M> && model_has_actuation<M> &&
                      model_has_contact_points<M> && model_has_com<M> && model_has_energies<M>;
 
-// One static_assert per requirement, each one line; the sizes first because every other
-// check is phrased in them. Returns RobotModel<M>.
+// The first missing requirement as one line; the sizes first because every other check is
+// phrased in them. Returns RobotModel<M>.
 template <class M>
 consteval bool check_robot_model() {
   if constexpr (!model_has_sizes<M>) {
     static_assert(model_has_sizes<M>,
                   "monopod: robot model: missing Scalar or static constexpr int nq, nv, nu (>= 0)");
     return false;
-  } else {
+  } else if constexpr (!model_has_mass_matrix<M>) {
     static_assert(model_has_mass_matrix<M>, "monopod: robot model: missing mass_matrix(q)");
+    return false;
+  } else if constexpr (!model_has_bias<M>) {
     static_assert(model_has_bias<M>, "monopod: robot model: missing bias(q, v)");
+    return false;
+  } else if constexpr (!model_has_passive_forces<M>) {
     static_assert(model_has_passive_forces<M>, "monopod: robot model: missing passive_forces(q, v)");
+    return false;
+  } else if constexpr (!model_has_actuation<M>) {
     static_assert(model_has_actuation<M>, "monopod: robot model: missing actuation() (nv x nu)");
+    return false;
+  } else if constexpr (!model_has_contact_points<M>) {
     static_assert(model_has_contact_points<M>,
                   "monopod: robot model: missing contact_points, contact_position(q, i) or contact_jacobian(q, i)");
+    return false;
+  } else if constexpr (!model_has_com<M>) {
     static_assert(model_has_com<M>, "monopod: robot model: missing com(q)");
+    return false;
+  } else {
     static_assert(model_has_energies<M>,
                   "monopod: robot model: missing kinetic_energy(q, v) or potential_energy(q)");
     return RobotModel<M>;
