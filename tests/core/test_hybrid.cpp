@@ -141,6 +141,37 @@ TEST_CASE("a bouncing ball: impacts located to round-off and reset by restitutio
   }
 }
 
+// DormandPrince54 without its dense output: an adaptive stepper that keeps no record of
+// its last step, so the loop builds the cubic Hermite one from the step's end points.
+struct WithoutDenseOutput {
+  static constexpr bool adaptive = true;
+  static constexpr int size = 2;
+  integrators::DormandPrince54<2> inner;
+  template <class F>
+  integrators::StepStatus step(F& f, double& t, Vec<double, 2>& x, double t_limit) {
+    return inner.step(f, t, x, t_limit);
+  }
+  void reset() { inner.reset(); }
+};
+static_assert(integrators::AdaptiveStepper<WithoutDenseOutput, Vec<double, 2>>);
+static_assert(!integrators::DenseOutputStepper<WithoutDenseOutput>);
+
+TEST_CASE("an adaptive stepper without dense output gets its events located on the same interpolant") {
+  const EventRecorder with = drop(integrators::DormandPrince54<2>{}, 2.5);
+  const EventRecorder without = drop(WithoutDenseOutput{}, 2.5);
+  REQUIRE(with.t.size() >= 4);
+  REQUIRE(without.t.size() == with.t.size());
+  const auto exact = impact_times(1.0, 0.8, 4);
+  int impacts = 0;
+  for (std::size_t i = 0; i < with.t.size(); ++i) {
+    CHECK(without.name[i] == with.name[i]);
+    CHECK(std::abs(without.t[i] - with.t[i]) < 1e-12);
+    if (with.name[i] == "impact" && impacts < 4)
+      CHECK(std::abs(without.t[i] - exact[static_cast<std::size_t>(impacts++)]) < 1e-10);
+  }
+  CHECK(impacts == 4);
+}
+
 TEST_CASE("a witness guard is reported and changes nothing") {
   const EventRecorder rec = drop(integrators::DormandPrince54<2>{}, 1.0);
   // After the first impact (v1 = g t1) the apex comes v1 e / g later.
