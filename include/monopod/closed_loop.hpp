@@ -10,13 +10,13 @@
 //
 // Each call to step() advances one controller tick of length `tick`:
 //   1. y = plant outputs at (t, x); the controller evaluates on the bus -> plant inputs u.
-//   2. x is integrated over [t, t + tick], one integrator step at a time:
-//        ControllerEvaluation::zero_order_hold: u held at its tick-start value (a sampled
-//                               controller);
-//        ControllerEvaluation::continuous: the controller is re-evaluated at every right-hand-side
-//                               evaluation on a scratch bus, with its discrete state held
-//                               (the papers' continuous controller; discrete parts such as
-//                               a preview ring buffer still advance once per tick).
+//   2. x is integrated over [t, t + tick], one integrator step at a time, the controller
+//      evaluated as LoopOptions::evaluation says (ControllerEvaluation):
+//        zero_order_hold: u held at its tick-start value (a sampled controller);
+//        continuous:      the controller is re-evaluated at every right-hand-side
+//                         evaluation on a scratch bus, with its discrete state held
+//                         (the papers' continuous controller; discrete parts such as
+//                         a preview ring buffer still advance once per tick).
 //      After every accepted step each guard (the plant's guards(), the loop's time events;
 //      see hybrid.hpp) is tested across the step and every crossing located on the step's
 //      interpolant. In time order: a witness (no reset) is reported and the step stands;
