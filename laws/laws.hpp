@@ -10,8 +10,8 @@
 #include <monopod/laws/hosm.hpp>
 #include <monopod/laws/frank.hpp>
 #include <monopod/laws/frank/step_planner.hpp>
+#include <monopod/laws/primitives.hpp>
 
-#include <monopod/block.hpp>
 #include <monopod/catalog.hpp>
 #include <monopod/decimate.hpp>
 #include <monopod/rename.hpp>
@@ -23,9 +23,9 @@ namespace monopod::laws {
 struct primitives_family {
   static constexpr std::string_view name = "primitives";
   using blocks = type_list<
-      catalog::entry<Saturation<sig::tau3_demand, sig::tau3>, "rename.hpp", "elementwise limit of a signal, NaN to 0">,
-      catalog::entry<UnitDelay<sig::tau3>, "block.hpp", "the previous tick's value: the state feedback closes through">,
-      catalog::entry<Constant<sig::qc>, "block.hpp", "a held value: a set point, an open-loop input">,
+      catalog::entry<Saturation<sig::tau3_demand, sig::tau3>, "laws/primitives/saturation.hpp", "elementwise limit of a signal, NaN to 0">,
+      catalog::entry<UnitDelay<sig::tau3>, "laws/primitives/unit_delay.hpp", "the previous tick's value: the state feedback closes through">,
+      catalog::entry<Constant<sig::qc>, "laws/primitives/constant.hpp", "a held value: a set point, an open-loop input">,
       catalog::entry<Renamed<TorqueMap<double>, tag::tau3, tag::tau3_demand>, "rename.hpp",
                      "a block with one port renamed (rename<From, To>(block))">,
       catalog::entry<Decimated<PreviewFilter<2048>>, "decimate.hpp", "a block advanced once every factor ticks">,

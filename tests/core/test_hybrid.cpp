@@ -9,6 +9,7 @@
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
+#include <monopod/laws/primitives/constant.hpp>
 #include <monopod/monopod.hpp>
 
 namespace {
@@ -113,7 +114,7 @@ std::vector<double> impact_times(double h0, double e, int n) {
 }
 
 template <class Integrator>
-EventRecorder drop(Integrator integ, double t_end, sim::LoopOptions o = {1e-2, sim::Mode::continuous, 1}) {
+EventRecorder drop(Integrator integ, double t_end, sim::LoopOptions o = {1e-2, sim::ControllerEvaluation::continuous, 1}) {
   sim::ClosedLoop loop{BouncingBall{}, Idle{}, std::move(integ), o};
   loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
   EventRecorder rec;
@@ -140,6 +141,37 @@ TEST_CASE("a bouncing ball: impacts located to round-off and reset by restitutio
   }
 }
 
+// DormandPrince54 without its dense output: an adaptive stepper that keeps no record of
+// its last step, so the loop builds the cubic Hermite one from the step's end points.
+struct WithoutDenseOutput {
+  static constexpr bool adaptive = true;
+  static constexpr int size = 2;
+  integrators::DormandPrince54<2> inner;
+  template <class F>
+  integrators::StepStatus step(F& f, double& t, Vec<double, 2>& x, double t_limit) {
+    return inner.step(f, t, x, t_limit);
+  }
+  void reset() { inner.reset(); }
+};
+static_assert(integrators::AdaptiveStepper<WithoutDenseOutput, Vec<double, 2>>);
+static_assert(!integrators::DenseOutputStepper<WithoutDenseOutput>);
+
+TEST_CASE("an adaptive stepper without dense output gets its events located on the same interpolant") {
+  const EventRecorder with = drop(integrators::DormandPrince54<2>{}, 2.5);
+  const EventRecorder without = drop(WithoutDenseOutput{}, 2.5);
+  REQUIRE(with.t.size() >= 4);
+  REQUIRE(without.t.size() == with.t.size());
+  const auto exact = impact_times(1.0, 0.8, 4);
+  int impacts = 0;
+  for (std::size_t i = 0; i < with.t.size(); ++i) {
+    CHECK(without.name[i] == with.name[i]);
+    CHECK(std::abs(without.t[i] - with.t[i]) < 1e-12);
+    if (with.name[i] == "impact" && impacts < 4)
+      CHECK(std::abs(without.t[i] - exact[static_cast<std::size_t>(impacts++)]) < 1e-10);
+  }
+  CHECK(impacts == 4);
+}
+
 TEST_CASE("a witness guard is reported and changes nothing") {
   const EventRecorder rec = drop(integrators::DormandPrince54<2>{}, 1.0);
   // After the first impact (v1 = g t1) the apex comes v1 e / g later.
@@ -157,7 +189,7 @@ TEST_CASE("a witness guard is reported and changes nothing") {
 TEST_CASE("a Zeno ball ends in event_overflow, not a hang") {
   // The impacts accumulate at t1 (1 + e) / (1 - e) = 4.07 s for e = 0.8; one tick of 0.5 s
   // around it holds more than max_events_per_tick impacts.
-  sim::LoopOptions o{0.5, sim::Mode::continuous, 1};
+  sim::LoopOptions o{0.5, sim::ControllerEvaluation::continuous, 1};
   o.max_events_per_tick = 8;
   integrators::AdaptiveOptions io;
   io.h_min = 1e-14;
@@ -170,7 +202,7 @@ TEST_CASE("a Zeno ball ends in event_overflow, not a hang") {
 }
 
 TEST_CASE("time events are located like guards and reported with their name") {
-  sim::ClosedLoop loop{BouncingBall{}, Idle{}, integrators::DormandPrince54<2>{}, {1e-2, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{BouncingBall{}, Idle{}, integrators::DormandPrince54<2>{}, {1e-2, sim::ControllerEvaluation::continuous, 1}};
   loop.add_time_event("switch", 0.123456789);
   loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
   EventRecorder rec;
@@ -184,7 +216,7 @@ TEST_CASE("a continuous-state block is joined to the plant's state and integrate
   // The observer watches the ball from z(0) = 0: between impacts y is quadratic, so check
   // against an independent integration of the same three-state system (fine fixed-step RK4
   // by hand, with the impact times from the closed form).
-  sim::ClosedLoop loop{BouncingBall{}, FirstOrderObserver{}, integrators::DormandPrince54<3>{}, {1e-3, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{BouncingBall{}, FirstOrderObserver{}, integrators::DormandPrince54<3>{}, {1e-3, sim::ControllerEvaluation::continuous, 1}};
   static_assert(decltype(loop)::size == 3 && sim::state_size<BouncingBall, FirstOrderObserver> == 3);
   loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
   loop.run_until(1.0);
@@ -207,7 +239,7 @@ TEST_CASE("a continuous-state block is joined to the plant's state and integrate
 }
 
 TEST_CASE("a copied state continues bit-identically, integrator buffers included") {
-  sim::ClosedLoop loop{BouncingBall{}, FirstOrderObserver{}, integrators::ImplicitTrapezoidal<3>{}, {1e-3, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{BouncingBall{}, FirstOrderObserver{}, integrators::ImplicitTrapezoidal<3>{}, {1e-3, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
   loop.run_until(0.3);
   const auto saved = loop.state();
@@ -221,7 +253,7 @@ TEST_CASE("a copied state continues bit-identically, integrator buffers included
 }
 
 TEST_CASE("an EventLog keeps every event, bounded by its capacity") {
-  sim::ClosedLoop loop{BouncingBall{}, Idle{}, integrators::DormandPrince54<2>{}, {1e-2, sim::Mode::continuous, 1}};
+  sim::ClosedLoop loop{BouncingBall{}, Idle{}, integrators::DormandPrince54<2>{}, {1e-2, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
   sim::EventLog<Vec<double, 2>> log{3};
   struct {
