@@ -14,7 +14,7 @@ if(DOXYGEN_FOUND AND MONOPOD_PYTHON3)
     WORKING_DIRECTORY ${MONOPOD_DOCS_DIR}
     COMMENT "Generating the API reference with doxygen"
     VERBATIM)
-  if(MONOPOD_BUILD_TESTS)
+  if(MONOPOD_BUILD_TESTS AND NOT MONOPOD_SANITIZE)  # once, in the Release build
     add_test(NAME docs:no_warnings
              COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DDOXYFILE=${MONOPOD_DOCS_DIR}/Doxyfile
                      -DLOG=${MONOPOD_DOCS_DIR}/warnings.log -P ${PROJECT_SOURCE_DIR}/cmake/MonopodDocsCheck.cmake

@@ -1,29 +1,39 @@
 #!/usr/bin/env bash
 # The whole test suite, in three builds:
 #   1. BUILD_DIR (Release): everything, then every test ctest runs by default;
-#   2. BUILD_DIR-sanitize: the library's tests built with AddressSanitizer and
-#      UndefinedBehaviorSanitizer (MONOPOD_SANITIZE) at -O1 with assertions on (Eigen's
-#      included), then the unit, fault and alloc tests;
+#   2. BUILD_DIR-sanitize: the library's unit and fault tests built with AddressSanitizer
+#      and UndefinedBehaviorSanitizer (MONOPOD_SANITIZE) at -O1 with assertions on (Eigen's
+#      included), then run;
 #   3. BUILD_DIR-fuzz (clang 14): the libFuzzer targets, each run 10 s on its corpus.
+# Each phase prints its wall time ("test: ... took N s").
 # Installs what is missing with apt-get (scripts/install-deps.sh) first.
 # Usage: bash scripts/test.sh [BUILD_DIR]   (default: build). MONOPOD_QUICK=1: build 1 only.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 jobs=$(nproc)
+start=$SECONDS
+phase() { echo "test: $1 took $((SECONDS - start)) s"; start=$SECONDS; }
 MONOPOD_WITH_FUZZ=$([ "${MONOPOD_QUICK:-0}" = 1 ] && echo 0 || echo 1) bash scripts/install-deps.sh
+phase "installs"
 bash scripts/build.sh "$build"
+phase "Release build"
 ctest --test-dir "$build" --output-on-failure -j"$jobs"
+phase "Release tests"
 [ "${MONOPOD_QUICK:-0}" = 1 ] && exit 0
 
 echo "test: sanitizers (ASan + UBSan)"
 cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DMONOPOD_SANITIZE=ON -DMONOPOD_BUILD_APPS=OFF \
       -DMONOPOD_BUILD_BENCHMARKS=OFF -DMONOPOD_BUILD_EXAMPLES=OFF
 cmake --build "$build-sanitize" -j"$jobs"
-ctest --test-dir "$build-sanitize" --output-on-failure -j"$jobs" -L "unit|fault|alloc"
+phase "sanitizer build"
+ctest --test-dir "$build-sanitize" --output-on-failure -j"$jobs" -L "unit|fault"
+phase "sanitizer tests"
 
 echo "test: fuzz smoke (10 s per target)"
-cmake -S . -B "$build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DMONOPOD_FUZZ=ON \
+cmake -S . -B "$build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+      -DCMAKE_CXX_COMPILER=clang++-14 -DMONOPOD_FUZZ=ON \
       -DMONOPOD_BUILD_TESTS=OFF -DMONOPOD_BUILD_BENCHMARKS=OFF -DMONOPOD_BUILD_EXAMPLES=OFF -DMONOPOD_BUILD_APPS=OFF
 cmake --build "$build-fuzz" -j"$jobs"
 ctest --test-dir "$build-fuzz" --output-on-failure -L fuzz
+phase "fuzz build and smoke"

@@ -11,16 +11,21 @@ target_link_libraries(monopod_test_main PUBLIC monopod::monopod doctest::doctest
 target_include_directories(monopod_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 
 # monopod_test(NAME name SOURCES a.cpp ... LABEL unit|alloc|crosscheck|scenario|fault|soak [LIBS ...])
-# Builds one small doctest binary and registers each of its TEST_CASEs with ctest under one
-# label, so that `ctest -L alloc` runs one family. One label per binary: doctest's
+# Builds one doctest binary (a family's tests of one label: few, larger binaries link and
+# discover faster than one per file) and registers each of its TEST_CASEs with ctest under
+# that label, so that `ctest -L alloc` runs one kind. One label per binary: doctest's
 # discovery script cannot carry a list of labels.
 function(monopod_test)
   cmake_parse_arguments(T "" "NAME;LABEL" "SOURCES;LIBS" ${ARGN})
   if(NOT T_LABEL MATCHES "^(unit|alloc|crosscheck|scenario|fault|soak)$")
     message(FATAL_ERROR "monopod_test(${T_NAME}): LABEL '${T_LABEL}' should be one of unit, alloc, crosscheck, scenario, fault, soak")
   endif()
-  if(MONOPOD_SANITIZE AND T_LABEL MATCHES "^(crosscheck|scenario|soak)$")
-    return()  # the sanitizer build runs the unit, fault and alloc tests (scripts/test.sh)
+  if(MONOPOD_SANITIZE AND T_LABEL MATCHES "^(crosscheck|scenario|soak|alloc)$")
+    # The sanitizer build runs the unit and fault tests (scripts/test.sh): they drive every
+    # block, plant, stepper and parser, the hot loops included. The alloc tests count heap
+    # use, which the Release build checks; under the sanitizers they would add 11 heavy
+    # translation units and no memory check the unit tests lack.
+    return()
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE monopod_test_main ${T_LIBS})

@@ -9,7 +9,7 @@
 //   - integrator size: a sized integrator (Rk4<N>, ...) has N = plant state + controller
 //     continuous states (sim::state_size<Plant, Controller>).
 // Each is one static_assert with a one-line message, the offending block or signal named in
-// the note. LoopWiring<P, Chain, Integrator>::ok is true when all passed (and the chain's own
+// the note. `LoopWiring<P, Chain, Integrator>::ok` is true when all passed (and the chain's own
 // join checks, compose.hpp): the runner instantiates its evaluation code only then, so a
 // wiring error gives its one line and nothing else.
 #pragma once

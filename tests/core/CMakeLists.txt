@@ -6,8 +6,13 @@ monopod_test(NAME core_unit
              LABEL unit)
 monopod_test(NAME core_alloc SOURCES test_closed_loop_alloc.cpp test_alloc_guard.cpp LABEL alloc)
 foreach(t core_unit core_alloc)
-  target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  if(TARGET ${t})
+    target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  endif()
 endforeach()
+if(MONOPOD_SANITIZE)
+  return()  # the allocation checks run in the Release build
+endif()
 # Eigen's own heap check must abort a Release build that allocates (WILL_FAIL).
 add_executable(eigen_malloc_denied eigen_malloc_denied.cpp)
 target_link_libraries(eigen_malloc_denied PRIVATE monopod::monopod)
