@@ -47,7 +47,7 @@ inline bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
     if (!finite(m.derived().coeff(i))) return false;
   return true;
 }
-// The input checks of <monopod/input_faults.hpp>, as the laws have always called them.
+// The input checks of <monopod/input_faults.hpp>, reached from the laws by their short names.
 using monopod::input_fault;
 using monopod::input_faults;
 }  // namespace laws::detail
