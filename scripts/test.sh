@@ -1,13 +1,18 @@
 #!/usr/bin/env bash
-# The whole test suite, in three builds:
-#   1. BUILD_DIR (Release): everything, then every test ctest runs by default;
-#   2. BUILD_DIR-sanitize: the library's unit and fault tests built with AddressSanitizer
-#      and UndefinedBehaviorSanitizer (MONOPOD_SANITIZE) at -O1 with assertions on (Eigen's
+# The whole test suite, in three builds; each test is compiled and run once:
+#   1. BUILD_DIR (Release): the CLI, the benchmarks (built, not run), the examples and the
+#      tests that need an optimised build (allocation counts, scenarios, MuJoCo cross-checks,
+#      soak) or the CLI (the CLI, README, report, failtest, package and docs tests); then
+#      they run;
+#   2. BUILD_DIR-sanitize: the unit and fault tests (every block, plant, stepper and
+#      parser, the hot loops included) built with AddressSanitizer and
+#      UndefinedBehaviorSanitizer (MONOPOD_SANITIZE) at -O1 with assertions on (Eigen's
 #      included), then run;
 #   3. BUILD_DIR-fuzz (clang 14): the libFuzzer targets, each run 10 s on its corpus.
 # Each phase prints its wall time ("test: ... took N s").
 # Installs what is missing with apt-get (scripts/install-deps.sh) first.
-# Usage: bash scripts/test.sh [BUILD_DIR]   (default: build). MONOPOD_QUICK=1: build 1 only.
+# Usage: bash scripts/test.sh [BUILD_DIR]   (default: build). MONOPOD_QUICK=1: build 1 only,
+# with every test kind in it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -16,7 +21,11 @@ start=$SECONDS
 phase() { echo "test: $1 took $((SECONDS - start)) s"; start=$SECONDS; }
 MONOPOD_WITH_FUZZ=$([ "${MONOPOD_QUICK:-0}" = 1 ] && echo 0 || echo 1) bash scripts/install-deps.sh
 phase "installs"
-bash scripts/build.sh "$build"
+if [ "${MONOPOD_QUICK:-0}" = 1 ]; then
+  bash scripts/build.sh "$build" -DMONOPOD_TEST_LABELS="unit;alloc;crosscheck;scenario;fault;soak"
+else
+  bash scripts/build.sh "$build" -DMONOPOD_TEST_LABELS="alloc;crosscheck;scenario;soak"
+fi
 phase "Release build"
 ctest --test-dir "$build" --output-on-failure -j"$jobs"
 phase "Release tests"
@@ -24,7 +33,7 @@ phase "Release tests"
 
 echo "test: sanitizers (ASan + UBSan)"
 cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DMONOPOD_SANITIZE=ON -DMONOPOD_BUILD_APPS=OFF \
-      -DMONOPOD_BUILD_BENCHMARKS=OFF -DMONOPOD_BUILD_EXAMPLES=OFF
+      -DMONOPOD_BUILD_BENCHMARKS=OFF -DMONOPOD_BUILD_EXAMPLES=OFF -DMONOPOD_TEST_LABELS="unit;fault"
 cmake --build "$build-sanitize" -j"$jobs"
 phase "sanitizer build"
 ctest --test-dir "$build-sanitize" --output-on-failure -j"$jobs" -L "unit|fault"

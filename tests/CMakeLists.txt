@@ -10,6 +10,16 @@ target_link_libraries(monopod_test_main PUBLIC monopod::monopod doctest::doctest
 # links the scenarios library).
 target_include_directories(monopod_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 
+# The kinds of doctest binaries this build makes (all by default). scripts/test.sh builds
+# each kind once: the unit and fault tests under the sanitizers, the others in Release.
+set(MONOPOD_TEST_LABELS "unit;alloc;crosscheck;scenario;fault;soak" CACHE STRING
+    "the doctest labels whose binaries are built (a subset of unit;alloc;crosscheck;scenario;fault;soak)")
+foreach(label IN LISTS MONOPOD_TEST_LABELS)
+  if(NOT label MATCHES "^(unit|alloc|crosscheck|scenario|fault|soak)$")
+    message(FATAL_ERROR "MONOPOD_TEST_LABELS: '${label}' should be one of unit, alloc, crosscheck, scenario, fault, soak")
+  endif()
+endforeach()
+
 # monopod_test(NAME name SOURCES a.cpp ... LABEL unit|alloc|crosscheck|scenario|fault|soak [LIBS ...])
 # Builds one doctest binary (a family's tests of one label: few, larger binaries link and
 # discover faster than one per file) and registers each of its TEST_CASEs with ctest under
@@ -20,12 +30,8 @@ function(monopod_test)
   if(NOT T_LABEL MATCHES "^(unit|alloc|crosscheck|scenario|fault|soak)$")
     message(FATAL_ERROR "monopod_test(${T_NAME}): LABEL '${T_LABEL}' should be one of unit, alloc, crosscheck, scenario, fault, soak")
   endif()
-  if(MONOPOD_SANITIZE AND T_LABEL MATCHES "^(crosscheck|scenario|soak|alloc)$")
-    # The sanitizer build runs the unit and fault tests (scripts/test.sh): they drive every
-    # block, plant, stepper and parser, the hot loops included. The alloc tests count heap
-    # use, which the Release build checks; under the sanitizers they would add 11 heavy
-    # translation units and no memory check the unit tests lack.
-    return()
+  if(NOT T_LABEL IN_LIST MONOPOD_TEST_LABELS)
+    return()  # this build runs other kinds (scripts/test.sh: the sanitizer build, unit and fault)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE monopod_test_main ${T_LIBS})

@@ -10,8 +10,8 @@ foreach(t core_unit core_alloc)
     target_include_directories(${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
   endif()
 endforeach()
-if(MONOPOD_SANITIZE)
-  return()  # the allocation checks run in the Release build
+if(NOT "alloc" IN_LIST MONOPOD_TEST_LABELS)
+  return()
 endif()
 # Eigen's own heap check must abort a Release build that allocates (WILL_FAIL).
 add_executable(eigen_malloc_denied eigen_malloc_denied.cpp)

@@ -3,10 +3,12 @@
 monopod_test(NAME fault_hot_loop
              SOURCES test_sensor_faults.cpp test_integrator_divergence.cpp test_observer_faults.cpp test_frank_faults.cpp
              LABEL fault)
-target_include_directories(fault_hot_loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+if(TARGET fault_hot_loop)
+  target_include_directories(fault_hot_loop PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+endif()
 monopod_test(NAME fault_soak SOURCES test_soak.cpp LABEL soak)
 if(NOT TARGET fault_soak)
-  return()  # not in the sanitizer build
+  return()  # soak tests not built here (MONOPOD_TEST_LABELS)
 endif()
 target_compile_definitions(fault_soak PRIVATE MONOPOD_SOAK_TICKS=100000 "MONOPOD_SOAK_LABEL=\"1e5\"")
 target_include_directories(fault_soak PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
