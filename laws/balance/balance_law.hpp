@@ -1,7 +1,7 @@
 // BalanceLaw<S, A, Robot>: the pole-placement balance law on a springy (or rigid) leg.
 //
 // Gamba & Featherstone, ICRA 2021, Sections IV-V, eqs. (4)-(18), with the lost dots restored
-// (SEED-NOTES). From the measured fixed-base state it computes
+// (docs/modeling.md, "Lost dots and the chain L -> cx"). From the measured fixed-base state it computes
 //     L   = H11 q1' + H12 q2' + H13 q3'              (eq. 6, angular momentum about the foot)
 //     L'  = -m g cx                                  (eq. 4)
 //     L'' = -g (H01 q1' + H02 q2' + H03 q3')         (eqs. 5, 8)

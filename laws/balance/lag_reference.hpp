@@ -1,7 +1,7 @@
 // LagReference: what the linear theory says qa does for the command, as a block with
 // continuous state, integrated by the closed loop together with the plant.
 //
-// Gamba & Featherstone, ICRA 2021, eq. (20) with the pole-role erratum of SEED-NOTES: with
+// Gamba & Featherstone, ICRA 2021, eq. (20) with its pole-role erratum (docs/modeling.md, "Eq. (20) erratum"): with
 // the zeros placed at poles 2 and 3 the closed loop from qc to qa is the first-order lag
 //     qa / qc = 1 / (1 - s / lambda1),   i.e.   q_t' = lambda1 (q_t - qc),
 // lambda1 < 0 the bandwidth pole [rad/s], q_t(t0) given (the robot's qa when tracking starts).

@@ -2,7 +2,7 @@
 //
 // Plant (state x = (L, L', L'', qa), input v = L'''):
 //     d/dt (L, L', L'') = (L', L'', v),        qa' = Y1 L + Y2 L''            (eq. 13)
-// Law (eq. 16 with the lost dots restored, SEED-NOTES):
+// Law (eq. 16 with the lost dots restored, docs/modeling.md, "Lost dots and the chain L -> cx"):
 //     v = kdd L'' + kd L' + kL L + kq (qa - u)
 // Derivation of eq. (17). In Laplace form, L''' = s^3 L and qa = (Y1 + Y2 s^2) L / s, so
 //     s^3 L = kdd s^2 L + kd s L + kL L + kq (Y1 + Y2 s^2) L / s - kq u
@@ -14,7 +14,7 @@
 // with Tc^2 = -Y2/Y1. With lambda4 = -1/Tc the factor (1 + Tc s) cancels and
 //     qa / u = (1 - Tc s) / [(1 - s/l1)(1 - s/l2)(1 - s/l3)],
 // so u = AF(.) (1 - s/l2)(1 - s/l3) qc with AF = 1/(1 - Tc s) leaves qa / qc = 1/(1 - s/l1):
-// the bandwidth pole is lambda1 (the printed eq. 20 names lambda4; SEED-NOTES erratum).
+// the bandwidth pole is lambda1 (the printed eq. 20 names lambda4; erratum in docs/modeling.md, "Eq. (20) erratum").
 //
 // The coefficients are computed by expanding the product one root at a time, which is
 // exact for repeated poles (no root-finding, no Ackermann/place_poles restriction).

@@ -1,6 +1,6 @@
 // Hopfl: high-order partial feedback linearisation of FRANK's leg length in stance
 // (Terry, Piovan & Byl, eqs. 5-11), with the lost dots and the reference's feedforward
-// jounce of eq. (10) restored (SEED-NOTES).
+// jounce of eq. (10) restored (docs/modeling.md, "Eq. (10) erratum").
 //
 // The SEA current reaches L only through the SEA mass and the main spring, so it appears in
 // L'''' (relative degree 4). With the Coulomb terms smoothed, s(v) = (2/pi) atan(v / mu)

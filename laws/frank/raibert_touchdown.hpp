@@ -3,7 +3,7 @@
 // with x_hip' the hip's forward velocity from FRANK's kinematics. With FRANK's angles
 // (clockwise from the vertical, robots/frank/frank.hpp) a negative theta puts the foot ahead of the
 // hip, so a robot faster than x_r' reaches further forward and is braked (K > 0). The paper
-// gives no K; K = 0 is the constant touchdown angle (not speed-stable on FRANK, SEED-NOTES).
+// gives no K; K = 0 is the constant touchdown angle (not speed-stable on FRANK: docs/modeling.md, "FRANK").
 // The command (theta0, x_r') may switch at a time: (theta0, x_r') before t_switch,
 // (theta0_2, x_r2') from it (the scenario's in-place then forward run).
 //
