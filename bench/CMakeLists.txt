@@ -10,6 +10,12 @@ add_executable(monopod_bench
 target_link_libraries(monopod_bench PRIVATE monopod::monopod monopod_support monopod_warnings benchmark::benchmark
                       mujoco::mujoco)
 target_include_directories(monopod_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+# The scenarios' simulation entry points it times (scenarios/CMakeLists.txt).
+foreach(dir springy_leg hosm_spring_failure frank_step_length)
+  if(TARGET monopod_scenario_${dir})
+    target_link_libraries(monopod_bench PRIVATE monopod_scenario_${dir})
+  endif()
+endforeach()
 
 # Instruction-count driver for bench/callgrind.sh: K ticks of one path, no timing code.
 add_executable(monopod_tick_driver tick_driver.cpp)

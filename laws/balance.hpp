@@ -39,7 +39,7 @@ struct balance_family {
       catalog::entry<SampledTorque<double>, "laws/balance/sampled_torque.hpp", "the 1 kHz sampled torque">,
       catalog::entry<FlightFootPlacement<>, "laws/balance/flight_foot_placement.hpp",
                      "hip torque in flight that places the foot for the next touchdown">,
-      catalog::entry<TakeoffSpinNull, "laws/balance/takeoff_spin_null.hpp",
+      catalog::entry<TakeoffSpinNull<>, "laws/balance/takeoff_spin_null.hpp",
                      "hip torque in the rebound that removes the spin about the CoM before lift-off">>;
 };
 }  // namespace monopod::laws

@@ -3,13 +3,26 @@
 # registry.hpp. Each run.cpp is its own translation unit, so a change to one scenario
 # recompiles one file. Folders are picked up as they are added; tests/cli checks that every
 # folder is registered (monopod list) and the registry names no folder that is missing.
+#
+# A folder's simulation.cpp (its simulation entry points: the heavy template instantiations
+# of its closed loops) is compiled once, into monopod_scenario_<folder>, which the run and
+# the folder's tests link; the tests include the folder's simulation.hpp for its types.
+# Built when a target links them (the CLI, a test), not by builds that need neither.
 file(GLOB scenario_runs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/run.cpp)
-# Built when a target links it (the CLI), not by the test-only builds.
 add_library(monopod_scenarios STATIC EXCLUDE_FROM_ALL ${scenario_runs})
 add_library(monopod::scenarios ALIAS monopod_scenarios)
 # Reached as <scenarios/registry.hpp>, <scenarios/NAME/params.hpp>: private to this tree.
 target_include_directories(monopod_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(monopod_scenarios PUBLIC monopod::monopod PRIVATE monopod_warnings)
+file(GLOB scenario_simulations CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/simulation.cpp)
+foreach(src IN LISTS scenario_simulations)
+  get_filename_component(dir ${src} DIRECTORY)
+  get_filename_component(dir ${dir} NAME)
+  add_library(monopod_scenario_${dir} STATIC EXCLUDE_FROM_ALL ${src})
+  target_include_directories(monopod_scenario_${dir} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(monopod_scenario_${dir} PUBLIC monopod::monopod PRIVATE monopod_warnings)
+  target_link_libraries(monopod_scenarios PUBLIC monopod_scenario_${dir})
+endforeach()
 
 # The figure scripts, as `monopod run` finds them (apps/monopod/report.hpp): NAME.py (from
 # scenarios/<name>/plot.py) and report.py, report.js in share/monopod/plots, in the build

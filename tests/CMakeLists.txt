@@ -6,8 +6,8 @@ include(MonopodMujoco)
 # operator new/delete that monopod::testing::AllocationGuard reads.
 add_library(monopod_test_main STATIC support/test_main.cpp)
 target_link_libraries(monopod_test_main PUBLIC monopod::monopod doctest::doctest monopod_warnings)
-# Tests reach the scenarios as <scenarios/NAME/simulation.hpp> (header-only parts; no test
-# links the scenarios library).
+# Tests reach the scenarios as <scenarios/NAME/simulation.hpp>, and link the folder's
+# simulation library (tests/scenario), not the scenarios library.
 target_include_directories(monopod_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 
 # The kinds of doctest binaries this build makes (all by default). scripts/test.sh builds

@@ -101,7 +101,10 @@ struct flight_inputs<SpringSource::signal> {
   using type = signals<sig::q<3>, sig::dq<3>, sig::foot, sig::u, sig::tau_s>;
 };
 // P of A^T P + P A = -k k^T for the stance closed loop (Kronecker form, at construction).
-inline Eigen::Matrix4d stance_effort_gramian(const FlightFootPlacementParams& p) {
+// A template so that only the translation units that construct the law compile the 16 x 16
+// solve (an inline function would be compiled by every one that includes the header).
+template <class Params>
+Eigen::Matrix4d stance_effort_gramian(const Params& p) {
   Eigen::Matrix4d A;
   A << 0, 1, 0, 0, 0, 0, 1, 0, p.kL, p.kd, p.kdd, p.kq, p.Y1, 0, p.Y2, 0;
   const Eigen::Vector4d k(p.kL, p.kd, p.kdd, p.kq);

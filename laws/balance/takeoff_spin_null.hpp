@@ -73,6 +73,9 @@ struct TakeoffSpinNullParams {
 };
 
 
+// A template on the robot (SpringyDip<double> only, today) so that a translation unit that
+// includes the header without using the law does not compile its solve.
+template <class RobotT = robots::SpringyDip<double>>
 struct TakeoffSpinNull {
   static constexpr std::string_view name = "takeoff_spin_null";
   using scalar = double;
@@ -80,7 +83,7 @@ struct TakeoffSpinNull {
   using outputs = signals<sig::tau3, sig::ddq<3>, sig::torque_status>;
   static constexpr bool direct_feedthrough = true;
   using Params = TakeoffSpinNullParams;
-  using Robot = robots::SpringyDip<double>;
+  using Robot = RobotT;
   using Vec3 = Eigen::Vector3d;
   struct state {};
 
@@ -121,7 +124,7 @@ struct TakeoffSpinNull {
     v5 << 0.0, 0.0, dq;
     const auto [H, C] = robot.mass_matrix_and_bias(q5, v5);  // one trigonometry for both
     Eigen::Matrix3d A;
-    A << H.block<2, 3>(0, 2), H.block<1, 3>(Robot::i1, 2);
+    A << H.template block<2, 3>(0, 2), H.template block<1, 3>(Robot::i1, 2);
     const Eigen::Vector3d rhs(f(0) - C(0), f(1) - C(1), -C(Robot::i1));
     const double det = A.determinant();
     if (!(std::abs(det) > 1e-9 * A.row(0).norm() * A.row(1).norm() * A.row(2).norm())) {
@@ -129,7 +132,7 @@ struct TakeoffSpinNull {
       return r;
     }
     const Eigen::Vector3d acc = A.partialPivLu().solve(rhs);
-    r.tau_s = H.block<1, 3>(Robot::i2, 2).dot(acc) + C(Robot::i2);
+    r.tau_s = H.template block<1, 3>(Robot::i2, 2).dot(acc) + C(Robot::i2);
     const auto s = map_.solve(q, dq, r.Lddd, r.tau_s);
     r.fault = s.fault;
     if (any(s.fault)) return r;

@@ -234,15 +234,8 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
 }
 }  // namespace springy_leg_detail
 
-inline SpringyLegResult simulate_springy_leg(const SpringyLegParams& o) {
-  switch (o.integrator) {
-    case SpringyLegIntegrator::trapezoidal:
-      return springy_leg_detail::simulate<integrators::ImplicitTrapezoidal>(o);
-    case SpringyLegIntegrator::dormand_prince54:
-    default:
-      return springy_leg_detail::simulate<integrators::DormandPrince54>(o);
-  }
-}
+// Defined in simulation.cpp (compiled once, in the scenario's library).
+SpringyLegResult simulate_springy_leg(const SpringyLegParams& o);
 
 // ---- analysis -----------------------------------------------------------------------
 

@@ -19,7 +19,7 @@
 using namespace monopod;
 
 namespace {
-using Law = laws::TakeoffSpinNull;
+using Law = laws::TakeoffSpinNull<>;
 using Vec5 = Eigen::Matrix<double, 5, 1>;
 using Vec3 = Eigen::Vector3d;
 const robots::SpringyDip<double> robot{robots::presets::hosm()};
