@@ -12,8 +12,8 @@ target_include_directories(monopod_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(monopod_scenarios PUBLIC monopod::monopod PRIVATE monopod_warnings)
 
 # The figure scripts, as `monopod run` finds them (apps/monopod/report.hpp): NAME.py (from
-# scenarios/<name>/plot.py) and report.py, report.js in share/monopod/plots, in the build
-# tree (beside bin/) and installed.
+# scenarios/<name>/plot.py), report.py, report.js and sweep_report.py (`monopod sweep`'s
+# map) in share/monopod/plots, in the build tree (beside bin/) and installed.
 set(plots_dir ${CMAKE_BINARY_DIR}/share/monopod/plots)
 set(MONOPOD_PLOTS_DIR ${plots_dir} PARENT_SCOPE)
 file(GLOB scenario_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -30,6 +30,7 @@ endforeach()
 set(MONOPOD_SCENARIO_FOLDERS ${scenario_folders} PARENT_SCOPE)
 configure_file(report/report.py ${plots_dir}/report.py COPYONLY)
 configure_file(report/report.js ${plots_dir}/report.js COPYONLY)
+configure_file(report/sweep_report.py ${plots_dir}/sweep_report.py COPYONLY)
 if(MONOPOD_BUILD_APPS)
   install(DIRECTORY ${plots_dir}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/monopod/plots
           FILES_MATCHING PATTERN "*.py" PATTERN "*.js")

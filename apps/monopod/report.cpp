@@ -47,9 +47,15 @@ std::optional<fs::path> python3() {
   return std::nullopt;
 }
 
-// Runs `python script dir`, its output captured; returns its exit status (-1: not started)
-// and its output.
-int run_script(const fs::path& python, const fs::path& script, const fs::path& dir, std::string& output) {
+// Runs `python script args...`, its output captured; returns its exit status (-1: not
+// started) and its output.
+int run_script(const fs::path& python, const fs::path& script, const std::vector<std::string>& args,
+               std::string& output) {
+  // argv built before fork(): the child only calls async-signal-safe functions.
+  const std::string py = python.string(), sc = script.string();
+  std::vector<char*> argv{const_cast<char*>(py.c_str()), const_cast<char*>(sc.c_str())};
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
   int fds[2];
   if (::pipe(fds) != 0) return -1;
   const pid_t pid = ::fork();
@@ -63,9 +69,6 @@ int run_script(const fs::path& python, const fs::path& script, const fs::path& d
     ::dup2(fds[1], STDERR_FILENO);
     ::close(fds[0]);
     ::close(fds[1]);
-    const std::string py = python.string(), sc = script.string(), d = dir.string();
-    std::array<char*, 4> argv{const_cast<char*>(py.c_str()), const_cast<char*>(sc.c_str()),
-                              const_cast<char*>(d.c_str()), nullptr};
     ::execv(py.c_str(), argv.data());
     ::_exit(127);
   }
@@ -87,6 +90,16 @@ std::string last_line(std::string s) {
   while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
   const auto nl = s.rfind('\n');
   return nl == std::string::npos ? s : s.substr(nl + 1);
+}
+// Empty when `python script args...` exited 0, else why not (its last output line).
+std::string script_failure(const fs::path& python, const fs::path& script, const std::vector<std::string>& args) {
+  std::string output;
+  const int status = run_script(python, script, args, output);
+  if (status == 0) return {};
+  std::string why = last_line(output);
+  if (why.find("No module named 'matplotlib'") != std::string::npos)
+    why = "python3 has no matplotlib (apt-get install python3-matplotlib)";
+  return script.filename().string() + " exited " + std::to_string(status) + (why.empty() ? "" : ": " + why);
 }
 }  // namespace
 
@@ -110,15 +123,19 @@ std::string make_report(const std::string& scenario, const fs::path& dir) {
   scripts.push_back(*plots / "report.py");
   for (const auto& script : scripts) {
     std::string output;
-    const int status = run_script(*python, script, dir, output);
-    if (status != 0) {
-      std::string why = last_line(output);
-      if (why.find("No module named 'matplotlib'") != std::string::npos)
-        why = "python3 has no matplotlib (apt-get install python3-matplotlib)";
-      return script.filename().string() + " exited " + std::to_string(status) + (why.empty() ? "" : ": " + why);
-    }
+    if (auto why = script_failure(*python, script, {dir.string()}); !why.empty()) return why;
   }
   return {};
+}
+
+std::string run_report_script(const std::string& script_name, const std::vector<std::string>& args) {
+  const auto plots = plots_dir();
+  if (!plots)
+    return "the figure scripts (report.py) were not found: set MONOPOD_PLOTS_DIR to the plots folder "
+           "(share/monopod/plots in the build tree)";
+  const auto python = python3();
+  if (!python) return "python3 was not found (apt-get install python3-matplotlib)";
+  return script_failure(*python, *plots / script_name, args);
 }
 
 }  // namespace monopod::cli

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace monopod::cli {
 
@@ -19,5 +20,9 @@ bool report_disabled_by_environment();
 // Makes DIR's figures and DIR/report.html. Returns an empty string when it did, else one line
 // saying why not (no python3, no matplotlib, a script that failed and its last message line).
 std::string make_report(const std::string& scenario, const std::filesystem::path& dir);
+
+// Runs `python3 PLOTS/script_name args...` (PLOTS found as above): empty when it exited 0,
+// else one line saying why not (`monopod sweep`'s map: sweep_report.hpp).
+std::string run_report_script(const std::string& script_name, const std::vector<std::string>& args);
 
 }  // namespace monopod::cli

@@ -33,6 +33,7 @@
 #include "config_file.hpp"
 #include "commands.hpp"
 #include "report.hpp"
+#include "run_summary.hpp"
 
 namespace monopod::cli {
 
@@ -75,15 +76,6 @@ void print_table(std::string_view title, const std::vector<scenarios::FigureRow>
     std::printf("  %-44s %-22s %s\n", r.quantity.c_str(), r.paper.c_str(), figure_text(r, failed).c_str());
 }
 
-nlohmann::ordered_json table_json(const std::vector<scenarios::FigureRow>& rows) {
-  auto t = nlohmann::ordered_json::array();
-  for (const auto& r : rows)
-    t.push_back({{"quantity", r.quantity}, {"paper", r.paper},
-                 {"ours", r.ours ? nlohmann::ordered_json(*r.ours) : nlohmann::ordered_json()}, {"unit", r.unit},
-                 {"note", r.note}, {"key", r.key}});
-  return t;
-}
-
 // Parameters: defaults, then the config file, then each --set, then validation.
 template <class S>
 typename S::params resolved_params(const RunArgs& a) {
@@ -107,14 +99,6 @@ void require_writable(const std::filesystem::path& out, const std::string& as_gi
   }
 }
 
-// The parameters as --print-config prints them (TOML with units, read back by --config).
-template <class S>
-std::string config_text(const typename S::params& p) {
-  const std::string heading = std::string(S::name) + ": " + std::string(S::description) +
-                              "\nmonopod run " + std::string(S::name) + " --out DIR --config THIS_FILE.toml";
-  return params::to_toml(p, heading);
-}
-
 // Runs S with parameters p into `out`: prints the table, writes summary.json and
 // config.toml (the parameters that ran, as --print-config prints them). Never throws
 // for a run that fails (that is the report's `ok`); throws for bad input only.
@@ -123,29 +107,15 @@ RunReport run_into(const typename S::params& p, const std::filesystem::path& out
   scenarios::progress().configure(quiet ? scenarios::Progress::Style::off
                                         : (isatty(fileno(stderr)) ? scenarios::Progress::Style::terminal
                                                                   : scenarios::Progress::Style::lines));
-  nlohmann::ordered_json j = {{"scenario", S::name}, {"status", "failed"}, {"parameters", params::to_json(p)}};
+  auto run = run_summary<S>(p, out);
+  scenarios::progress().done();
+  nlohmann::ordered_json& j = run.json;
   RunReport report;
   report.scenario = std::string(S::name);
-  try {
-    auto outcome = S::run(p, out);
-    scenarios::progress().done();
-    report.ok = outcome.status == scenarios::Status::ok;
-    j["status"] = report.ok ? "ok" : "failed";
-    if (!report.ok) {
-      const auto f = outcome.failure.value_or(scenarios::Failure{"the run reported a failure", NAN, "unknown"});
-      j["failure"] = {{"reason", f.reason}, {"t_s", std::isfinite(f.t_s) ? nlohmann::json(f.t_s) : nlohmann::json()},
-                      {"phase", f.phase}};
-      report.failure = f.line();
-    }
-    j.update(params::to_json(outcome.summary));
-    if (!outcome.figures.empty()) j["paper_table"] = table_json(outcome.figures);
-    print_table(std::string(S::name) + ": the paper's figures beside ours", outcome.figures, !report.ok);
-    report.figures = std::move(outcome.figures);
-  } catch (const std::exception& e) {  // valid input, failed run: exit 1, not 2
-    scenarios::progress().done();
-    j["failure"] = {{"reason", e.what()}, {"t_s", nullptr}, {"phase", nullptr}};
-    report.failure = e.what();
-  }
+  report.ok = run.ok;
+  report.failure = run.failure;
+  print_table(std::string(S::name) + ": the paper's figures beside ours", run.figures, !report.ok);
+  report.figures = std::move(run.figures);
   try {  // before summary.json, which then says whether it could be written
     sim::write_whole_file(out / "config.toml", [&](std::ostream& f) { f << config_text<S>(p); });
   } catch (const std::exception& e) {

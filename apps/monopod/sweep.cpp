@@ -29,6 +29,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -45,20 +46,11 @@
 #include "assignments.hpp"
 #include "commands.hpp"
 #include "sweep.hpp"
+#include "sweep_report.hpp"
 
 namespace monopod::cli {
 
 namespace {
-
-struct SweepArgs {
-  std::string scenario, out;
-  std::vector<std::string> grid, random, sets;
-  long samples = 1;
-  unsigned long long seed = 1;
-  unsigned threads = 0;
-  bool quiet = false;
-  bool mpi = false;
-};
 
 struct Axis {
   std::string name;
@@ -119,6 +111,8 @@ std::string csv_field(std::string s) {
   return q + "\"";
 }
 
+}  // namespace
+
 // Threads take runs one at a time from a shared counter (runs differ in cost); each has its
 // own parameter set and loop, nothing mutable is shared but the counter and the rows.
 void run_sweep_threads(const SweepJob& job, unsigned threads) {
@@ -149,9 +143,10 @@ void run_sweep_threads(const SweepJob& job, unsigned threads) {
   rows.finish(wall, std::to_string(threads) + (threads == 1 ? " thread" : " threads"));
 }
 
+namespace {
+
 template <class S>
-void sweep(const SweepArgs& a) {
-  if (a.out.empty()) throw std::invalid_argument("sweep " + std::string(S::name) + ": --out DIR is required");
+SweepJob sweep_job(const SweepArgs& a) {
   const auto grid = parse_axes(a.grid, true);
   const auto random = parse_axes(a.random, false);
   if (grid.empty() && random.empty())
@@ -205,7 +200,9 @@ void sweep(const SweepArgs& a) {
   job.n_runs = runs.size();
   job.class_column = names.size() + 1;
   job.quiet = a.quiet;
-  job.run_line = [&](long idx) {
+  job.report = !a.no_report && !a.out.empty();
+  job.figure = a.figure;
+  job.run_line = [runs, base, spelling, names, figure_names](long idx) {
     const auto& v = runs[static_cast<std::size_t>(idx)];
     std::string cls = "failed", reason;
     std::vector<std::pair<std::string, std::string>> figures;
@@ -233,18 +230,21 @@ void sweep(const SweepArgs& a) {
     for (const auto& [n, unused] : figure_names) line += "," + csv_field(by_name.count(n) ? by_name[n] : "");
     return line;
   };
-  if (a.mpi) {
-    if (a.threads > 0)
-      throw std::invalid_argument("--threads " + std::to_string(a.threads) +
-                                  " with --mpi: an MPI sweep runs one run at a time per rank; start one rank per core "
-                                  "(mpirun -np N)");
-    run_sweep_mpi(job);
-  } else {
-    run_sweep_threads(job, a.threads > 0 ? a.threads : std::max(1u, std::thread::hardware_concurrency()));
-  }
+  return job;
 }
 
 }  // namespace
+
+SweepJob make_sweep_job(const SweepArgs& a) {
+  std::optional<SweepJob> job;
+  scenarios::all::for_each([&](auto s) {
+    using S = typename decltype(s)::type;
+    if (!job && a.scenario == S::name) job = sweep_job<S>(a);
+  });
+  if (!job) throw std::invalid_argument("unknown scenario " + params::user_text(a.scenario));
+  job->figure = sweep_figure_column(*job, a.figure);
+  return std::move(*job);
+}
 
 SweepRows::SweepRows(const SweepJob& job) : job_(job) {
   const std::filesystem::path& dir = job.dir;
@@ -310,6 +310,7 @@ void SweepRows::finish(double wall, const std::string& workers) {
   for (const char* c : {"survived", "fell", "failed"}) std::printf("%s %ld  ", c, classes[c]);
   std::printf("\n  rows: %s\n", (job_.dir / "runs.csv").string().c_str());
   std::fflush(stdout);
+  if (job_.report) make_sweep_report(job_);
 }
 
 void print_sweep_progress(const SweepJob& job, long done, long resumed, long todo, double wall) {
@@ -335,15 +336,20 @@ void add_sweep(CLI::App& app) {
   cmd->add_flag("--mpi", a->mpi,
                 "Across MPI ranks (mpirun -np N monopod sweep ... --mpi): rank 0 hands out runs and writes DIR; "
                 "needs a monopod built with MONOPOD_MPI");
+  cmd->add_option("--figure", a->figure, "A summary figure to map beside the class (map.png; NAME as in runs.csv)");
+  cmd->add_flag("--no-report", a->no_report, "No map.png and no report.html (also MONOPOD_REPORT=off)");
   cmd->callback([a] {
-    bool found = false;
-    scenarios::all::for_each([&](auto s) {
-      using S = typename decltype(s)::type;
-      if (found || a->scenario != S::name) return;
-      found = true;
-      sweep<S>(*a);
-    });
-    if (!found) throw std::invalid_argument("unknown scenario " + params::user_text(a->scenario));
+    if (a->out.empty()) throw std::invalid_argument("sweep " + a->scenario + ": --out DIR is required");
+    const SweepJob job = make_sweep_job(*a);
+    if (a->mpi) {
+      if (a->threads > 0)
+        throw std::invalid_argument("--threads " + std::to_string(a->threads) +
+                                    " with --mpi: an MPI sweep runs one run at a time per rank; start one rank per "
+                                    "core (mpirun -np N)");
+      run_sweep_mpi(job);
+    } else {
+      run_sweep_threads(job, a->threads > 0 ? a->threads : std::max(1u, std::thread::hardware_concurrency()));
+    }
   });
 }
 

@@ -19,6 +19,19 @@
 
 namespace monopod::cli {
 
+// The arguments of `monopod sweep` (and of the Python module's monopod.sweep()).
+struct SweepArgs {
+  std::string scenario, out;
+  std::vector<std::string> grid, random, sets;
+  long samples = 1;
+  unsigned long long seed = 1;
+  unsigned threads = 0;
+  bool quiet = false;
+  bool mpi = false;
+  std::string figure;      // --figure: a summary figure mapped beside the class (sweep_report.hpp)
+  bool no_report = false;  // --no-report
+};
+
 struct SweepJob {
   std::string scenario;
   std::filesystem::path dir;            // --out
@@ -29,7 +42,17 @@ struct SweepJob {
   std::function<std::string(long)> run_line;  // computes run i, returns its row (thread-safe, never throws
                                               // for a failed run: that is a `failed` row)
   bool quiet = false;
+  bool report = false;     // map.png and report.html in dir after the rows (sweep_report.hpp)
+  std::string figure;      // --figure NAME
 };
+
+// The job of a sweep: parses and checks the axes, the samples, the --set values and
+// --figure (std::invalid_argument, one line), draws the random values. An empty `out` is
+// allowed here (the Python module computes rows without files); the CLI requires it.
+SweepJob make_sweep_job(const SweepArgs& a);
+
+// Every run of the job on `threads` threads, the rows written to job.dir (SweepRows).
+void run_sweep_threads(const SweepJob& job, unsigned threads);
 
 // The rows of a sweep on the process that writes them (the only process, or rank 0):
 // checks or creates DIR/sweep.json, takes the rows already done from DIR/runs.csv and
