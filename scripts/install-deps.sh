@@ -3,7 +3,7 @@
 # (or with sudo available). Idempotent. MONOPOD_DEPS=cli: only what the CLI needs;
 # MONOPOD_WITH_FUZZ=1: also clang for the fuzz targets.
 set -euo pipefail
-# What the CLI needs (MONOPOD_DEPS=cli: the quick start's `monopod run all`)...
+# What the CLI needs (MONOPOD_DEPS=cli: the quick start's `monopod run all` and `import monopod`)...
 packages=(
   build-essential cmake          # compiler and build system
   libeigen3-dev                  # fixed-size linear algebra
@@ -12,6 +12,8 @@ packages=(
   nlohmann-json3-dev             # JSON output and --config files (monopod::config)
   libtoml11-dev                  # TOML config files (--config, --print-config)
   python3 python3-matplotlib     # figures from the scenario logs
+  python3-dev pybind11-dev       # the Python module (import monopod; MONOPOD_PYTHON)
+  python3-numpy                  # its logs and sweep rows as numpy arrays
 )
 # ... and what the tests and benchmarks add (the default: MONOPOD_DEPS=all).
 if [ "${MONOPOD_DEPS:-all}" != cli ]; then
@@ -23,6 +25,7 @@ if [ "${MONOPOD_DEPS:-all}" != cli ]; then
     libopenmpi-dev openmpi-bin   # monopod sweep --mpi across machines (MONOPOD_MPI; CI runs it under mpirun)
     chromium                     # headless browser for report.html (tests/browser; ~85 s to install)
     doxygen                      # the API reference (cmake --build build --target docs; test docs:no_warnings)
+    python3-pytest               # the Python module's tests (tests/python)
   )
 fi
 # The fuzz targets (scripts/fuzz.sh, the CI's fuzz smoke) need clang and its libFuzzer.

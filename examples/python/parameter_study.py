@@ -14,10 +14,10 @@ fig, ax = plt.subplots(figsize=(6, 4))
 for k in sorted(set(K)):
     at = K == k
     ax.plot(v[at], 1e3 * peak[at], "o-", label="K = %g N/m" % k)
-    failed = at & (cls == "failed")
-    ax.plot(v[failed], [0.95] * failed.sum(), "kx", ms=9, transform=ax.get_xaxis_transform())  # no figure
+failed = cls == "failed"  # a later phase failed; a landing that did not complete has no peak (NaN: not drawn)
+ax.plot(v[failed], 1e3 * peak[failed], "kx", ms=11, mew=2, label="run failed")
 ax.set(xlabel="touchdown speed [m/s]", ylabel="landing peak compression [mm]",
-       title="springy leg: %(survived)d survived, %(failed)d failed (x, top)" % s.counts())
+       title="springy leg: %(survived)d survived, %(failed)d failed" % s.counts())
 ax.legend()
 out = sys.argv[1] if len(sys.argv) > 1 else "parameter_study.png"
 fig.savefig(out, dpi=110, bbox_inches="tight")

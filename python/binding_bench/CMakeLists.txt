@@ -14,6 +14,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
 find_package(pybind11 CONFIG REQUIRED)
 pybind11_add_module(bench_pybind11 MODULE bench_pybind11.cpp)
 if(NANOBIND_DIR)
+  set(Python_EXECUTABLE ${Python3_EXECUTABLE})
+  find_package(Python REQUIRED COMPONENTS Interpreter Development.Module)  # nanobind's targets use Python::Module
   add_subdirectory(${NANOBIND_DIR} nanobind EXCLUDE_FROM_ALL)
   nanobind_add_module(bench_nanobind bench_nanobind.cpp)
 endif()

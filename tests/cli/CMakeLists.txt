@@ -172,3 +172,10 @@ monopod_cli_test(report_not_made 0
 set_tests_properties(cli:report_not_made PROPERTIES ENVIRONMENT "MONOPOD_PLOTS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/failing_plots")
 monopod_cli_test(no_report 0 "^damped-oscillator: final x[^\n]*\n$" run damped-oscillator --out ${out}/no_report --quiet --no-report)
 set_tests_properties(cli:no_report PROPERTIES ENVIRONMENT "MONOPOD_PLOTS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/failing_plots")
+# monopod sweep's map.png and report.html (sweep_report.cmake), with the report on; a
+# --figure that is no summary figure is refused before any run.
+add_test(NAME cli:sweep_report COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out}/sweep-report
+                                       -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_report.cmake)
+set_tests_properties(cli:sweep_report PROPERTIES LABELS unit)
+monopod_cli_test(sweep_bad_figure 2 "--figure 'peak' is not a summary figure of damped-oscillator, accepted: final_position_m, "
+                 sweep damped-oscillator --out ${out}/sw-figure --grid kp=1:2:2 --figure peak)

@@ -221,3 +221,18 @@ def test_rss_flat_over_1000_runs():
     # One run's log is 5001 rows x 4 columns (160 kB): a leak of a log a run would be 140 MB.
     assert r.status == "ok" and len(r.logs["log"]) == 5001
     assert after - before < 8 * 1024, "RSS grew %d kB over 900 runs" % (after - before)
+
+
+def test_readme_python_block_runs():
+    """The README's Python section is code that runs, with the results it names."""
+    readme = os.path.join(os.path.dirname(__file__), "..", "..", "README.md")
+    with open(readme) as f:
+        text = f.read()
+    block = text.split("## Python", 1)[1].split("```python\n", 1)[1].split("```", 1)[0]
+    scope = {}
+    exec(compile(block, "README.md (Python)", "exec"), scope)
+    assert scope["r"].status == "ok" and scope["r"].summary["parameters"]["robot"]["K"] == 2500
+    assert len(scope["s"]) == 6 and set(scope["s"]["class"]) <= {"survived", "fell", "failed"}
+    line = [l for l in text.split("## Python", 1)[1].splitlines() if l.strip().startswith("python3 -c")][0]
+    assert subprocess.run(["/usr/bin/python3", "-c", line.split('"')[1]], capture_output=True, text=True,
+                          env=ENV).stdout.strip().splitlines()[-1] == "ok"
