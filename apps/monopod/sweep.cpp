@@ -1,6 +1,7 @@
 // `monopod sweep SCENARIO --grid NAME=LO:HI:N ... [--random NAME=LO:HI ... --samples N
-// --seed S] [--set NAME=VALUE ...] [--threads T | --mpi] --out DIR`: many closed-loop runs
-// of one scenario over its parameters, on every core, or across machines under mpirun.
+// --seed S] [--set NAME=VALUE ...] [--threads T | --mpi] [--figure NAME] [--no-report] --out DIR`:
+// many closed-loop runs of one scenario over its parameters, on every core, or across
+// machines under mpirun; then DIR/map.png and DIR/report.html (sweep_report.hpp).
 //
 // Runs: every combination of the --grid values (N points from LO to HI inclusive, the
 // first --grid varying slowest), each combined with --samples seeded uniform draws of the
@@ -323,7 +324,7 @@ void print_sweep_progress(const SweepJob& job, long done, long resumed, long tod
 void add_sweep(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
   auto* cmd = app.add_subcommand("sweep", "Run a scenario over a grid or random samples of its parameters, on every "
-                                          "core; writes DIR/runs.csv (one row per run)");
+                                          "core; writes DIR/runs.csv (one row per run), map.png and report.html");
   cmd->add_option("scenario", a->scenario, "Scenario name (see `monopod list`)")->required();
   cmd->add_option("--out", a->out, "Output directory (created; a restarted sweep resumes there)");
   cmd->add_option("--grid", a->grid, "NAME=LO:HI:N: N values from LO to HI (repeatable: every combination)")->take_all();

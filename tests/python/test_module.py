@@ -185,25 +185,28 @@ def test_sweep_with_out_is_monopod_sweep(tmp_path):
 def test_gil_released_while_cpp_runs():
     """The main thread keeps running Python while another thread is inside a run."""
     done = threading.Event()
-    gaps, last = [], [time.perf_counter()]
+    calls, gaps = [], []
 
     def work():
-        monopod.run("springy-leg", logs=False)
+        for _ in range(2):
+            t0 = time.perf_counter()
+            monopod.run("springy-leg", logs=False)
+            calls.append(time.perf_counter() - t0)
         done.set()
 
     t = threading.Thread(target=work)
-    start = time.perf_counter()
+    last = time.perf_counter()
     t.start()
     while not done.is_set():
         time.sleep(0.002)
         now = time.perf_counter()
-        gaps.append(now - last[0])
-        last[0] = now
+        gaps.append(now - last)
+        last = now
     t.join()
-    wall = time.perf_counter() - start
-    assert wall > 0.2, "the run should take long enough to tell (%.3f s)" % wall
-    # Held GIL: one gap as long as the run. Released: the main thread wakes every few ms.
-    assert max(gaps) < 0.5 * wall, (max(gaps), wall)
+    assert min(calls) > 0.05, "a run should take long enough to tell: %s s" % calls
+    # Held GIL: a pause of the main thread as long as a whole run. Released: it wakes every
+    # few ms.
+    assert max(gaps) < 0.5 * min(calls), (max(gaps), calls)
 
 
 def rss_kib():
