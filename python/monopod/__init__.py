@@ -182,6 +182,7 @@ class SweepResult:
         self.out = out
         rows = [_monopod.split_csv(line) for line in self.lines]
         self._data = {c: _column([r[i] for r in rows]) for i, c in enumerate(self.columns)}
+        self._data["run"] = self._data["run"].astype(np.int64)  # the run index
 
     def __len__(self):
         return len(self.lines)

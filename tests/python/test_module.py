@@ -176,10 +176,18 @@ def test_sweep_with_out_is_monopod_sweep(tmp_path):
     s = monopod.sweep("damped-oscillator", grid={"kp": (10, 100, 4), "tick": (0.001, 0.9, 3)},
                       random={"kd": (0.1, 5)}, samples=2, seed=7, duration=1000, out=tmp_path / "py")
     cli("sweep", "damped-oscillator", *SWEEP, "--out", str(tmp_path / "cli"), "--quiet")
-    for f in ("runs.csv",):
+    for f in ("runs.csv", "sweep.json"):
         with open(tmp_path / "py" / f) as a, open(tmp_path / "cli" / f) as b:
-            assert a.read() == b.read()
-    assert len(s) == 24
+            assert a.read() == b.read(), f
+    assert len(s) == 24 and not os.path.exists(tmp_path / "py" / "map.png")  # report=False
+
+
+def test_sweep_report_from_python(tmp_path):
+    s = monopod.sweep("damped-oscillator", grid={"kp": (5, 40, 3), "kd": (0.5, 4, 2)}, out=tmp_path, report=True,
+                      figure="final_position_m")
+    assert len(s) == 6 and os.path.getsize(tmp_path / "map.png") > 10000
+    with open(tmp_path / "report.html") as f:
+        assert "a heat map of the class over kp and kd, and of final_position_m beside it" in f.read()
 
 
 def test_gil_released_while_cpp_runs():
