@@ -177,5 +177,9 @@ set_tests_properties(cli:no_report PROPERTIES ENVIRONMENT "MONOPOD_PLOTS_DIR=${C
 add_test(NAME cli:sweep_report COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out}/sweep-report
                                        -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_report.cmake)
 set_tests_properties(cli:sweep_report PROPERTIES LABELS unit)
+add_test(NAME cli:sweep_report_springy_leg
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out}/sweep-report-springy-leg -DSPRINGY_LEG=ON
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_report.cmake)
+set_tests_properties(cli:sweep_report_springy_leg PROPERTIES LABELS scenario)
 monopod_cli_test(sweep_bad_figure 2 "--figure 'peak' is not a summary figure of damped-oscillator, accepted: final_position_m, "
                  sweep damped-oscillator --out ${out}/sw-figure --grid kp=1:2:2 --figure peak)

@@ -1,8 +1,19 @@
 # monopod sweep draws its map: (1) two grid axes with --figure: DIR/map.png and a
 # self-contained DIR/report.html (the map inline) naming a heat map of the class and the
 # figure; (2) one axis: a line plot of the figure; (3) --no-report: runs.csv only.
-# -DCLI=<monopod> -DOUT=<scratch dir>
+# -DCLI=<monopod> -DOUT=<scratch dir> [-DSPRINGY_LEG=ON: only the springy-leg sweep of the
+# README, touchdown speed x K, leaving map.png and report.html]
 file(REMOVE_RECURSE ${OUT})
+if(SPRINGY_LEG)
+  execute_process(COMMAND ${CLI} sweep springy-leg --grid touchdown_speed=1.6:2.2:3 --grid K=1800:2200:2 --quiet
+                          --out ${OUT}/springy-leg RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+  file(READ ${OUT}/springy-leg/report.html page)
+  string(FIND "${page}" "a heat map of the class over touchdown_speed and robot.K" at)
+  if(NOT rc EQUAL 0 OR NOT EXISTS ${OUT}/springy-leg/map.png OR at LESS 0)
+    message(FATAL_ERROR "springy-leg sweep: expected map.png and report.html (${rc}): ${o}${e}")
+  endif()
+  return()
+endif()
 function(sweep dir)
   execute_process(COMMAND ${CLI} sweep damped-oscillator ${ARGN} --quiet --out ${OUT}/${dir}
                   RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
