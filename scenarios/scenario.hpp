@@ -5,7 +5,8 @@
 //   using params = P;    a reflected parameter set (<monopod/params.hpp>), defaults = P{}
 //   using summary = R;   a reflected struct of the run's figures (JSON: summary.json)
 //   static Outcome<R> run(const P&, const std::filesystem::path& out_dir);
-// run() gets validated parameters and an existing out_dir, writes its logs there and
+//   static RunLength run_length(const P&);   how long a run is (see RunLength)
+// run() gets parameters validate<S>() accepted and an existing out_dir, writes its logs there and
 // returns its figures with a status; the CLI writes summary.json from them. With an empty
 // out_dir it only computes: no file written, nothing printed (`monopod sweep` runs it so,
 // many times, on several threads at once: run() must not touch shared mutable state). A failed run
@@ -20,11 +21,14 @@
 #include <cstdio>
 #include <cstddef>
 #include <cstdint>
+#include <cmath>
+#include <stdexcept>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <monopod/integrators/step_status.hpp>
@@ -165,6 +169,64 @@ Outcome<Summary> outcome(Summary s, std::optional<Failure> failure, std::vector<
   return Outcome<Summary>{std::move(s), st, std::move(failure), std::move(figures)};
 }
 
+// How long a run is, for the one run-length check every run and every sweep point goes
+// through (scenarios::validate, below): the simulated time whose logs are kept in memory
+// together, the controller tick, and how many simulations one run makes (a map's cells and
+// variants). Each scenario says so in `static RunLength run_length(const params&)`; the
+// check is made in double, so no count wraps, before anything is allocated.
+struct RunLength {
+  // A parameter that sets the length: its path (the user's spelling is looked up), value, unit.
+  struct From {
+    std::string path;
+    double value;
+    std::string unit;
+  };
+  RunLength(double seconds_, double tick_, std::vector<From> from, std::string tick_path_ = "tick")
+      : seconds(seconds_), tick(tick_), seconds_from(std::move(from)), tick_path(std::move(tick_path_)) {}
+  double seconds = 0.0;                  // s, simulated time one simulation logs
+  double tick = 0.0;                     // s, controller tick (one log row per tick)
+  std::vector<From> seconds_from;        // what sets `seconds`, in the message's order
+  std::string tick_path = "tick";
+  double simulations = 1.0;              // simulations one run makes
+  std::vector<From> simulations_from;    // what sets `simulations`
+  std::string simulations_per = "";      // e.g. "6 per cell"
+};
+
+// A run logs at most this many ticks (one row each, allocated before it starts) ...
+inline constexpr double max_run_ticks = 1e7;  // 10^4 s at 1 ms, about 4 GB of springy-leg logs
+// ... and makes at most this many simulations.
+inline constexpr double max_run_simulations = 1e5;
+
+namespace detail {
+inline std::string from_text(const std::vector<RunLength::From>& from, const params::Names& n) {
+  std::string s;
+  for (const auto& f : from)
+    s += (s.empty() ? "" : ", ") + n(f.path) + " = " + params::format_number(f.value) +
+         (f.unit.empty() || f.unit == "-" ? "" : " " + f.unit);
+  return s;
+}
+}  // namespace detail
+
+// Throws std::invalid_argument, naming the parameters as the user wrote them, unless the run
+// is at least one tick and at most max_run_ticks long and makes at most max_run_simulations.
+inline void check_run_length(const RunLength& r, const params::Names& n) {
+  const double ticks = r.seconds / r.tick;  // finite positive inputs: inf at worst, never a wrap
+  const std::string what = "the run would be " + params::format_number(r.seconds) + " s long (" +
+                           detail::from_text(r.seconds_from, n) + (r.seconds_from.empty() ? "" : ", ") +
+                           n(r.tick_path) + " = " + params::format_number(r.tick) + " s)";
+  if (!(ticks <= max_run_ticks))
+    throw std::invalid_argument(what + ": its logs would need " + params::format_number(std::floor(ticks)) +
+                                " rows, should be at most " + params::format_number(max_run_ticks));
+  if (!(ticks >= 1.0))
+    throw std::invalid_argument(what + ": shorter than one tick, should be at least one tick (" + n(r.tick_path) +
+                                " <= " + params::format_number(r.seconds) + " s)");
+  if (!(r.simulations <= max_run_simulations))
+    throw std::invalid_argument("the run would make " + params::format_number(r.simulations) + " simulations (" +
+                                detail::from_text(r.simulations_from, n) +
+                                (r.simulations_per.empty() ? "" : ", " + r.simulations_per) + "), should be at most " +
+                                params::format_number(max_run_simulations));
+}
+
 template <class S>
 concept Scenario = requires {
   { S::name } -> std::convertible_to<std::string_view>;
@@ -174,7 +236,21 @@ concept Scenario = requires {
 } && params::Reflected<typename S::params> && params::Reflected<typename S::summary> &&
     requires(const typename S::params& p, const std::filesystem::path& out) {
       { S::run(p, out) } -> std::same_as<Outcome<typename S::summary>>;
+      { S::run_length(p) } -> std::same_as<RunLength>;
     };
+
+// The checks every run and every sweep point of S goes through before it starts: each
+// parameter's bounds and relations (params::validate), then the run's length.
+// A scenario may add `static void preflight(const params&, const params::Names&)`: checks of
+// derived quantities (a robot that balances at all) that throw std::invalid_argument naming
+// the parameters as the user wrote them, before the run rather than from inside it.
+template <Scenario S>
+void validate(const typename S::params& p, const params::Spelling* spelling = nullptr) {
+  params::validate(p, spelling);
+  const params::Names names{spelling, ""};
+  check_run_length(S::run_length(p), names);
+  if constexpr (requires { S::preflight(p, names); }) S::preflight(p, names);
+}
 
 // A compile-time list of scenarios; for_each calls f(std::type_identity<S>{}) in order.
 template <class... S>

@@ -12,8 +12,10 @@ MONOPOD_WITH_FUZZ=1 bash scripts/install-deps.sh
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DMONOPOD_FUZZ=ON \
       -DMONOPOD_BUILD_TESTS=OFF -DMONOPOD_BUILD_BENCHMARKS=OFF -DMONOPOD_BUILD_EXAMPLES=OFF -DMONOPOD_BUILD_APPS=OFF
 cmake --build "$build" -j"$(nproc)"
-for name in config_file set number_list; do
+for name in config_file set number_list sweep_spec; do
+  dict=()
+  [ -f "tests/fuzz/$name.dict" ] && dict=(-dict="$PWD/tests/fuzz/$name.dict")
   echo "fuzz: $name for $seconds s"
   (cd "$build/fuzz" && ./fuzz_"$name" -max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 \
-      -print_final_stats=1 "$OLDPWD/tests/fuzz/corpus/$name")
+      -print_final_stats=1 "${dict[@]}" "$OLDPWD/tests/fuzz/corpus/$name")
 done

@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)
 # The monopod CLI over the scenarios library (scenarios/registry.hpp). Each subcommand is
 # its own translation unit; each scenario's run() is one of the library's.
 add_executable(monopod_cli
-  main.cpp run.cpp sweep.cpp config_file.cpp assignments.cpp robot_options.cpp inspect.cpp balance_point.cpp blocks.cpp report.cpp)
+  main.cpp run.cpp run_folder.cpp sweep.cpp sweep_spec.cpp config_file.cpp assignments.cpp robot_options.cpp inspect.cpp balance_point.cpp blocks.cpp report.cpp)
 set_target_properties(monopod_cli PROPERTIES OUTPUT_NAME monopod)
 # toml11 (libtoml11-dev) is header-only, reached as <toml.hpp> from config_file.cpp only.
 target_link_libraries(monopod_cli PRIVATE monopod::scenarios monopod::config monopod_warnings CLI11::CLI11

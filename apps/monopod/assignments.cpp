@@ -8,6 +8,12 @@
 
 namespace monopod::cli {
 
+std::string one_line(std::string_view message) {
+  std::string s;
+  for (const char c : message) s += c == '\n' ? std::string("\\n") : c == '\r' ? std::string("\\r") : std::string(1, c);
+  return s;
+}
+
 double parse_number(std::string_view word, std::string_view what) {
   double v = 0.0;
   const auto* first = word.data();

@@ -10,6 +10,10 @@
 
 namespace monopod::cli {
 
+// Every message the CLI prints is one line, whatever the text it holds: the last step of each
+// (text the user typed is quoted inside it by params::user_text, which escapes and cuts it).
+std::string one_line(std::string_view message);
+
 // Parses a finite double from the whole of `word`, or throws naming `what` and the word.
 double parse_number(std::string_view word, std::string_view what);
 

@@ -54,6 +54,9 @@ void add_balance_point(CLI::App& app) {
         out["Gv"] = bp.Gv;
         out["Y1"] = bp.Y1;
         out["Y2"] = bp.Y2;
+        std::string inputs = "--qa " + params::format_number(args->qa);
+        if (const auto sets = robot_inputs_text(args->robot); !sets.empty()) inputs += " " + sets;
+        require_finite_result(out, "balance-point " + std::string(Entry::name), inputs);
         std::printf("%s\n", out.dump(2).c_str());
       } else {
         throw std::invalid_argument("robot '" + std::string(Entry::name) + "' has no static balance point");

@@ -118,6 +118,10 @@ void add_inspect(CLI::App& app) {
       } else {
         throw std::invalid_argument("--base fixed: robot '" + std::string(Entry::name) + "' has no fixed-base model");
       }
+      std::string inputs = "--q " + params::user_text(args->q);
+      if (!args->dq.empty()) inputs += " --dq " + params::user_text(args->dq);
+      if (const auto sets = robot_inputs_text(args->robot); !sets.empty()) inputs += " " + sets;
+      require_finite_result(out, "inspect " + std::string(Entry::name), inputs);
       std::printf("%s\n", out.dump(2).c_str());
     });
   });

@@ -6,9 +6,11 @@
 
 #include <monopod/params.hpp>
 
+#include "assignments.hpp"
 #include "commands.hpp"
 
 namespace {
+using monopod::cli::one_line;
 // Names of the options a (sub)command accepts, for "unknown option" messages.
 std::string accepted_options(const CLI::App& cmd) {
   std::string names;
@@ -22,12 +24,6 @@ std::string accepted_subcommands(const CLI::App& app) {
   std::string names;
   for (const CLI::App* sub : app.get_subcommands({})) names += (names.empty() ? "" : ", ") + sub->get_name();
   return names;
-}
-// Every message the CLI prints for bad input is one line, whatever the input held.
-std::string one_line(std::string_view message) {
-  std::string s;
-  for (const char c : message) s += c == '\n' ? std::string("\\n") : std::string(1, c);
-  return s;
 }
 }  // namespace
 
@@ -64,9 +60,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "monopod: %s\n", one_line(e.what()).c_str());
     return 2;
-  } catch (const std::exception& e) {
+  } catch (const std::invalid_argument& e) {  // bad input: every refusal is this type
     std::fprintf(stderr, "monopod: %s\n", one_line(e.what()).c_str());
     return 2;
+  } catch (const std::exception& e) {  // valid input, and the work failed (a full disk): exit 1
+    std::fprintf(stderr, "monopod: %s\n", one_line(e.what()).c_str());
+    return 1;
   }
   return 0;
 }

@@ -1,10 +1,14 @@
 // See report.hpp.
 #include "report.hpp"
 
+#include <poll.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +16,8 @@
 #include <string_view>
 #include <system_error>
 #include <vector>
+
+#include <monopod/params.hpp>
 
 #ifndef MONOPOD_SOURCE_PLOTS_DIR
 #define MONOPOD_SOURCE_PLOTS_DIR ""
@@ -47,9 +53,21 @@ std::optional<fs::path> python3() {
   return std::nullopt;
 }
 
-// Runs `python script dir`, its output captured; returns its exit status (-1: not started)
-// and its output.
-int run_script(const fs::path& python, const fs::path& script, const fs::path& dir, std::string& output) {
+// How long a figure script may run: MONOPOD_PLOT_TIMEOUT seconds (default 600), so that a
+// script that hangs cannot hang the CLI.
+double plot_timeout_s() {
+  const char* v = std::getenv("MONOPOD_PLOT_TIMEOUT");
+  if (!v || !*v) return 600.0;
+  char* end = nullptr;
+  const double s = std::strtod(v, &end);
+  return end && *end == 0 && s > 0 && s <= 1e6 ? s : 600.0;
+}
+
+// Runs `python script dir` in its own process group, its output captured; returns its exit
+// status (-1: not started or killed by a signal, -2: killed, with its group, after
+// `timeout_s`) and its output.
+int run_script(const fs::path& python, const fs::path& script, const fs::path& dir, std::string& output,
+               double timeout_s) {
   int fds[2];
   if (::pipe(fds) != 0) return -1;
   const pid_t pid = ::fork();
@@ -59,6 +77,7 @@ int run_script(const fs::path& python, const fs::path& script, const fs::path& d
     return -1;
   }
   if (pid == 0) {
+    ::setpgid(0, 0);
     ::dup2(fds[1], STDOUT_FILENO);
     ::dup2(fds[1], STDERR_FILENO);
     ::close(fds[0]);
@@ -69,17 +88,31 @@ int run_script(const fs::path& python, const fs::path& script, const fs::path& d
     ::execv(py.c_str(), argv.data());
     ::_exit(127);
   }
+  ::setpgid(pid, pid);  // both sides, whichever runs first
   ::close(fds[1]);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  bool timed_out = false;
   std::array<char, 4096> buf;
   for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int ready = ::poll(&pfd, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    if (ready < 0 && errno != EINTR) break;
+    if (ready <= 0) continue;
     const ssize_t n = ::read(fds[0], buf.data(), buf.size());
     if (n > 0) output.append(buf.data(), static_cast<std::size_t>(n));
     else if (n == 0 || errno != EINTR) break;
   }
   ::close(fds[0]);
+  if (timed_out) ::kill(-pid, SIGKILL);  // the script and whatever it started
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (timed_out) return -2;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -108,9 +141,13 @@ std::string make_report(const std::string& scenario, const fs::path& dir) {
   std::error_code ec;
   if (fs::is_regular_file(*plots / (scenario + ".py"), ec)) scripts.push_back(*plots / (scenario + ".py"));
   scripts.push_back(*plots / "report.py");
+  const double timeout = plot_timeout_s();
   for (const auto& script : scripts) {
     std::string output;
-    const int status = run_script(*python, script, dir, output);
+    const int status = run_script(*python, script, dir, output, timeout);
+    if (status == -2)
+      return script.filename().string() + " did not finish in " + params::format_number(timeout) +
+             " s and was stopped (MONOPOD_PLOT_TIMEOUT sets the limit)";
     if (status != 0) {
       std::string why = last_line(output);
       if (why.find("No module named 'matplotlib'") != std::string::npos)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <monopod/robots/dip/springy_dip.hpp>
 
@@ -24,6 +25,14 @@ void add_robot_options(CLI::App* cmd, RobotOptions& options);
 // The preset with every --set applied; a malformed assignment, an unknown preset or
 // parameter name -> std::invalid_argument naming it and what is accepted.
 robots::SpringyDipParams<double> robot_params(const RobotOptions& options);
+
+// Refuses a result that holds a number that is not finite (JSON would print it as null): throws
+// std::invalid_argument "COMMAND: FIELD is not finite (...), should be finite: the model
+// overflows or divides by zero at INPUTS", naming the first such field and the inputs as typed.
+void require_finite_result(const nlohmann::json& result, const std::string& command, const std::string& inputs);
+
+// The --set words as the user typed them, quoted ("--set 'g=1e-320'"), for messages.
+std::string robot_inputs_text(const RobotOptions& options);
 
 // The parameters of catalog entry E: its own presets (E::preset(name), "" for its default)
 // when it has them, else the DIP family's; every --set applied, then validated.

@@ -10,6 +10,10 @@
 // figures..., "paper_table"?: [{quantity, paper, ours, unit, note, key}]}, then its figures
 // and DIR/report.html (report.hpp; --no-report or MONOPOD_REPORT=off: none). Progress goes to
 // stderr (redrawn on a terminal, plain lines otherwise) for runs longer than a second.
+// One run owns DIR (run_folder.hpp): it locks it (a second run there is refused), removes
+// what an earlier run wrote there before it starts, and lists what it wrote in
+// DIR/manifest.json. `run all` takes and checks every scenario's folder before the first run.
+// Validation is scenarios::validate (bounds, relations, then the run's length).
 // Exit status: 2 bad input (main), 1 the run failed.
 #include <cmath>
 #include <cstdio>
@@ -33,6 +37,7 @@
 #include "config_file.hpp"
 #include "commands.hpp"
 #include "report.hpp"
+#include "run_folder.hpp"
 
 namespace monopod::cli {
 
@@ -91,20 +96,8 @@ typename S::params resolved_params(const RunArgs& a) {
   params::Spelling spelling;
   if (!a.config.empty()) params::apply_entries(p, read_config_file(a.config), &spelling);
   apply_assignments(p, a.sets, spelling);
-  params::validate(p, &spelling);
+  scenarios::validate<S>(p, &spelling);
   return p;
-}
-
-// The output folder must take files before the run starts, not after an hour of it.
-void require_writable(const std::filesystem::path& out, const std::string& as_given) {
-  try {
-    std::filesystem::create_directories(out);
-    const auto probe = out / ".monopod-write-probe";
-    sim::write_whole_file(probe, [](std::ostream& f) { f << "probe\n"; });
-    std::filesystem::remove(probe);
-  } catch (const std::exception& e) {
-    throw std::invalid_argument("--out " + as_given + ": the output folder cannot be written (" + e.what() + ")");
-  }
 }
 
 // The parameters as --print-config prints them (TOML with units, read back by --config).
@@ -119,7 +112,9 @@ std::string config_text(const typename S::params& p) {
 // config.toml (the parameters that ran, as --print-config prints them). Never throws
 // for a run that fails (that is the report's `ok`); throws for bad input only.
 template <class S>
-RunReport run_into(const typename S::params& p, const std::filesystem::path& out, bool quiet, bool report_page) {
+RunReport run_into(const typename S::params& p, OwnedFolder& folder, bool quiet, bool report_page) {
+  const std::filesystem::path& out = folder.dir();
+  folder.claim();
   scenarios::progress().configure(quiet ? scenarios::Progress::Style::off
                                         : (isatty(fileno(stderr)) ? scenarios::Progress::Style::terminal
                                                                   : scenarios::Progress::Style::lines));
@@ -156,7 +151,7 @@ RunReport run_into(const typename S::params& p, const std::filesystem::path& out
     }
     report.ok = false;
   }
-  std::string where = "logs up to the failure and summary.json in " + out.string();
+  std::string where = "logs up to the failure and summary.json in " + params::user_text(out.string());
   try {
     sim::write_whole_file(out / "summary.json", [&](std::ostream& f) { f << j.dump(2) << '\n'; });
   } catch (const std::exception& e) {  // a disk that filled: the run failed, not the input
@@ -164,9 +159,9 @@ RunReport run_into(const typename S::params& p, const std::filesystem::path& out
     report.ok = false;
     where = std::string("and summary.json could not be written either: ") + e.what();
   }
-  if (!report.ok)
-    std::fprintf(stderr, "monopod: %s failed: %s (%s)\n", std::string(S::name).c_str(), report.failure.c_str(),
-                 where.c_str());
+  if (!report.ok)  // one line, whatever the reason holds
+    std::fprintf(stderr, "monopod: %s failed: %s (%s)\n", std::string(S::name).c_str(),
+                 one_line(report.failure).c_str(), where.c_str());
   if (report_page && std::filesystem::exists(out / "summary.json")) {  // a failed run's page says so
     std::fflush(stdout);
     const std::string why = make_report(std::string(S::name), out);
@@ -174,7 +169,14 @@ RunReport run_into(const typename S::params& p, const std::filesystem::path& out
       std::printf("figures and report: %s\n", (out / "report.html").string().c_str());
     else
       std::fprintf(stderr, "monopod: %s: figures and report.html not made: %s (--no-report skips them)\n",
-                   std::string(S::name).c_str(), why.c_str());
+                   std::string(S::name).c_str(), one_line(why).c_str());
+  }
+  try {
+    folder.write_manifest();
+  } catch (const std::exception& e) {
+    if (report.ok)
+      std::fprintf(stderr, "monopod: %s failed: %s\n", std::string(S::name).c_str(), one_line(e.what()).c_str());
+    report.ok = false;
   }
   return report;
 }
@@ -189,8 +191,8 @@ void run_scenario(const RunArgs& a) {
     return;
   }
   if (a.out.empty()) throw std::invalid_argument("run " + std::string(S::name) + ": --out DIR is required");
-  require_writable(a.out, a.out);
-  if (!run_into<S>(p, a.out, a.quiet, wants_report(a)).ok) throw CLI::RuntimeError(1);
+  OwnedFolder folder{a.out, a.out, std::string(S::name)};
+  if (!run_into<S>(p, folder, a.quiet, wants_report(a)).ok) throw CLI::RuntimeError(1);
 }
 
 // `run all --out DIR`: every scenario with its defaults into DIR/NAME/, then one table of
@@ -200,15 +202,25 @@ void run_all(const RunArgs& a) {
   if (!a.config.empty() || !a.sets.empty() || a.print_config)
     throw std::invalid_argument("run all: runs every scenario with its defaults; --config, --set and --print-config "
                                 "apply to one scenario (monopod run NAME ...)");
-  require_writable(a.out, a.out);
-  std::vector<RunReport> reports;
+  // Every scenario's folder is taken and checked before the first run starts.
+  const FolderLock top{a.out, a.out};
+  std::vector<OwnedFolder> folders;
   scenarios::all::for_each([&](auto s) {
     using S = typename decltype(s)::type;
     const std::filesystem::path dir = std::filesystem::path(a.out) / std::string(S::name);
-    require_writable(dir, dir.string());
+    try {
+      folders.emplace_back(dir, dir.string(), std::string(S::name));
+    } catch (const std::invalid_argument& e) {  // the path may be cut in the message: name the scenario
+      throw std::invalid_argument("run all: the folder of " + std::string(S::name) + ": " + e.what());
+    }
+  });
+  std::vector<RunReport> reports;
+  std::size_t i = 0;
+  scenarios::all::for_each([&](auto s) {
+    using S = typename decltype(s)::type;
     std::printf("== %s: %s\n", std::string(S::name).c_str(), std::string(S::description).c_str());
     std::fflush(stdout);
-    reports.push_back(run_into<S>(typename S::params{}, dir, a.quiet, wants_report(a)));
+    reports.push_back(run_into<S>(typename S::params{}, folders[i++], a.quiet, wants_report(a)));
   });
   std::printf("\nall scenarios: key figures, the paper's beside ours (every figure: DIR/NAME/summary.json)\n");
   std::printf("  %-20s %-40s %-22s %s\n", "scenario", "quantity", "paper", "monopod");

@@ -4,8 +4,11 @@
 //
 // Runs: every combination of the --grid values (N points from LO to HI inclusive, the
 // first --grid varying slowest), each combined with --samples seeded uniform draws of the
-// --random parameters (all draws made up front in run order, so they do not depend on the
-// thread or rank count); --set fixes other parameters for every run. Each run is the
+// --random parameters (each run's draws from a generator seeded by the seed and the run's
+// index, so they depend on neither the thread nor the rank count, and nothing is drawn up
+// front); --set fixes other parameters for every run. Parsing, counting and the check of a
+// resumed row are sweep_spec.hpp's. Before the first run, the fixed parameters and each
+// value of each axis are validated (scenarios::validate: exit 2). Each run is the
 // scenario's run() without files (scenario.hpp), classified
 //     failed    the run failed, or its parameters were refused (with the reason)
 //     fell      it completed and its summary says fell = true
@@ -17,8 +20,9 @@
 // With --mpi, rank 0 hands run indices to the ranks that ask and gathers their rows
 // (sweep_mpi.cpp). Rows are sorted by run index at the end, so runs.csv is byte-identical
 // whatever the thread or rank count. Resumable: finished rows are appended to
-// DIR/runs.partial.csv as they come; a sweep restarted with the same arguments
-// (DIR/sweep.json) skips them.
+// DIR/runs.partial.csv as they come, each with its checksum; a sweep restarted with the same
+// arguments (DIR/sweep.json) skips those that pass the row check. One sweep owns DIR
+// (a lock: run_folder.hpp); a row that cannot be written (a full disk) stops it, exit 1.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -29,9 +33,11 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <string>
 #include <thread>
 #include <vector>
@@ -45,6 +51,7 @@
 #include "assignments.hpp"
 #include "commands.hpp"
 #include "sweep.hpp"
+#include "sweep_spec.hpp"
 
 namespace monopod::cli {
 
@@ -59,45 +66,6 @@ struct SweepArgs {
   bool quiet = false;
   bool mpi = false;
 };
-
-struct Axis {
-  std::string name;
-  std::vector<double> values;  // grid
-  double lo = 0, hi = 0;       // random
-};
-
-std::vector<Axis> parse_axes(const std::vector<std::string>& specs, bool grid) {
-  std::vector<Axis> axes;
-  for (const auto& spec : specs) {
-    const std::string opt = grid ? "--grid" : "--random";
-    const auto eq = spec.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw std::invalid_argument("malformed " + opt + " " + params::user_text(spec) + ", should be NAME=" +
-                                  (grid ? "LO:HI:N" : "LO:HI"));
-    Axis a;
-    a.name = spec.substr(0, eq);
-    const std::string rest = spec.substr(eq + 1);
-    std::vector<std::string> parts;
-    std::stringstream ss(rest);
-    for (std::string p; std::getline(ss, p, ':');) parts.push_back(p);
-    if (parts.size() != (grid ? 3u : 2u))
-      throw std::invalid_argument("malformed " + opt + " " + params::user_text(spec) + ", should be NAME=" +
-                                  (grid ? "LO:HI:N" : "LO:HI"));
-    a.lo = parse_number(parts[0], opt + " " + a.name + " LO");
-    a.hi = parse_number(parts[1], opt + " " + a.name + " HI");
-    if (grid) {
-      const double n = parse_number(parts[2], opt + " " + a.name + " N");
-      if (!(n >= 1 && n <= 1e6 && n == std::floor(n)))
-        throw std::invalid_argument(opt + " " + a.name + ": N = " + parts[2] + ", should be a whole number in [1, 1e6]");
-      for (int i = 0; i < static_cast<int>(n); ++i)
-        a.values.push_back(n == 1 ? a.lo : a.lo + (a.hi - a.lo) * i / (n - 1));
-    } else if (!(a.hi >= a.lo)) {
-      throw std::invalid_argument(opt + " " + a.name + ": HI = " + parts[1] + ", should be >= LO = " + parts[0]);
-    }
-    axes.push_back(std::move(a));
-  }
-  return axes;
-}
 
 // Scalar leaves of a JSON object, dotted; lists left out.
 void flatten(const nlohmann::ordered_json& j, const std::string& prefix, std::vector<std::pair<std::string, std::string>>& out) {
@@ -127,16 +95,23 @@ void run_sweep_threads(const SweepJob& job, unsigned threads) {
   std::atomic<long> next{0}, done{0};
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
-  for (unsigned t = 0; t < threads; ++t)
-    pool.emplace_back([&] {
-      for (long k; (k = next.fetch_add(1)) < static_cast<long>(todo.size());) {
-        const long idx = todo[static_cast<std::size_t>(k)];
-        rows.add(idx, job.run_line(idx));
-        ++done;
-      }
-    });
+  const long n_todo = static_cast<long>(todo.size());
+  for (unsigned t = 0; t < threads; ++t) {
+    try {
+      pool.emplace_back([&] {
+        for (long k; !rows.write_failed() && (k = next.fetch_add(1)) < n_todo;) {
+          const long idx = todo[static_cast<std::size_t>(k)];
+          rows.add(idx, job.run_line(idx));
+          ++done;
+        }
+      });
+    } catch (const std::system_error&) {  // the system gives fewer threads: run on those
+      if (pool.empty()) throw std::runtime_error("sweep: no worker thread could be started");
+      break;
+    }
+  }
   double last = 0;
-  while (done.load() < static_cast<long>(todo.size())) {
+  while (done.load() < n_todo && !rows.write_failed()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     const double w = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (w - last >= 1.0) {
@@ -145,6 +120,7 @@ void run_sweep_threads(const SweepJob& job, unsigned threads) {
     }
   }
   for (auto& th : pool) th.join();
+  rows.check_writes();  // a full disk: exit 1, the rows written so far kept for a resume
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rows.finish(wall, std::to_string(threads) + (threads == 1 ? " thread" : " threads"));
 }
@@ -156,36 +132,73 @@ void sweep(const SweepArgs& a) {
   const auto random = parse_axes(a.random, false);
   if (grid.empty() && random.empty())
     throw std::invalid_argument("sweep: give at least one --grid NAME=LO:HI:N or --random NAME=LO:HI");
-  if (!(a.samples >= 1 && a.samples <= 100000000))
-    throw std::invalid_argument("--samples = " + std::to_string(a.samples) + ", should be in [1, 1e8]");
+  if (!(a.samples >= 1 && a.samples <= static_cast<long>(max_sweep_runs)))
+    throw std::invalid_argument("--samples " + std::to_string(a.samples) + ", should be in [1, " +
+                                params::format_number(max_sweep_runs) + "]");
+  if (a.threads > max_sweep_threads)
+    throw std::invalid_argument("--threads " + std::to_string(a.threads) + ", should be in [1, " +
+                                std::to_string(max_sweep_threads) + "] (0 or none: every core)");
   typename S::params base{};
   params::Spelling spelling;
   apply_assignments(base, a.sets, spelling);
   std::vector<std::string> names;  // full parameter paths, in column order
-  for (const auto* axes : {&grid, &random})
-    for (const auto& ax : *axes) names.push_back(params::resolve(base, ax.name));
-
-  // Every run's values, in run order: grid combinations (first axis slowest) x samples.
-  long n_grid = 1;
-  for (const auto& ax : grid) n_grid *= static_cast<long>(ax.values.size());
-  const long samples = random.empty() ? 1 : a.samples;
-  const double n_runs = static_cast<double>(n_grid) * static_cast<double>(samples);
-  if (n_runs > 1e8) throw std::invalid_argument("sweep: " + params::format_number(n_runs) + " runs, should be at most 1e8");
-  std::vector<std::vector<double>> runs;
-  runs.reserve(static_cast<std::size_t>(n_runs));
-  std::mt19937_64 rng{a.seed};
-  for (long g = 0; g < n_grid; ++g) {
-    std::vector<double> v(grid.size());
-    long rest = g;
-    for (int i = static_cast<int>(grid.size()) - 1; i >= 0; --i) {
-      const long n = static_cast<long>(grid[static_cast<std::size_t>(i)].values.size());
-      v[static_cast<std::size_t>(i)] = grid[static_cast<std::size_t>(i)].values[static_cast<std::size_t>(rest % n)];
-      rest /= n;
+  std::vector<const Axis*> axes;   // the same order
+  for (const auto* list : {&grid, &random})
+    for (const auto& ax : *list) {
+      const std::string path = params::resolve(base, ax.name);
+      for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == path)
+          throw std::invalid_argument(params::user_text(ax.spec) + " sweeps " + params::user_text(ax.name) +
+                                      " again (" + params::user_text(axes[i]->spec) +
+                                      " sweeps it already), should be swept by one --grid or --random");
+      names.push_back(path);
+      axes.push_back(&ax);
     }
-    for (long k = 0; k < samples; ++k) {
-      auto row = v;
-      for (const auto& ax : random) row.push_back(std::uniform_real_distribution<double>(ax.lo, ax.hi)(rng));
-      runs.push_back(std::move(row));
+
+  // Overflow-safe (counted in double) and refused above the limit, before any allocation.
+  const long samples = random.empty() ? 1 : a.samples;
+  const std::size_t n_runs = count_runs(grid, !random.empty(), samples);
+  const auto values_of = [&grid, &random, samples, seed = a.seed](std::size_t idx) {
+    return run_values(grid, random, static_cast<std::size_t>(samples), seed, idx);
+  };
+  // The parameters of a run with swept values v, the names spelt as the user wrote them.
+  const auto params_at = [&](const std::vector<double>& v, params::Spelling& sp) {
+    typename S::params p = base;
+    for (std::size_t i = 0; i < names.size(); ++i) sp.add(params::set(p, names[i], params::format_number(v[i])), axes[i]->name);
+    return p;
+  };
+  // Checked before the first run (exit 2), not found in every row: the fixed parameters,
+  // then each value of each axis (its grid values, its LO and HI), set alone on them.
+  const auto refusal = [&](const std::vector<std::pair<std::size_t, double>>& assigned) -> std::optional<std::string> {
+    try {
+      typename S::params p = base;
+      params::Spelling sp = spelling;
+      for (const auto& [i, x] : assigned) sp.add(params::set(p, names[i], params::format_number(x)), axes[i]->name);
+      scenarios::validate<S>(p, &sp);
+      return std::nullopt;
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+  };
+  std::vector<std::pair<std::size_t, double>> first;
+  for (std::size_t i = 0; i < axes.size(); ++i) first.emplace_back(i, axes[i]->values.empty() ? axes[i]->lo : axes[i]->values.front());
+  // The swept parameters' defaults may be what a fixed one conflicts with: then the axes
+  // are checked at the others' first values instead.
+  const bool base_ok = !refusal({});
+  if (!base_ok)
+    if (const auto why = refusal(first))
+      throw std::invalid_argument("sweep " + std::string(S::name) + ": the first run is refused (" + *why +
+                                  "); every run would fail");
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    std::vector<double> candidates = axes[i]->values;
+    if (candidates.empty()) candidates = {axes[i]->lo, axes[i]->hi};
+    for (const double x : candidates) {
+      auto assigned = base_ok ? std::vector<std::pair<std::size_t, double>>{} : first;
+      if (base_ok) assigned.emplace_back(i, x);
+      else assigned[i].second = x;
+      if (const auto why = refusal(assigned))
+        throw std::invalid_argument(std::string(axes[i]->values.empty() ? "--random " : "--grid ") +
+                                    params::user_text(axes[i]->spec) + ": " + *why + "; every run with it would fail");
     }
   }
 
@@ -202,18 +215,22 @@ void sweep(const SweepArgs& a) {
   for (const auto& n : names) job.header += "," + n;
   job.header += ",class,reason";
   for (const auto& [n, v] : figure_names) job.header += "," + csv_field(n);
-  job.n_runs = runs.size();
+  job.n_runs = n_runs;
+  job.values_text = [values_of](std::size_t idx) {
+    std::string t;
+    for (const double x : values_of(idx)) t += (t.empty() ? "" : ",") + params::format_number(x);
+    return t;
+  };
   job.class_column = names.size() + 1;
   job.quiet = a.quiet;
   job.run_line = [&](long idx) {
-    const auto& v = runs[static_cast<std::size_t>(idx)];
+    const auto v = values_of(static_cast<std::size_t>(idx));
     std::string cls = "failed", reason;
     std::vector<std::pair<std::string, std::string>> figures;
     try {
-      typename S::params p = base;
       params::Spelling sp = spelling;
-      for (std::size_t i = 0; i < names.size(); ++i) sp.add(params::set(p, names[i], params::format_number(v[i])), names[i]);
-      params::validate(p, &sp);
+      const typename S::params p = params_at(v, sp);
+      scenarios::validate<S>(p, &sp);
       const auto o = S::run(p, {});
       flatten(params::to_json(o.summary), "", figures);
       if (o.status == scenarios::Status::failed) {
@@ -246,10 +263,9 @@ void sweep(const SweepArgs& a) {
 
 }  // namespace
 
-SweepRows::SweepRows(const SweepJob& job) : job_(job) {
+SweepRows::SweepRows(const SweepJob& job) : job_(job), lock_(job.dir, job.dir.string()) {
   const std::filesystem::path& dir = job.dir;
-  const std::string out = dir.string();
-  std::filesystem::create_directories(dir);
+  const std::string out = params::user_text(dir.string());
   const auto spec_path = dir / "sweep.json";
   if (std::filesystem::exists(spec_path)) {
     std::ifstream in(spec_path);
@@ -263,8 +279,14 @@ SweepRows::SweepRows(const SweepJob& job) : job_(job) {
   } else {
     sim::write_whole_file(spec_path, [&](std::ostream& f) { f << job.spec.dump(2) << '\n'; });
   }
-  // Rows already done (a restarted sweep), by index.
+  // Rows already done (a restarted sweep), by index: each checked, the others run again.
   const auto partial = dir / "runs.partial.csv";
+  RowCheck check;
+  check.fields = csv_fields(job.header).value_or(std::vector<std::string>{}).size();
+  check.runs = job.n_runs;
+  check.class_field = job.class_column;
+  check.values = job.values_text;
+  std::vector<std::string> kept;  // the partial file's valid rows, rewritten below
   for (const auto& file : {dir / "runs.csv", partial}) {
     std::ifstream in(file);
     std::string line;
@@ -272,23 +294,39 @@ SweepRows::SweepRows(const SweepJob& job) : job_(job) {
     if (line != job.header)
       throw std::invalid_argument("--out " + out + ": " + file.filename().string() +
                                   " has other columns (another monopod version?); use another folder");
+    const bool is_partial = file == partial;
     while (std::getline(in, line)) {
-      const long idx = std::strtol(line.c_str(), nullptr, 10);
-      if (!line.empty() && idx >= 0 && idx < static_cast<long>(job.n_runs)) rows_[idx] = line;
+      std::string row = line;
+      if (const auto idx = check.index_of(row, is_partial)) {
+        rows_[static_cast<long>(*idx)] = row;
+        if (is_partial) kept.push_back(line);
+      }
     }
   }
   resumed_ = static_cast<long>(rows_.size());
+  // The partial file again, with only its valid rows: a torn last line is not appended to.
+  sim::write_whole_file(partial, [&](std::ostream& f) {
+    f << job.header << '\n';
+    for (const auto& l : kept) f << l << '\n';
+  });
   partial_.open(partial, std::ios::app);
-  if (!partial_) throw std::invalid_argument("--out " + out + ": cannot write " + partial.string());
-  if (std::filesystem::file_size(partial) == 0) partial_ << job.header << '\n' << std::flush;
+  if (!partial_) throw std::invalid_argument("--out " + out + ": cannot write " + params::user_text(partial.string()));
   for (long i = 0; i < static_cast<long>(job.n_runs); ++i)
     if (!rows_.count(i)) todo_.push_back(i);
 }
 
 void SweepRows::add(long index, std::string line) {
   std::lock_guard<std::mutex> lock(mu_);
-  partial_ << line << '\n' << std::flush;
+  partial_ << line << row_checksum(line) << '\n' << std::flush;
+  if (!partial_) write_failed_ = true;
   rows_[index] = std::move(line);
+}
+
+void SweepRows::check_writes() const {
+  if (write_failed_)
+    throw std::runtime_error("sweep " + job_.scenario + ": write failed (disk full?): " +
+                             params::user_text((job_.dir / "runs.partial.csv").string()) +
+                             "; the rows written so far are kept, the same sweep resumes from them");
 }
 
 void SweepRows::finish(double wall, const std::string& workers) {

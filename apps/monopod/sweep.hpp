@@ -6,6 +6,7 @@
 // the seed), so only run indices and finished rows travel between ranks.
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run_folder.hpp"
+
 namespace monopod::cli {
 
 struct SweepJob {
@@ -26,31 +29,39 @@ struct SweepJob {
   std::string header;                   // runs.csv's first line
   std::size_t n_runs = 0;
   std::size_t class_column = 0;         // index of the `class` column in a row
+  std::function<std::string(std::size_t)> values_text;  // run i's swept values as its row writes them
   std::function<std::string(long)> run_line;  // computes run i, returns its row (thread-safe, never throws
                                               // for a failed run: that is a `failed` row)
   bool quiet = false;
 };
 
-// The rows of a sweep on the process that writes them (the only process, or rank 0):
-// checks or creates DIR/sweep.json, takes the rows already done from DIR/runs.csv and
-// DIR/runs.partial.csv (a restarted sweep), appends each new row to runs.partial.csv as it
-// comes, and at the end writes runs.csv sorted by run index and prints the summary line.
+// The rows of a sweep on the process that writes them (the only process, or rank 0): locks
+// DIR (run_folder.hpp: a second sweep or run there is refused), checks or creates
+// DIR/sweep.json, takes the rows already done from DIR/runs.csv and DIR/runs.partial.csv (a
+// restarted sweep) that pass RowCheck (sweep_spec.hpp; the others are computed again),
+// appends each new row to runs.partial.csv as it comes, with its checksum, and at the end
+// writes runs.csv sorted by run index and prints the summary line. A row that cannot be
+// written (a full disk) stops the sweep: check_writes() throws std::runtime_error (exit 1).
 class SweepRows {
  public:
   explicit SweepRows(const SweepJob& job);
   [[nodiscard]] const std::vector<long>& todo() const { return todo_; }  // run indices still to do
   [[nodiscard]] long resumed() const { return resumed_; }
-  void add(long index, std::string line);  // thread-safe
+  void add(long index, std::string line);  // thread-safe; never throws
+  [[nodiscard]] bool write_failed() const { return write_failed_.load(); }
+  void check_writes() const;  // throws std::runtime_error naming the file when a row was not written
   // `workers`: "2 threads", "2 ranks"; `wall` in s.
   void finish(double wall, const std::string& workers);
 
  private:
   const SweepJob& job_;
+  FolderLock lock_;
   std::map<long, std::string> rows_;
   std::vector<long> todo_;
   long resumed_ = 0;
   std::ofstream partial_;
   std::mutex mu_;
+  std::atomic<bool> write_failed_{false};
 };
 
 // Progress on stderr: runs done, runs per second, ETA.

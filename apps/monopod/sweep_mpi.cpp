@@ -150,6 +150,7 @@ void coordinator(const SweepJob& job, SweepRows& rows, int size) {
     }
   }
   local.join();
+  rows.check_writes();  // a full disk: exit 1 (every rank), the rows written so far kept
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rows.finish(wall, std::to_string(size) + (size == 1 ? " rank" : " ranks") + " (" + std::to_string(requests) +
                         " requests to rank 0)");

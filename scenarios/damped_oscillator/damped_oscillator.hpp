@@ -41,6 +41,7 @@ struct DampedOscillator {
   using params = DampedOscillatorParams;
   using summary = DampedOscillatorSummary;
   static Outcome<summary> run(const params& p, const std::filesystem::path& out);
+  static RunLength run_length(const params& p) { return {p.duration, p.tick, {{"duration", p.duration, "s"}}}; }
 };
 
 }  // namespace monopod::scenarios

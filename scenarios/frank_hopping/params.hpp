@@ -118,6 +118,13 @@ struct FrankHopping {
   using params = FrankHoppingParams;
   using summary = FrankHoppingSummary;
   static Outcome<summary> run(const params& p, const std::filesystem::path& out);
+  // Each run's time limit is 1.5 s per touchdown wanted + 2 s; the three runs' logs are kept together.
+  static RunLength run_length(const params& p) {
+    const auto limit = [](double hops) { return 1.5 * (hops + 1.0) + 2.0; };
+    return {limit(p.hops_in_place) + limit(p.hops_forward) + limit(p.max_runaway_hops), p.tick,
+            {{"hops_in_place", double(p.hops_in_place), ""}, {"hops_forward", double(p.hops_forward), ""},
+             {"max_runaway_hops", double(p.max_runaway_hops), ""}}};
+  }
 };
 
 }  // namespace monopod::scenarios

@@ -163,6 +163,12 @@ struct FrankStepLength {
   using params = FrankStepLengthParams;
   using summary = FrankStepLengthSummary;
   static Outcome<summary> run(const params& p, const std::filesystem::path& out);
+  // The planner runs' limit is hops + 4 s, Raibert's 1.5 s per touchdown + 2 s; their logs are kept together.
+  static RunLength run_length(const params& p) {
+    const double planner = p.hops + 4.0, raibert = 1.5 * (p.hops + 2.0) + 2.0;
+    return {planner * (p.paper_planner_variant ? 2.0 : 1.0) + (p.raibert_variant ? raibert : 0.0), p.tick,
+            {{"hops", double(p.hops), ""}}};
+  }
 };
 
 }  // namespace monopod::scenarios

@@ -16,6 +16,15 @@
 
 namespace monopod {
 
+scenarios::RunLength scenarios::HosmLandingMap::run_length(const HosmLandingMapParams& p) {
+  const double t_end = hosm_tracking(p.base).t_end();
+  RunLength r{std::min(p.horizon, t_end), p.base.tick, {{"horizon", p.horizon, "s"}}, "base.tick"};
+  r.simulations = 6.0 * p.cx_steps * p.speed_steps;  // in double: no int product wraps
+  r.simulations_from = {{"cx_steps", double(p.cx_steps), ""}, {"speed_steps", double(p.speed_steps), ""}};
+  r.simulations_per = "6 per cell";
+  return r;
+}
+
 scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::run(const HosmLandingMapParams& p,
                                                                                   const std::filesystem::path& out) {
   const auto wall0 = std::chrono::steady_clock::now();

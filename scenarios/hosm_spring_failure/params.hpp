@@ -205,6 +205,7 @@ struct HosmLandingMap {
   using params = HosmLandingMapParams;
   using summary = HosmLandingMapSummary;
   static Outcome<summary> run(const params& p, const std::filesystem::path& out);
+  static RunLength run_length(const params& p);  // run.cpp: each cell's six simulations up to the horizon
 };
 
 struct HosmSpringFailure {
@@ -214,6 +215,7 @@ struct HosmSpringFailure {
   using params = HosmSpringFailureParams;
   using summary = HosmSpringFailureSummary;
   static Outcome<summary> run(const params& p, const std::filesystem::path& out);
+  static RunLength run_length(const params& p);  // run.cpp: to the end of the command sequence
 };
 
 }  // namespace monopod::scenarios

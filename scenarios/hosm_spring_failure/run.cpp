@@ -25,6 +25,12 @@ std::optional<scenarios::Failure> hosm_failure(const scenarios::HosmSpringFailur
 }
 }  // namespace
 
+scenarios::RunLength scenarios::HosmSpringFailure::run_length(const HosmSpringFailureParams& p) {
+  const double t_end = hosm_tracking(p).t_end();
+  if (p.stop_at > 0.0 && p.stop_at < t_end) return {p.stop_at, p.tick, {{"stop_at", p.stop_at, "s"}}};
+  return {t_end, p.tick, {{"gap", p.gap, "s"}, {"t_track", p.t_track, "s"}}};
+}
+
 scenarios::Outcome<scenarios::HosmSpringFailureSummary> scenarios::HosmSpringFailure::run(
     const HosmSpringFailureParams& o, const std::filesystem::path& out) {
   const bool files = !out.empty();  // empty: compute only (sweeps)

@@ -53,27 +53,15 @@ struct SpringyLegParams {
     (double, landing_pole1, -20, "rad/s", negative, "landing: bandwidth pole"),
     (double, landing_pole23, -7, "rad/s", negative, "landing: poles 2 and 3"),
     (double, tracking_pole, -20, "rad/s", negative, "tracking: poles 1, 2, 3"),
-    (double, zero, -20, "rad/s", any, "tracking: the two inserted zeros"),
+    (double, zero, -20, "rad/s", negative, "tracking: the two inserted zeros"),
     (bool, landing_zeros_track, false, "", any,
      "landing zeros at `zero` (true) or at the landing poles 2 and 3 (false: they cancel)"),
     (robots::SpringyDipParams<double>, robot, robots::presets::icra2021(), "", any, "robot (ICRA 2021 Table I)"),
     (contact::CompliantParams, ground, {}, "", any, "ground contact (ICRA 2021 eq. 2)"))
 
-  // A run's logs hold one row per tick, allocated before it starts: at most this many.
-  static constexpr double max_log_rows = 1e7;  // 10^4 s at 1 ms, about 4 GB of logs
-
   void validate_relations(const params::Names& n) const {
     params::require(*this, n, "t_track", t_track > t_touchdown,
                     "> " + n("t_touchdown") + " = " + params::format_number(t_touchdown));
-    // Refused up front, before anything is allocated: a run whose logs would not fit.
-    const double t_end = laws::icra2021_tracking<double>(t_track, gap).t_end();
-    const double rows = (t_end - t_touchdown) / tick;
-    if (!(rows <= max_log_rows))
-      throw std::invalid_argument(
-          "the run would be " + params::format_number(t_end - t_touchdown) + " s long (" + n("gap") + " = " +
-          params::format_number(gap) + " s, " + n("t_track") + " = " + params::format_number(t_track) + " s, " +
-          n("tick") + " = " + params::format_number(tick) + " s): its logs would need " +
-          params::format_number(rows) + " rows, should be at most " + params::format_number(max_log_rows));
   }
 };
 
@@ -163,6 +151,14 @@ struct SpringyLeg {
   using params = SpringyLegParams;
   using summary = SpringyLegSummary;
   static Outcome<summary> run(const params& p, const std::filesystem::path& out);
+  // The robot balances over the command's range (run.cpp): refused up front, naming the
+  // robot parameters the user changed, not from inside the run.
+  static void preflight(const params& p, const ::monopod::params::Names& n);
+  // The logs cover the touchdown to the end of the command sequence.
+  static RunLength run_length(const params& p) {
+    const double t_end = laws::icra2021_tracking<double>(p.t_track, p.gap).t_end();
+    return {t_end - p.t_touchdown, p.tick, {{"gap", p.gap, "s"}, {"t_track", p.t_track, "s"}}};
+  }
 };
 
 }  // namespace monopod::scenarios

@@ -6,10 +6,34 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <stdexcept>
+#include <string>
 
 #include <scenarios/springy_leg/simulation.hpp>
 
 namespace monopod {
+
+void scenarios::SpringyLeg::preflight(const SpringyLegParams& p, const ::monopod::params::Names& n) {
+  const laws::IcraBalanceOptions range;
+  try {
+    (void)laws::balanced_tc_table(robots::SpringyDip<double>{p.robot}, robots::Angle::relative, range.qa_min,
+                                  range.qa_max);
+  } catch (const std::invalid_argument&) {
+    // The law's message names its own quantities (Tc at a node); the user's are the robot's.
+    std::string changed;
+    const auto preset = ::monopod::params::leaves(robots::presets::icra2021());
+    for (const auto& l : ::monopod::params::leaves(p.robot))
+      for (const auto& d : preset)
+        if (d.path == l.path && d.value != l.value)
+          changed += (changed.empty() ? "" : ", ") + n("robot." + l.path) + " = " + l.value +
+                     (l.unit.empty() ? "" : " " + std::string(l.unit));
+    throw std::invalid_argument("the robot cannot balance over the command's range qa in [" +
+                                ::monopod::params::format_number(range.qa_min) + ", " + ::monopod::params::format_number(range.qa_max) +
+                                "] rad (" + (changed.empty() ? "the robot of the preset" : changed) +
+                                "): no static balance with a finite, positive Tc there; should be a robot that "
+                                "balances over that range (check the spring K and the masses)");
+  }
+}
 
 scenarios::Outcome<scenarios::SpringyLegSummary> scenarios::SpringyLeg::run(const SpringyLegParams& o,
                                                                            const std::filesystem::path& out) {

@@ -50,7 +50,7 @@ monopod_cli_test(run_failed 1 "monopod: damped-oscillator failed: .*the integrat
 # A landing far too hard for the contact: the run fails, and says what, when and in which
 # phase in one line; summary.json says "failed" with the same reason (tests/scenario).
 monopod_cli_test(run_failed_landing 1 "monopod: springy-leg failed: the integrator refused the step \\(step_size_underflow\\), at t = 2.38[0-9]* s in the landing phase" run springy-leg --out ${out}/failed-landing --set touchdown_speed=50)
-monopod_cli_test(out_not_writable 2 "--out /proc/monopod-out: the output folder cannot be written" run damped-oscillator --out /proc/monopod-out)
+monopod_cli_test(out_not_writable 2 "--out '/proc/monopod-out': the output folder cannot be written" run damped-oscillator --out /proc/monopod-out)
 monopod_cli_test(run_toy 0 "max error" run damped-oscillator --out ${out} --set duration=1)
 monopod_cli_test(inspect_json 0 "\"H\": \\[" inspect springy-dip --preset icra2021 --base floating --q 0,0,0.5,-0.01,0 --dq 0,0,0,0,0)
 monopod_cli_test(balance_point_json 0 "\"Tc\": 0.257" balance-point springy-dip --preset icra2021 --qa 0)
@@ -160,6 +160,82 @@ add_test(NAME readme:layout_is_generated
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/readme_layout.cmake)
 set_tests_properties(readme:layout_is_generated PROPERTIES LABELS unit)
 
+# ---- Hostile and unusual input (docs/reliability.md, "At the CLI and in config files") ----
+# Crashes and hangs become exit 2 and one line. The run-length check every scenario and
+# sweep point goes through (scenarios::validate): counted in double, so nothing wraps.
+monopod_cli_test(run_length_wraps 2 "the run would be 4611686018427387904 s long \\(duration = 4611686018427387904 s, tick = 1 s\\): its logs would need 4611686018427387904 rows, should be at most 1e\\+07" run damped-oscillator --out ${out} --set duration=4.611686018427388e18 --set tick=1)
+monopod_cli_test(run_length_denormal_tick 2 "its logs would need inf rows, should be at most 1e\\+07" run damped-oscillator --out ${out} --set tick=4.9e-324)
+monopod_cli_test(run_length_endless 2 "its logs would need 1e\\+24 rows" run damped-oscillator --out ${out} --set duration=1e22 --set tick=0.01)
+monopod_cli_test(run_length_tiny_tick 2 "its logs would need 5e\\+09 rows" run damped-oscillator --out ${out} --set tick=1e-9)
+monopod_cli_test(run_length_under_a_tick 2 "the run would be 1 s long \\(duration = 1 s, tick = 2 s\\): shorter than one tick" run damped-oscillator --out ${out} --set duration=1 --set tick=2)
+monopod_cli_test(run_length_frank 2 "the run would be 130.5 s long \\(hops_in_place = 30, hops_forward = 30, max_runaway_hops = 20, tick = 1e-12 s\\)" run frank-hopping --out ${out} --set tick=1e-12)
+monopod_cli_test(run_length_springy_tick 2 "the run would be 9.75 s long \\(gap = 0.5 s, t_track = 3.374 s, tick = 1e\\+308 s\\): shorter than one tick, should be at least one tick \\(tick <= 9.75 s\\)" run springy-leg --out ${out} --set tick=1e308)
+monopod_cli_test(run_length_landing_map 2 "the run would make 6e\\+12 simulations \\(cx_steps = 1e\\+06, speed_steps = 1e\\+06, 6 per cell\\), should be at most 1e\\+05" run hosm-landing-map --out ${out} --set cx_steps=1000000 --set speed_steps=1000000)
+monopod_cli_test(run_length_sweep 2 "--grid 'tick=1e-9:1e-8:2': the run would be 5 s long .*should be at most 1e\\+07; every run with it would fail" sweep damped-oscillator --out ${out}/sw-length --grid tick=1e-9:1e-8:2)
+# Config files: limits before parsing (depth, size, key parts), no device, no folder.
+set(hostile ${CMAKE_CURRENT_BINARY_DIR}/hostile)
+file(MAKE_DIRECTORY ${hostile})
+string(REPEAT "[" 10000 deep)
+file(WRITE ${hostile}/deep_arrays.toml "reference = ${deep}\n")
+monopod_cli_test(config_toml_deep 2 "deep_arrays.toml:1: nested more than 32 levels deep, should be at most 32" run damped-oscillator --config ${hostile}/deep_arrays.toml --print-config)
+string(REPEAT "{a=" 100000 deep)
+file(WRITE ${hostile}/deep_tables.toml "reference = ${deep}\n")
+monopod_cli_test(config_toml_deep_inline 2 "deep_tables.toml:1: nested more than 32 levels deep" run damped-oscillator --config ${hostile}/deep_tables.toml --print-config)
+string(REPEAT "a." 100000 parts)
+file(WRITE ${hostile}/dotted.toml "[${parts}a]\nx = 1\n")
+monopod_cli_test(config_toml_dotted_header 2 "dotted.toml:1: a dotted key of more than 32 parts, should be at most 32" run damped-oscillator --config ${hostile}/dotted.toml --print-config)
+string(REPEAT "[" 100000 deep)
+file(WRITE ${hostile}/deep_arrays.json "{\"reference\": ${deep}}")
+monopod_cli_test(config_json_deep_arrays 2 "deep_arrays.json:1: nested more than 32 levels deep" run damped-oscillator --config ${hostile}/deep_arrays.json --print-config)
+string(REPEAT "{\"a\":" 100000 deep)
+file(WRITE ${hostile}/deep_objects.json "${deep}")
+monopod_cli_test(config_json_deep_objects 2 "deep_objects.json:1: nested more than 32 levels deep" run damped-oscillator --config ${hostile}/deep_objects.json --print-config)
+string(REPEAT "# a comment line of the config file\n" 30000 big)
+file(WRITE ${hostile}/big.toml "${big}")
+monopod_cli_test(config_too_large 2 "big.toml' is larger than 1048576 bytes, should be at most that" run damped-oscillator --config ${hostile}/big.toml --print-config)
+file(CREATE_LINK /dev/zero ${hostile}/zero.toml SYMBOLIC)
+monopod_cli_test(config_device 2 "zero.toml' is not a regular file \\(a device or a pipe\\), should be a file" run damped-oscillator --config ${hostile}/zero.toml --print-config)
+file(MAKE_DIRECTORY ${hostile}/folder.toml)
+monopod_cli_test(config_folder 2 "folder.toml' is a folder, should be a file" run damped-oscillator --config ${hostile}/folder.toml --print-config)
+# Sweeps: threads, samples, counts that would wrap, the same axis twice.
+monopod_cli_test(sweep_threads 2 "--threads 200000, should be in \\[1, 1024\\]" sweep damped-oscillator --out ${out}/sw --grid kp=1:2:2 --threads 200000)
+monopod_cli_test(sweep_samples 2 "--samples 100000000, should be in \\[1, 1e\\+07\\]" sweep damped-oscillator --out ${out}/sw --random kp=0:1 --samples 100000000)
+monopod_cli_test(sweep_count_wraps 2 "sweep: 65536 x 65536 x 65536 x 65536 = 18446744073709551616 runs, should be at most 1e\\+07" sweep damped-oscillator --out ${out}/sw --grid kp=0:1:65536 --grid kd=0:1:65536 --grid reference=0:1:65536 --grid duration=1:2:65536)
+monopod_cli_test(sweep_count_large 2 "sweep: 1000000 x 1000000 x 1000000 x 1000000 = 1e\\+24 runs" sweep damped-oscillator --out ${out}/sw --grid kp=0:1:1e6 --grid kd=0:1:1e6 --grid reference=0:1:1e6 --grid duration=1:2:1e6)
+monopod_cli_test(sweep_axis_twice 2 "'kp=5:6:2' sweeps 'kp' again \\('kp=1:2:2' sweeps it already\\), should be swept by one --grid or --random" sweep damped-oscillator --out ${out}/sw --grid kp=1:2:2 --grid kp=5:6:2)
+# Silent wrong numbers: right, or refused.
+monopod_cli_test(overdamped_closed_form 0 "max error 0.018[0-9]* m" run damped-oscillator --out ${out}/overdamped --set kd=10 --set tick=0.2)
+monopod_cli_test(first_fault_time 1 "damped-oscillator failed: .* at t = 0.001 s in the run phase" run damped-oscillator --out ${out}/first-fault --set kp=1e300)
+file(WRITE ${hostile}/huge_unsigned.json "{\"reference\": 18446744073709551615}")
+monopod_cli_test(config_json_unsigned 0 "\nreference = 18446744073709551616.0  #" run damped-oscillator --config ${hostile}/huge_unsigned.json --print-config)
+file(WRITE ${hostile}/int_wrap.toml "hops_in_place = 4294967297\n")
+monopod_cli_test(config_toml_int_wrap 2 "int_wrap.toml:1: hops_in_place = 4294967297, should be an integer from -2147483648 to 2147483647" run frank-hopping --config ${hostile}/int_wrap.toml --print-config)
+file(WRITE ${hostile}/int_wrap.json "{\"hops\": 4294967298}")
+monopod_cli_test(config_json_int_wrap 2 "int_wrap.json: hops = 4294967298, should be an integer from -2147483648 to 2147483647" run frank-step-length --config ${hostile}/int_wrap.json --print-config)
+monopod_cli_test(inspect_nonfinite 2 "inspect springy-dip: .* is not a finite number at --q '0,0,0.54,0,0' --dq '1e200,0,0,0,0', should be finite" inspect springy-dip --q 0,0,0.54,0,0 --dq 1e200,0,0,0,0)
+monopod_cli_test(balance_point_nonfinite 2 "balance-point springy-dip: .* is not a finite number at --qa 0 --set 'g=1e-320', should be finite" balance-point springy-dip --qa 0 --set g=1e-320)
+monopod_cli_test(sweep_fixed_refused 2 "sweep damped-oscillator: the first run is refused \\(kp = -1 \\(N/m\\), should be >= 0\\); every run would fail" sweep damped-oscillator --out ${out}/sw --grid kd=1:2:2 --set kp=-1)
+monopod_cli_test(sweep_grid_refused 2 "--grid 'integrator=0:1:2': malformed value '0' for integrator, should be one of dormand_prince54, trapezoidal; every run with it would fail" sweep springy-leg --out ${out}/sw --grid integrator=0:1:2)
+monopod_cli_test(sweep_grid_value_refused 2 "--grid 'kp=-1:1:3': kp = -1 \\(N/m\\), should be >= 0; every run with it would fail" sweep damped-oscillator --out ${out}/sw --grid kp=-1:1:3)
+# Derived quantities checked before the run, naming the user's parameter.
+monopod_cli_test(balance_refused 2 "the robot cannot balance over the command's range qa in \\[-1.3, 1.3\\] rad \\(K = 1e-09 N/m\\): no static balance with a finite, positive Tc there" run springy-leg --out ${out}/balance-refused --set K=1e-9)
+monopod_cli_test(zero_bound 2 "zero = 1e\\+308 \\(rad/s\\), should be < 0" run springy-leg --out ${out}/zero-bound --set zero=1e308)
+add_test(NAME cli:sweep_resume_checked COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out}/sweep-resume
+                                              -P ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.cmake)
+set_tests_properties(cli:sweep_resume_checked PROPERTIES LABELS unit)
+
+# Messages: the user's text quoted on one line, escaped and cut.
+file(WRITE ${hostile}/control.toml "integrator = \"\\u001b[31mred\\u0007\"\n")
+monopod_cli_test(config_control_characters 2 "control.toml:1: integrator = \"\\\\x1b\\[31mred\\\\x07\", should be one of" run springy-leg --config ${hostile}/control.toml --print-config)
+string(REPEAT "a" 50000 long)
+file(WRITE ${hostile}/long.toml "integrator = \"${long}\"\n")
+monopod_cli_test(config_long_string 2 "long.toml:1: integrator = \"a+\\.\\.\\.\", should be one of" run springy-leg --config ${hostile}/long.toml --print-config)
+
+# One run owns its folder: stale files, manifest, a stopped run, a lock, run all (run_folder.sh).
+add_test(NAME cli:run_folder COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_folder.sh $<TARGET_FILE:monopod_cli>
+                                     ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(cli:run_folder PROPERTIES LABELS unit TIMEOUT 300)
+
 # The CLI tests check the runs, not the figures: no report.html (tests/browser checks it).
 get_property(cli_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${cli_tests} APPEND PROPERTY ENVIRONMENT MONOPOD_REPORT=off)
@@ -172,3 +248,7 @@ monopod_cli_test(report_not_made 0
 set_tests_properties(cli:report_not_made PROPERTIES ENVIRONMENT "MONOPOD_PLOTS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/failing_plots")
 monopod_cli_test(no_report 0 "^damped-oscillator: final x[^\n]*\n$" run damped-oscillator --out ${out}/no_report --quiet --no-report)
 set_tests_properties(cli:no_report PROPERTIES ENVIRONMENT "MONOPOD_PLOTS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/failing_plots")
+# A figure script that hangs is stopped (MONOPOD_PLOT_TIMEOUT), with its children; the run is kept.
+monopod_cli_test(plot_timeout 0 "report.py did not finish in 1 s and was stopped \\(MONOPOD_PLOT_TIMEOUT sets the limit\\)" run damped-oscillator --out ${out}/plot_timeout --quiet --set duration=0.5)
+set_tests_properties(cli:plot_timeout PROPERTIES TIMEOUT 60
+                     ENVIRONMENT "MONOPOD_PLOTS_DIR=${CMAKE_CURRENT_SOURCE_DIR}/hanging_plots;MONOPOD_PLOT_TIMEOUT=1")

@@ -49,3 +49,14 @@ esac
 [ "$(wc -l <"$work/disk_full.err")" -eq 1 ] || fail "stderr should be one line, got: $(cat "$work/disk_full.err")"
 [ -z "$(find "$mnt" -name '*.partial')" ] || fail "partial files left: $(find "$mnt" -name '*.partial')"
 echo "ok: $(cat "$work/disk_full.err")"
+
+# 3. A sweep whose rows fill the disk: exit 1 (the sweep failed, the input was good), one line.
+rm -f "$mnt/filler"
+rm -rf "$mnt/run2"
+"$cli" sweep damped-oscillator --out "$mnt/sweep" --grid kp=1:100:3000 --set duration=0.01 --threads 1 --quiet \
+  >"$work/disk_full.out" 2>"$work/disk_full.err"
+rc=$?
+[ $rc -eq 1 ] || fail "sweep: exit $rc on a full disk, should be 1; stderr: $(cat "$work/disk_full.err")"
+[ "$(wc -l <"$work/disk_full.err")" -eq 1 ] || fail "sweep: stderr should be one line, got: $(cat "$work/disk_full.err")"
+grep -q "write failed (disk full?)" "$work/disk_full.err" || fail "sweep: stderr should say what: $(cat "$work/disk_full.err")"
+echo "ok: sweep: $(cat "$work/disk_full.err")"

@@ -20,6 +20,9 @@
 #include <monopod/scalar.hpp>
 
 #include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <utility>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -42,8 +45,93 @@ inline std::string scalar_text(const Scalar& v) {
   if (const auto* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
   if (const auto* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
   if (const auto* d = std::get_if<double>(&v)) return format_number(*d);
-  return "\"" + std::get<std::string>(v) + "\"";
+  const std::string quoted = user_text(std::get<std::string>(v));  // escaped, cut: one short line
+  return "\"" + quoted.substr(1, quoted.size() - 2) + "\"";
 }
+
+// Limits checked before a config file is parsed, so that no file can exhaust the parsers'
+// stack (they recurse once per level) or their time: a file of at most max_config_bytes,
+// arrays, tables and objects nested at most max_config_depth deep, a dotted key or
+// [table.header] of at most max_key_parts parts. A parameter set nests three deep.
+inline constexpr std::size_t max_config_bytes = 1u << 20;
+inline constexpr int max_config_depth = 32;
+inline constexpr int max_key_parts = 32;
+
+namespace detail {
+[[noreturn]] inline void refuse_config(const std::string& file, int line, const std::string& what) {
+  throw std::invalid_argument(file + ":" + std::to_string(line) + ": " + what);
+}
+inline void check_config_size(std::size_t bytes, const std::string& file) {
+  if (bytes > max_config_bytes)
+    throw std::invalid_argument("config file " + user_text(file) + " is larger than " +
+                                std::to_string(max_config_bytes) + " bytes, should be at most that");
+}
+inline void too_deep(const std::string& file, int line) {
+  refuse_config(file, line, "nested more than " + std::to_string(max_config_depth) +
+                                " levels deep, should be at most " + std::to_string(max_config_depth));
+}
+// JSON: the depth of [ and { outside strings.
+inline void check_json_limits(std::string_view text, const std::string& file) {
+  check_config_size(text.size(), file);
+  int depth = 0, line = 1;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') ++line;
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_config_depth) too_deep(file, line);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+}
+// TOML: the depth of [ and { outside strings and comments, and the parts of each dotted key
+// (a '.' not between two digits, outside strings, counted from the line's start or the last
+// '=' or ','). Strings: "...", '...', """...""", '''...'''.
+inline void check_toml_limits(std::string_view text, const std::string& file) {
+  check_config_size(text.size(), file);
+  const auto digit = [](char c) { return c >= '0' && c <= '9'; };
+  int depth = 0, line = 1, parts = 1;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      parts = 1;
+    } else if (c == '#') {
+      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
+    } else if (c == '"' || c == '\'') {
+      const bool multi = text.substr(i, 3) == std::string(3, c);
+      const bool escapes = c == '"';
+      i += multi ? 3 : 1;
+      for (; i < text.size(); ++i) {
+        if (text[i] == '\n') ++line;
+        if (escapes && text[i] == '\\') {
+          if (i + 1 < text.size() && text[i + 1] == '\n') ++line;
+          ++i;
+        } else if (text[i] == c && (!multi || text.substr(i, 3) == std::string(3, c))) {
+          if (multi) i += 2;
+          break;
+        }
+      }
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_config_depth) too_deep(file, line);
+    } else if (c == ']' || c == '}') {
+      --depth;
+    } else if (c == '=' || c == ',') {
+      parts = 1;
+    } else if (c == '.' && !(i > 0 && digit(text[i - 1]) && i + 1 < text.size() && digit(text[i + 1]))) {
+      if (++parts > max_key_parts)
+        refuse_config(file, line, "a dotted key of more than " + std::to_string(max_key_parts) +
+                                      " parts, should be at most " + std::to_string(max_key_parts));
+    }
+  }
+}
+}  // namespace detail
 
 // Sets the leaf `name` (see resolve) from a typed value; a value of the wrong type ->
 // std::invalid_argument "K = "abc", should be a finite number". Returns the full path.
@@ -65,8 +153,14 @@ std::string set_value(T& p, std::string_view name, const Scalar& value) {
       if (c) v = *c;
       else reject();
     } else if constexpr (k == Kind::integer) {
-      if (const auto* i = std::get_if<std::int64_t>(&value)) v = static_cast<V>(*i);
-      else reject();
+      // range-checked: 4294967297 does not become 1 in an int
+      const auto* i = std::get_if<std::int64_t>(&value);
+      if (!i) reject();
+      if (!std::in_range<V>(*i))
+        throw std::invalid_argument(should_be(name, scalar_text(value), info.unit,
+                                              "an integer from " + std::to_string(std::numeric_limits<V>::min()) +
+                                                  " to " + std::to_string(std::numeric_limits<V>::max())));
+      v = static_cast<V>(*i);
     } else if constexpr (k == Kind::list) {
       reject();
     } else if constexpr (k == Kind::numbers) {
@@ -155,6 +249,8 @@ inline void read_json(const nlohmann::json& j, const std::string& prefix, const 
     Scalar s;
     if (value.is_null()) s = std::monostate{};
     else if (value.is_boolean()) s = value.get<bool>();
+    else if (value.is_number_unsigned() && value.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
+      s = value.get<double>();  // 18446744073709551615 is that number, not -1
     else if (value.is_number_integer()) s = value.get<std::int64_t>();
     else if (value.is_number()) s = value.get<double>();
     else if (value.is_string()) s = value.get<std::string>();
@@ -173,6 +269,7 @@ inline std::vector<ConfigEntry> read_json(const nlohmann::json& j, const std::st
 
 // Parses JSON text; a syntax error -> one line "a.json: parse error at line 3, column 5: ...".
 inline std::vector<ConfigEntry> read_json_text(const std::string& text, const std::string& where) {
+  detail::check_json_limits(text, where);
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);

@@ -43,6 +43,7 @@ inline void read_toml(const toml::value& table, const std::string& prefix, const
 // The entries of TOML text (tables are nested sets); `file` names it in messages. A syntax
 // error -> one line "a.toml:3: invalid line format".
 inline std::vector<ConfigEntry> read_toml(const std::string& text, const std::string& file) {
+  detail::check_toml_limits(text, file);
   toml::value root;
   try {
     std::istringstream in(text);
@@ -73,11 +74,22 @@ inline std::vector<ConfigEntry> read_config_file(const std::filesystem::path& fi
   const auto ext = file.extension().string();
   if (ext != ".toml" && ext != ".json")
     throw std::invalid_argument("config file " + user_text(name) + " should end in .toml or .json");
-  std::ifstream in(file);
+  // A folder, a device (/dev/zero, through a symlink too) or a pipe is refused before it is read.
+  std::error_code ec;
+  const auto st = std::filesystem::status(file, ec);
+  if (ec || !std::filesystem::exists(st)) throw std::invalid_argument("cannot read config file " + user_text(name) + ": it does not exist");
+  if (std::filesystem::is_directory(st))
+    throw std::invalid_argument("config file " + user_text(name) + " is a folder, should be a file");
+  if (!std::filesystem::is_regular_file(st))
+    throw std::invalid_argument("config file " + user_text(name) + " is not a regular file (a device or a pipe), should be a file");
+  std::ifstream in(file, std::ios::binary);
   if (!in) throw std::invalid_argument("cannot read config file " + user_text(name));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ext == ".toml" ? read_toml(text.str(), name) : read_json_text(text.str(), name);
+  // At most one byte past the limit is read, whatever the file holds.
+  std::string text(max_config_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw std::invalid_argument("cannot read config file " + user_text(name));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  return ext == ".toml" ? read_toml(text, name) : read_json_text(text, name);
 }
 
 // Reads FILE.toml or FILE.json into p; the result is not validated.

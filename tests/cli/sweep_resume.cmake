@@ -1,0 +1,56 @@
+# A sweep resumes only rows it would have written itself (apps/monopod/sweep_spec.hpp):
+# (1) runs.partial.csv with a torn last row, a junk line and a row without its checksum,
+#     beside a runs.csv cut short: the torn, junk and unchecked rows are computed again and
+#     runs.csv is byte-identical to an uninterrupted sweep's;
+# (2) sweep.json gone and another --grid of the same names: no old row is reused.
+# -DCLI=<monopod> -DOUT=<scratch dir>
+file(REMOVE_RECURSE ${OUT})
+set(common sweep damped-oscillator --random kd=0.1:5 --samples 2 --set duration=2 --quiet --threads 2)
+function(sweep dir)
+  execute_process(COMMAND ${CLI} ${common} ${ARGN} --out ${dir} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "sweep ${ARGN} into ${dir} failed (${rc}): ${o}${e}")
+  endif()
+  set(sweep_output "${o}" PARENT_SCOPE)
+endfunction()
+
+# (1)
+sweep(${OUT}/whole --grid kp=10:100:4)
+file(READ ${OUT}/whole/runs.csv whole)
+file(STRINGS ${OUT}/whole/runs.csv lines)
+list(LENGTH lines n)
+if(NOT n EQUAL 9)
+  message(FATAL_ERROR "expected a header and 8 rows, got ${n} lines")
+endif()
+sweep(${OUT}/torn --grid kp=10:100:4)
+list(SUBLIST lines 0 4 kept)         # the header and rows 0, 1, 2
+list(GET lines 0 header)
+list(GET lines 5 row4)               # written without its checksum: not trusted
+list(GET lines 6 row5)
+string(LENGTH "${row5}" len)
+math(EXPR half "${len} / 2")
+string(SUBSTRING "${row5}" 0 ${half} torn)
+string(JOIN "\n" cut ${kept})
+file(WRITE ${OUT}/torn/runs.csv "${cut}\n")
+file(WRITE ${OUT}/torn/runs.partial.csv "${header}\n${row4}\nnot a row at all\n410,8.24,0,survived,\n${torn}")
+sweep(${OUT}/torn --grid kp=10:100:4)
+if(NOT sweep_output MATCHES "8 runs \\(3 resumed\\)")
+  message(FATAL_ERROR "expected 3 rows resumed (runs.csv's), the torn, junk and unchecked rows computed again: ${sweep_output}")
+endif()
+file(READ ${OUT}/torn/runs.csv again)
+if(NOT again STREQUAL whole)
+  message(FATAL_ERROR "a sweep resumed over torn rows differs from an uninterrupted one:\n${again}\n---\n${whole}")
+endif()
+
+# (2)
+file(REMOVE ${OUT}/torn/sweep.json)
+sweep(${OUT}/torn --grid kp=20:110:4)
+if(NOT sweep_output MATCHES "8 runs \\(0 resumed\\)")
+  message(FATAL_ERROR "rows of another grid were reused: ${sweep_output}")
+endif()
+sweep(${OUT}/other --grid kp=20:110:4)
+file(READ ${OUT}/torn/runs.csv reused)
+file(READ ${OUT}/other/runs.csv fresh)
+if(NOT reused STREQUAL fresh)
+  message(FATAL_ERROR "a sweep over another grid's rows differs from a fresh one")
+endif()
