@@ -193,6 +193,11 @@ monopod_cli_test(config_json_deep_objects 2 "deep_objects.json:1: nested more th
 string(REPEAT "# a comment line of the config file\n" 30000 big)
 file(WRITE ${hostile}/big.toml "${big}")
 monopod_cli_test(config_too_large 2 "big.toml' is larger than 1048576 bytes, should be at most that" run damped-oscillator --config ${hostile}/big.toml --print-config)
+# Bytes that are not UTF-8 inside a multi-line literal string: toml11 read past its buffer
+# (found by fuzz_config_file; the input is in its corpus). Refused before parsing.
+configure_file(${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/config_file/toml11_ml_literal_invalid_utf8
+               ${hostile}/invalid_utf8.toml COPYONLY)
+monopod_cli_test(config_invalid_utf8 2 "invalid_utf8.toml:3: a byte that is not UTF-8, should be UTF-8 text" run damped-oscillator --config ${hostile}/invalid_utf8.toml --print-config)
 file(CREATE_LINK /dev/zero ${hostile}/zero.toml SYMBOLIC)
 monopod_cli_test(config_device 2 "zero.toml' is not a regular file \\(a device or a pipe\\), should be a file" run damped-oscillator --config ${hostile}/zero.toml --print-config)
 file(MAKE_DIRECTORY ${hostile}/folder.toml)

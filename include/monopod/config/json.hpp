@@ -90,11 +90,38 @@ inline void check_json_limits(std::string_view text, const std::string& file) {
     }
   }
 }
+// The line of the first byte of text that is not UTF-8 (overlong forms, surrogates and code
+// points above U+10FFFF included), or 0. TOML is UTF-8; toml11 3.7 reads past its buffer on
+// some invalid sequences inside a multi-line literal string (found by fuzz_config_file), so
+// they are refused before it sees them.
+inline int first_invalid_utf8_line(std::string_view text) {
+  int line = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c == '\n') ++line;
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    const int n = c >= 0xc2 && c <= 0xdf ? 1 : c >= 0xe0 && c <= 0xef ? 2 : c >= 0xf0 && c <= 0xf4 ? 3 : -1;
+    if (n < 0 || i + static_cast<std::size_t>(n) >= text.size()) return line;  // not a lead byte, or cut short
+    const auto b1 = static_cast<unsigned char>(text[i + 1]);
+    if ((c == 0xe0 && b1 < 0xa0) || (c == 0xed && b1 > 0x9f) || (c == 0xf0 && b1 < 0x90) || (c == 0xf4 && b1 > 0x8f))
+      return line;  // overlong, surrogate, above U+10FFFF
+    for (int k = 1; k <= n; ++k)
+      if ((static_cast<unsigned char>(text[i + static_cast<std::size_t>(k)]) & 0xc0) != 0x80) return line;
+    i += static_cast<std::size_t>(n) + 1;
+  }
+  return 0;
+}
+
 // TOML: the depth of [ and { outside strings and comments, and the parts of each dotted key
 // (a '.' not between two digits, outside strings, counted from the line's start or the last
 // '=' or ','). Strings: "...", '...', """...""", '''...'''.
 inline void check_toml_limits(std::string_view text, const std::string& file) {
   check_config_size(text.size(), file);
+  if (const int bad = first_invalid_utf8_line(text))
+    refuse_config(file, bad, "a byte that is not UTF-8, should be UTF-8 text");
   const auto digit = [](char c) { return c >= '0' && c <= '9'; };
   int depth = 0, line = 1, parts = 1;
   for (std::size_t i = 0; i < text.size(); ++i) {
