@@ -5,8 +5,8 @@
 #   2. a folder from before manifests: the earlier files are moved into previous-run/;
 #   3. a run stopped by SIGINT leaves no trace the next run takes for its own: no .partial
 #      file, no summary.json of another run beside the new log;
-#   4. a folder locked by another process (flock on DIR/.monopod.lock): a run and a sweep
-#      into it are refused, exit 2, one line naming the folder;
+#   4. a folder locked by another process (flock on DIR/.monopod.lock), or by a run under
+#      way: a run and a sweep into it are refused, exit 2, one line naming the folder;
 #   5. `run all` with a file where a scenario's folder should be: refused (exit 2) before
 #      the first scenario runs;
 #   6. an --out holding a newline: a failed run's message is still one line;
@@ -85,6 +85,20 @@ rc=$?
 kill $holder
 wait $holder 2>/dev/null
 [ ! -e "$d/summary.json" ] || fail "the refused run wrote summary.json"
+# Two runs at once into one folder: the second is refused while the first runs, and the
+# first's files are whole and its own.
+d=$work/two-runs
+"$cli" run damped-oscillator --out "$d" --quiet --set duration=2000 >/dev/null 2>&1 &
+first=$!
+for _ in $(seq 200); do grep -q '"complete": false' "$d/manifest.json" 2>/dev/null && break; sleep 0.05; done
+"$cli" run damped-oscillator --out "$d" --quiet --set duration=0.5 --set kp=20 >/dev/null 2>"$work/err"
+rc=$?
+wait $first || fail "the first of two runs failed"
+[ $rc -eq 2 ] && grep -q "is in use by another monopod run or sweep" "$work/err" ||
+  fail "a second run into a folder in use: exit $rc: $(cat "$work/err")"
+grep -q '"duration": 2000' "$d/summary.json" || fail "summary.json is not the first run's"
+[ $(($(lines "$d/log.csv") - 1)) -eq 2000001 ] || fail "log.csv is not the first run's whole log"
+rm -rf "$d"
 
 # 5. run all with a file where a scenario's folder should be.
 d=$work/all
