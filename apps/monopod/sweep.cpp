@@ -168,7 +168,8 @@ void sweep(const SweepArgs& a) {
     return p;
   };
   // Checked before the first run (exit 2), not found in every row: the fixed parameters,
-  // then each value of each axis (its grid values, its LO and HI), set alone on them.
+  // then each value of each axis (its grid values; its LO, HI and first draw), set alone
+  // on them.
   const auto refusal = [&](const std::vector<std::pair<std::size_t, double>>& assigned) -> std::optional<std::string> {
     try {
       typename S::params p = base;
@@ -191,7 +192,8 @@ void sweep(const SweepArgs& a) {
                                   "); every run would fail");
   for (std::size_t i = 0; i < axes.size(); ++i) {
     std::vector<double> candidates = axes[i]->values;
-    if (candidates.empty()) candidates = {axes[i]->lo, axes[i]->hi};
+    if (candidates.empty())  // LO, HI and the first draw (an integer parameter takes no draw)
+      candidates = {axes[i]->lo, axes[i]->hi, values_of(0)[i]};
     for (const double x : candidates) {
       auto assigned = base_ok ? std::vector<std::pair<std::size_t, double>>{} : first;
       if (base_ok) assigned.emplace_back(i, x);

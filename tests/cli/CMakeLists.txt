@@ -221,6 +221,7 @@ monopod_cli_test(inspect_nonfinite 2 "inspect springy-dip: .* is not a finite nu
 monopod_cli_test(balance_point_nonfinite 2 "balance-point springy-dip: .* is not a finite number at --qa 0 --set 'g=1e-320', should be finite" balance-point springy-dip --qa 0 --set g=1e-320)
 monopod_cli_test(sweep_fixed_refused 2 "sweep damped-oscillator: the first run is refused \\(kp = -1 \\(N/m\\), should be >= 0\\); every run would fail" sweep damped-oscillator --out ${out}/sw --grid kd=1:2:2 --set kp=-1)
 monopod_cli_test(sweep_grid_refused 2 "--grid 'integrator=0:1:2': malformed value '0' for integrator, should be one of dormand_prince54, trapezoidal; every run with it would fail" sweep springy-leg --out ${out}/sw --grid integrator=0:1:2)
+monopod_cli_test(sweep_random_integer_refused 2 "--random 'hops_in_place=1:3': malformed value .* for hops_in_place.*; every run with it would fail" sweep frank-hopping --out ${out}/sw --random hops_in_place=1:3)
 monopod_cli_test(sweep_grid_value_refused 2 "--grid 'kp=-1:1:3': kp = -1 \\(N/m\\), should be >= 0; every run with it would fail" sweep damped-oscillator --out ${out}/sw --grid kp=-1:1:3)
 # Derived quantities checked before the run, naming the user's parameter.
 monopod_cli_test(balance_refused 2 "the robot cannot balance over the command's range qa in \\[-1.3, 1.3\\] rad \\(K = 1e-09 N/m\\): no static balance with a finite, positive Tc there" run springy-leg --out ${out}/balance-refused --set K=1e-9)
