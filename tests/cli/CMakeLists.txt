@@ -210,6 +210,11 @@ monopod_cli_test(sweep_count_large 2 "sweep: 1000000 x 1000000 x 1000000 x 10000
 monopod_cli_test(sweep_axis_twice 2 "'kp=5:6:2' sweeps 'kp' again \\('kp=1:2:2' sweeps it already\\), should be swept by one --grid or --random" sweep damped-oscillator --out ${out}/sw --grid kp=1:2:2 --grid kp=5:6:2)
 # Silent wrong numbers: right, or refused.
 monopod_cli_test(overdamped_closed_form 0 "max error 0.018[0-9]* m" run damped-oscillator --out ${out}/overdamped --set kd=10 --set tick=0.2)
+# At and next to critical damping (c = 2 sqrt(k m): kd = 7.8) the closed form is continuous:
+# RK4 at 1 ms agrees with it to below 1e-10 m on all three branches.
+foreach(kd 7.7999999 7.8 7.8000001)
+  monopod_cli_test(critical_damping_${kd} 0 "max error [0-9.]+e-1[0-9] m" run damped-oscillator --out ${out}/critical --quiet --set kd=${kd})
+endforeach()
 monopod_cli_test(first_fault_time 1 "damped-oscillator failed: .* at t = 0.001 s in the run phase" run damped-oscillator --out ${out}/first-fault --set kp=1e300)
 file(WRITE ${hostile}/huge_unsigned.json "{\"reference\": 18446744073709551615}")
 monopod_cli_test(config_json_unsigned 0 "\nreference = 18446744073709551616.0  #" run damped-oscillator --config ${hostile}/huge_unsigned.json --print-config)
