@@ -220,7 +220,10 @@ void sweep(const SweepArgs& a) {
   job.n_runs = n_runs;
   job.values_text = [values_of](std::size_t idx) {
     std::string t;
-    for (const double x : values_of(idx)) t += (t.empty() ? "" : ",") + params::format_number(x);
+    for (const double x : values_of(idx)) {
+      if (!t.empty()) t += ',';
+      t += params::format_number(x);
+    }
     return t;
   };
   job.class_column = names.size() + 1;
