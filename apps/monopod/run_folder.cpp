@@ -56,6 +56,24 @@ bool safe_entry(const std::string& name) {
   return !name.empty() && p.is_relative() && !p.empty() && p.begin()->string() != ".." && p != lock_name;
 }
 
+// The file's JSON, or null when it is not JSON.
+nlohmann::json read_json_file(const fs::path& p) {
+  try {
+    std::ifstream in(p);
+    nlohmann::json j;
+    in >> j;
+    return j;
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+// A manifest.json or summary.json of a monopod run: an object naming its scenario.
+bool written_by_monopod(const nlohmann::json& j) {
+  return j.is_object() && j.contains("scenario") && j["scenario"].is_string() &&
+         (j.contains("complete") || j.contains("status"));
+}
+
 void remove_quietly(const fs::path& p) {
   std::error_code ec;
   fs::remove(p, ec);
@@ -93,6 +111,14 @@ OwnedFolder::OwnedFolder(const fs::path& dir, const std::string& as_given, const
   } catch (const std::exception& e) {
     not_writable(as_given, e.what());
   }
+  std::error_code ec;
+  const fs::path manifest = dir / manifest_name;
+  if (fs::exists(manifest, ec)) {
+    const nlohmann::json m = read_json_file(manifest);
+    if (!written_by_monopod(m) || !m.contains("complete") || !m["complete"].is_boolean())
+      throw std::invalid_argument("--out " + params::user_text(as_given) +
+                                  " holds a manifest.json that no monopod run wrote; use another folder");
+  }
 }
 
 void OwnedFolder::claim() {
@@ -100,14 +126,10 @@ void OwnedFolder::claim() {
   std::error_code ec;
   const fs::path manifest = dir / manifest_name;
   if (fs::is_regular_file(manifest, ec)) {
-    nlohmann::json m;
-    try {
-      std::ifstream in(manifest);
-      in >> m;
-    } catch (const std::exception&) {
-      m = nullptr;
-    }
-    const bool complete = m.is_object() && m.value("complete", false) && m.contains("files") && m["files"].is_array();
+    const nlohmann::json m = read_json_file(manifest);  // a run's (the constructor checked)
+    const bool complete = written_by_monopod(m) && m.contains("complete") && m["complete"].is_boolean() &&
+                          m["complete"].get<bool>() &&
+                          m.contains("files") && m["files"].is_array();
     if (complete) {
       for (const auto& f : m["files"])
         if (f.is_string() && safe_entry(f.get<std::string>())) remove_quietly(dir / f.get<std::string>());
@@ -118,7 +140,7 @@ void OwnedFolder::claim() {
           if (t >= started) remove_quietly(dir / name);
     }
     remove_quietly(manifest);
-  } else if (fs::is_regular_file(dir / "summary.json", ec)) {
+  } else if (fs::is_regular_file(dir / "summary.json", ec) && written_by_monopod(read_json_file(dir / "summary.json"))) {
     // A run from before manifests: its files are not known one by one, so they are kept aside.
     fs::path aside = dir / previous_name;
     for (int i = 2; fs::exists(aside, ec); ++i) aside = dir / (std::string(previous_name) + "-" + std::to_string(i));

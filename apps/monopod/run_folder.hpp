@@ -13,7 +13,9 @@
 //                  DIR/previous-run/; and every NAME.partial (a write that never finished).
 //                  Then manifest.json is written ("complete": false) and, when the run is
 //                  over, rewritten with the files the run wrote ("complete": true).
-// Files in DIR that no run of monopod wrote are left alone.
+// Files in DIR that no run of monopod wrote are left alone: a manifest.json or summary.json
+// counts as a run's only when it is the JSON object a run writes (naming its scenario); a
+// folder with another manifest.json is refused.
 #pragma once
 
 #include <filesystem>
@@ -38,11 +40,13 @@ class FolderLock {
 
 class OwnedFolder {
  public:
-  // Creates and locks DIR and checks that files can be written there (std::invalid_argument
-  // naming it otherwise); touches nothing else.
+  // Creates and locks DIR and checks that files can be written there and that a
+  // manifest.json there is a run's (std::invalid_argument naming it otherwise); touches
+  // nothing else.
   OwnedFolder(const std::filesystem::path& dir, const std::string& as_given, const std::string& scenario);
   // Just before the run: removes or moves aside what earlier runs wrote, and writes the
-  // manifest that says a run is under way. Throws std::runtime_error when it cannot be written.
+  // manifest that says a run is under way. Throws std::runtime_error when it cannot be
+  // written.
   void claim();
   // Rewrites DIR/manifest.json with every file written since the constructor. Throws
   // std::runtime_error naming the file when it cannot be written.

@@ -2,7 +2,8 @@
 # One run owns its folder (apps/monopod/run_folder.hpp):
 #   1. a run into a folder an earlier run of another scenario wrote leaves none of its files;
 #      manifest.json lists what this run wrote;
-#   2. a folder from before manifests: the earlier files are moved into previous-run/;
+#   2. a folder from before manifests: the earlier files are moved into previous-run/; a
+#      folder with a manifest.json no run wrote is refused and left alone;
 #   3. a run stopped by SIGINT leaves no trace the next run takes for its own: no .partial
 #      file, no summary.json of another run beside the new log;
 #   4. a folder locked by another process (flock on DIR/.monopod.lock), or by a run under
@@ -49,6 +50,18 @@ echo "t,old" >"$d/events.csv"
   fail "the earlier files are not in previous-run/: $(ls -R "$d")"
 [ ! -e "$d/events.csv" ] || fail "an earlier run's events.csv is still beside this run's files"
 grep -q '"scenario": "damped-oscillator"' "$d/summary.json" || fail "summary.json is not this run's"
+
+# 2b. A folder of other files with a manifest.json no run wrote: refused, nothing touched.
+d=$work/foreign
+mkdir -p "$d"
+echo '{"name": "my web app", "icons": []}' >"$d/manifest.json"
+echo '{"scenario": "x", "status": "ok"}' >"$d/summary.json"
+"$cli" run damped-oscillator --out "$d" --quiet --set duration=0.5 >/dev/null 2>"$work/err"
+rc=$?
+[ $rc -eq 2 ] && grep -q "holds a manifest.json that no monopod run wrote" "$work/err" ||
+  fail "a foreign manifest.json: exit $rc: $(cat "$work/err")"
+grep -q "my web app" "$d/manifest.json" && [ -e "$d/summary.json" ] && [ ! -e "$d/log.csv" ] ||
+  fail "a refused folder was touched: $(ls "$d")"
 
 # 3. SIGINT mid-run, then a new run with other parameters.
 d=$work/interrupted
