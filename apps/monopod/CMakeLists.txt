@@ -2,10 +2,12 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
-# What the CLI shares with the Python module (python/): --set parsing, the sweep's job and
-# rows, the figure scripts' runner and the sweep's map. A static library of the same
+# What the CLI shares with the Python module (python/): --set parsing, the sweep's job,
+# specs and rows, the run folder's lock and manifest, the figure scripts' runner and the
+# sweep's map. A static library of the same
 # objects, position-independent when the module links it (MONOPOD_PYTHON).
-add_library(monopod_cli_core STATIC EXCLUDE_FROM_ALL assignments.cpp sweep.cpp report.cpp sweep_report.cpp)
+add_library(monopod_cli_core STATIC EXCLUDE_FROM_ALL assignments.cpp sweep.cpp sweep_spec.cpp run_folder.cpp report.cpp
+            sweep_report.cpp)
 target_include_directories(monopod_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(monopod_cli_core PUBLIC monopod::scenarios monopod::config CLI11::CLI11 Threads::Threads
                       PRIVATE monopod_warnings)

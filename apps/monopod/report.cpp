@@ -1,10 +1,14 @@
 // See report.hpp.
 #include "report.hpp"
 
+#include <poll.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -12,6 +16,8 @@
 #include <string_view>
 #include <system_error>
 #include <vector>
+
+#include <monopod/params.hpp>
 
 #ifndef MONOPOD_SOURCE_PLOTS_DIR
 #define MONOPOD_SOURCE_PLOTS_DIR ""
@@ -47,10 +53,21 @@ std::optional<fs::path> python3() {
   return std::nullopt;
 }
 
-// Runs `python script args...`, its output captured; returns its exit status (-1: not
-// started) and its output.
+// How long a figure script may run: MONOPOD_PLOT_TIMEOUT seconds (default 600), so that a
+// script that hangs cannot hang the CLI.
+double plot_timeout_s() {
+  const char* v = std::getenv("MONOPOD_PLOT_TIMEOUT");
+  if (!v || !*v) return 600.0;
+  char* end = nullptr;
+  const double s = std::strtod(v, &end);
+  return end && *end == 0 && s > 0 && s <= 1e6 ? s : 600.0;
+}
+
+// Runs `python script args...` in its own process group, its output captured; returns its
+// exit status (-1: not started or killed by a signal, -2: killed, with its group, after
+// `timeout_s`) and its output.
 int run_script(const fs::path& python, const fs::path& script, const std::vector<std::string>& args,
-               std::string& output) {
+               std::string& output, double timeout_s) {
   // argv built before fork(): the child only calls async-signal-safe functions.
   const std::string py = python.string(), sc = script.string();
   std::vector<char*> argv{const_cast<char*>(py.c_str()), const_cast<char*>(sc.c_str())};
@@ -65,6 +82,7 @@ int run_script(const fs::path& python, const fs::path& script, const std::vector
     return -1;
   }
   if (pid == 0) {
+    ::setpgid(0, 0);
     ::dup2(fds[1], STDOUT_FILENO);
     ::dup2(fds[1], STDERR_FILENO);
     ::close(fds[0]);
@@ -72,17 +90,31 @@ int run_script(const fs::path& python, const fs::path& script, const std::vector
     ::execv(py.c_str(), argv.data());
     ::_exit(127);
   }
+  ::setpgid(pid, pid);  // both sides, whichever runs first
   ::close(fds[1]);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  bool timed_out = false;
   std::array<char, 4096> buf;
   for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) {
+      timed_out = true;
+      break;
+    }
+    pollfd pfd{fds[0], POLLIN, 0};
+    const int ready = ::poll(&pfd, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+    if (ready < 0 && errno != EINTR) break;
+    if (ready <= 0) continue;
     const ssize_t n = ::read(fds[0], buf.data(), buf.size());
     if (n > 0) output.append(buf.data(), static_cast<std::size_t>(n));
     else if (n == 0 || errno != EINTR) break;
   }
   ::close(fds[0]);
+  if (timed_out) ::kill(-pid, SIGKILL);  // the script and whatever it started
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
+  if (timed_out) return -2;
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
@@ -91,11 +123,17 @@ std::string last_line(std::string s) {
   const auto nl = s.rfind('\n');
   return nl == std::string::npos ? s : s.substr(nl + 1);
 }
-// Empty when `python script args...` exited 0, else why not (its last output line).
+
+// Empty when `python script args...` exited 0, else why not (its last output line, or that
+// it ran past MONOPOD_PLOT_TIMEOUT and was stopped).
 std::string script_failure(const fs::path& python, const fs::path& script, const std::vector<std::string>& args) {
   std::string output;
-  const int status = run_script(python, script, args, output);
+  const double timeout = plot_timeout_s();
+  const int status = run_script(python, script, args, output, timeout);
   if (status == 0) return {};
+  if (status == -2)
+    return script.filename().string() + " did not finish in " + params::format_number(timeout) +
+           " s and was stopped (MONOPOD_PLOT_TIMEOUT sets the limit)";
   std::string why = last_line(output);
   if (why.find("No module named 'matplotlib'") != std::string::npos)
     why = "python3 has no matplotlib (apt-get install python3-matplotlib)";
@@ -121,10 +159,8 @@ std::string make_report(const std::string& scenario, const fs::path& dir) {
   std::error_code ec;
   if (fs::is_regular_file(*plots / (scenario + ".py"), ec)) scripts.push_back(*plots / (scenario + ".py"));
   scripts.push_back(*plots / "report.py");
-  for (const auto& script : scripts) {
-    std::string output;
+  for (const auto& script : scripts)
     if (auto why = script_failure(*python, script, {dir.string()}); !why.empty()) return why;
-  }
   return {};
 }
 
