@@ -34,10 +34,10 @@ map() {
   local args=()
   for s in "${sets[@]}"; do [ "$s" = --set ] || args+=(--set "$s"); done
   if [ -n "${SWEEP:-}" ]; then
-    $SWEEP "$cli" sweep hosm-spring-failure "${grid[@]}" --set stop_at=$horizon --set rigid=false "${args[@]}" \
+    $SWEEP "$cli" sweep hosm-spring-failure "${grid[@]}" --set stop_at=$horizon --set rigid=false --set survival.enabled=false "${args[@]}" \
       --mpi --out "$dir" --quiet
   else
-    "$cli" sweep hosm-spring-failure "${grid[@]}" --set stop_at=$horizon --set rigid=false "${args[@]}" \
+    "$cli" sweep hosm-spring-failure "${grid[@]}" --set stop_at=$horizon --set rigid=false --set survival.enabled=false "${args[@]}" \
       --out "$dir" --quiet
   fi
   "$python" scripts/sweep_map.py "$dir" --x touchdown_cx --y touchdown_speed --variant "$variant" \

@@ -5,7 +5,7 @@ own loop over the same grid: survived where the map says up, and the same fall t
 
 Usage: landing_map_check.py MAP_DIR SWEEP_DIR
 (MAP_DIR/landing_map.csv from hosm-landing-map, SWEEP_DIR/runs.csv from the sweep, run with
---set stop_at=HORIZON --set rigid=false). Exit 0 when every cell agrees, 1 otherwise.
+--set stop_at=HORIZON --set rigid=false --set survival.enabled=false). Exit 0 when every cell agrees, 1 otherwise.
 """
 import csv
 import math

@@ -10,6 +10,7 @@
 // label (with _0, _1, ... for vector signals) in the tag's unit.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +24,18 @@
 #include <monopod/bus.hpp>
 
 namespace monopod::sim {
+
+// A number as a CSV field: empty when it does not apply (NaN, an infinity: an estimate a
+// variant does not have, a figure of a plan that was not made), never "nan" or "inf". Every
+// CSV a run writes formats its numbers through it: `out << CsvField{x}` (the stream's
+// precision holds). docs/architecture.md, "CSV files".
+struct CsvField {
+  double value;
+};
+inline std::ostream& operator<<(std::ostream& out, CsvField f) {
+  if (std::isfinite(f.value)) out << f.value;
+  return out;
+}
 
 // Writes a file whole or not at all: `write(std::ostream&)` fills PATH.partial, which is
 // renamed to PATH only when every byte reached the disk, so a file under its real name is
@@ -104,7 +117,7 @@ class Logger {
       out << '\n';
       out.precision(12);
       for (std::size_t r = 0; r < rows_; ++r) {
-        for (int c = 0; c < width; ++c) out << (c ? "," : "") << at(r, c);
+        for (int c = 0; c < width; ++c) out << (c ? "," : "") << CsvField{at(r, c)};
         out << '\n';
       }
     });
@@ -200,8 +213,8 @@ class EventLog {
       out.precision(17);
       for (const auto& e : events_) {
         out << e.t << ',' << e.guard << ',' << e.name << ',' << e.mode_before << ',' << e.mode_after;
-        for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ',' << e.x_before(i);
-        for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ',' << e.x_after(i);
+        for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ',' << CsvField{double(e.x_before(i))};
+        for (int i = 0; i < Vector::SizeAtCompileTime; ++i) out << ',' << CsvField{double(e.x_after(i))};
         out << '\n';
       }
     });

@@ -32,6 +32,7 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
   s.cell_area_mm_m_per_s = 1000.0 * dcx * dv;
   HosmMapVariant* const acc[2][3] = {{&s.hosm, &s.unbroken, &s.measured},
                                      {&s.law_hosm, &s.law_unbroken, &s.law_measured}};
+  bool superset = true;  // every hosm cell the paper's law keeps, landing_law keeps too
   for (int j = 0; j < p.speed_steps; ++j) {
     if (files) std::fprintf(stderr, "hosm-landing-map: speed %d of %d\n", j + 1, p.speed_steps);
     for (int i = 0; i < p.cx_steps; ++i) {
@@ -41,6 +42,7 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
       o.stop_at = p.horizon;
       o.rigid = false;
       csv << o.touchdown_cx << ',' << o.touchdown_speed;
+      bool paper_up = false;
       for (int law = 0; law < 2; ++law) {
         o.landing_law = law == 0 ? HosmLandingLaw::paper : p.landing_law;
         const auto r = simulate_hosm_spring_failure(o);
@@ -53,6 +55,8 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
           s.simulated_s += runs[k]->simulated_s;
           s.faults |= static_cast<unsigned>(runs[k]->faults);
         }
+        if (law == 0) paper_up = up[0];
+        else if (paper_up && !up[0]) superset = false;
         for (bool u : up) csv << ',' << (u ? 1 : 0);
         for (const auto* run : runs) {
           csv << ',';
@@ -69,6 +73,32 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
       a->grid_area_mm_m_per_s = a->cells * s.cell_area_mm_m_per_s;
       a->fraction = a->cells > 0 ? static_cast<double>(a->survived) / a->cells : 0.0;
     }
+  // The figures by law name: cells_up.<law>.<variant>, superset_of_paper.<law>, best_law (of
+  // the two laws mapped).
+  const auto cells = [&](HosmMapCells& c, int law) {
+    c.hosm = static_cast<double>(acc[law][0]->survived);
+    c.unbroken = static_cast<double>(acc[law][1]->survived);
+    c.measured = static_cast<double>(acc[law][2]->survived);
+  };
+  cells(s.cells_up.paper, 0);
+  std::optional<double>* sup = nullptr;
+  switch (p.landing_law) {
+    case HosmLandingLaw::paper: break;
+    case HosmLandingLaw::flight_zero_momentum:
+      cells(s.cells_up.flight_zero_momentum, 1), sup = &s.superset_of_paper.flight_zero_momentum;
+      break;
+    case HosmLandingLaw::flight_com_over_foot:
+      cells(s.cells_up.flight_com_over_foot, 1), sup = &s.superset_of_paper.flight_com_over_foot;
+      break;
+    case HosmLandingLaw::flight_stance_effort:
+      cells(s.cells_up.flight_stance_effort, 1), sup = &s.superset_of_paper.flight_stance_effort;
+      break;
+    case HosmLandingLaw::takeoff_stance_effort:
+      cells(s.cells_up.takeoff_stance_effort, 1), sup = &s.superset_of_paper.takeoff_stance_effort;
+      break;
+  }
+  if (sup) *sup = superset ? 1.0 : 0.0;
+  s.best_law = sup && superset && s.law_hosm.survived > s.hosm.survived ? p.landing_law : HosmLandingLaw::paper;
   // Integrator faults in single cells are map entries (the cell counts as down), not a failed map.
   if (!files) return {s, Status::ok, std::nullopt, {}};
   sim::write_whole_file(out / "landing_map.csv", [&](std::ostream& f) { f << csv.str(); });
@@ -76,10 +106,15 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
   std::printf("hosm-landing-map: cells up at t = %.3g s (of %ld), area in mm x m/s\n", p.horizon, s.hosm.cells);
   std::printf("  variant   paper's law        landing_law = %s\n",
               std::string(monopod::params::choice_name(p.landing_law)).c_str());
+  const auto print_rest = [&] {
+    std::printf("  hosm cells of the paper's law kept by landing_law: %s; best_law = %s\n",
+                superset ? "all" : "not all", std::string(monopod::params::choice_name(s.best_law)).c_str());
+  };
   const std::pair<const char*, int> names[3] = {{"hosm", 0}, {"unbroken", 1}, {"measured", 2}};
   for (const auto& [name, k] : names)
     std::printf("  %-9s %4ld  %-10.3g   %4ld  %.3g\n", name, acc[0][k]->survived, acc[0][k]->area_mm_m_per_s,
                 acc[1][k]->survived, acc[1][k]->area_mm_m_per_s);
+  print_rest();
   return {s, Status::ok, std::nullopt, {}};
 }
 

@@ -33,8 +33,31 @@ MONOPOD_CHOICES(HosmRigidStart, lock, foot_held)
 // takeoff_stance_effort adds laws::TakeoffSpinNull in the rebound of each landing stance (from
 // the spring's largest compression to the lift-off: no spin about the CoM when the foot leaves)
 // to the least-stance-effort flight law (docs/modeling.md, "A take-off law: no spin at lift-off").
+// When the command starts: when the robot has come to rest after the landing (the paper: "the
+// robot has come to rest within about 1 s after the second landing", then the command), found
+// by a first run without a command; or at the fixed time t_track (the paper's 2.011 s).
+MONOPOD_CHOICES(HosmTrackStart, settled, fixed)
 MONOPOD_CHOICES(HosmLandingLaw, paper, flight_zero_momentum, flight_com_over_foot, flight_stance_effort,
                 takeoff_stance_effort)
+
+// The neighbourhood of the paper's landing over which hosm-spring-failure reports each
+// variant's survival fraction (docs/modeling.md, "Survival over a neighbourhood"): a grid of
+// touchdown CoM offsets, touchdown spring coordinates and controller periods (geometric), each
+// point the whole experiment (no rigid run); a point survives when the variant is up at the
+// end of the command.
+struct HosmSurvivalParams {
+  MONOPOD_PARAMS(HosmSurvivalParams,
+    (bool, enabled, true, "", any, "run the neighbourhood (false: the survival figures are null)"),
+    (double, cx_half_width, 0.0005, "m", non_negative, "touchdown CoM offsets from -this to +this"),
+    (int, cx_steps, 5, "-", positive, "offsets in the grid"),
+    (double, q2_min, -0.0282, "m", any, "most compressed touchdown spring (the paper's printed balanced q2)"),
+    (double, q2_max, -0.022, "m", any, "least compressed touchdown spring (the failed spring's static balance)"),
+    (int, q2_steps, 3, "-", positive, "touchdown spring coordinates in the grid"),
+    (double, tick_min, 5e-4, "s", positive, "shortest controller period"),
+    (double, tick_max, 2e-3, "s", positive, "longest controller period"),
+    (int, tick_steps, 3, "-", positive, "controller periods in the grid (geometric spacing)"),
+    (int, threads, 0, "-", non_negative, "threads running the points (0: the machine's cores)"))
+};
 
 // Gamba, Leite & Featherstone, Section VI. touchdown_q2: docs/modeling.md ("HOSM scenario",
 // the touchdown reconstruction); the failure at 0.0114 s is out of reach from the rest length.
@@ -46,7 +69,13 @@ struct HosmSpringFailureParams {
     (double, touchdown_cx, 0.0, "m", any, "CoM offset from the foot's vertical at touchdown (+x)"),
     (double, failure_compression, 0.07, "m", positive, "compression at which one spring breaks"),
     (double, failure_fraction, 0.5, "-", non_negative, "stiffness and damping kept after the failure"),
-    (double, t_track, 2.011, "s", positive, "start of the command sequence (paper)"),
+    (HosmTrackStart, track_start, HosmTrackStart::settled, "", any,
+     "start of the command: when the robot has settled (the paper's reading: from rest), or at t_track"),
+    (double, t_track, 2.011, "s", positive, "start of the command with track_start = fixed (the paper's time)"),
+    (double, t_track_max, 8.0, "s", positive, "track_start = settled: the latest start (not settled by then)"),
+    (double, settle_window, 0.2, "s", positive, "settled: the rates below the thresholds, foot loaded, this long"),
+    (double, settle_rate, 0.05, "rad/s", positive, "settled: |q1'| and |q3'| below this"),
+    (double, settle_spring_rate, 0.005, "m/s", positive, "settled: the spring rate |q2'| below this"),
     (double, gap, 0.5, "s", positive, "hold after each command segment"),
     (double, long_ramp_rate, 0.5, "rad/s", positive, "rate of the long ramp 0.8 -> -0.6 rad (not printed)"),
     (double, sine_amplitude, 0.4, "rad", positive, "amplitude of the 1 Hz sine (not printed)"),
@@ -63,8 +92,8 @@ struct HosmSpringFailureParams {
     (HosmRegressor, regressor, HosmRegressor::pinned, "", any,
      "observer model: floating base with the measured ground force, or the pinned-foot model"),
     (bool, rigid, true, "", any, "also run the rigid-leg comparison of the tracking"),
-    (HosmRigidStart, rigid_start, HosmRigidStart::lock, "", any,
-     "rigid run's start from the springy state: instantaneous lock of joint 2, or with the foot held too"),
+    (HosmRigidStart, rigid_start, HosmRigidStart::foot_held, "", any,
+     "rigid run's start from the springy state: a lock of joint 2 with the foot held, or an instantaneous lock"),
     (HosmLandingLaw, landing_law, HosmLandingLaw::paper, "", any,
      "hip torque in flight: the paper's stance law throughout, or the flight foot-placement law (takeoff_: with the take-off law in each rebound)"),
     (double, landing_wn, 25.0, "rad/s", positive, "flight law: bandwidth of the foot-placement loop"),
@@ -72,6 +101,7 @@ struct HosmSpringFailureParams {
     (double, takeoff_rate, 50.0, "1/s", positive,
      "take-off law (takeoff_stance_effort): decay rate of the spin about the CoM in the rebound"),
     (double, stop_at, 0.0, "s", non_negative, "end the springy runs here (0: at the end of the command)"),
+    (HosmSurvivalParams, survival, {}, "", any, "the neighbourhood of the survival fractions"),
     (robots::SpringyDipParams<double>, robot, robots::presets::hosm(), "", any,
      "robot before the failure (thin rods, K = 2000, D = 16)"),
     (contact::CompliantParams, ground, {}, "", any, "ground contact (eq. 1-2)"))
@@ -86,20 +116,26 @@ struct HosmVariantSummary {
     (opt, fell_time_s, {}, "s", any, "when it fell (null: it stays up)"),
     (opt, spring_failure_time_s, {}, "s", any, "located spring failure (null: never compressed so far)"),
     (double, landing_max_compression_m, NAN, "m", any, "largest compression before the first lift-off"),
-    (opt, hop_liftoff_s, {}, "s", any, "first lift-off (null: no hop)"),
+    (opt, hop_liftoff_s, {}, "s", any, "first lift-off: the foot leaves the ground surface (null: no hop)"),
+    (opt, hop_force_zero_s, {}, "s", any,
+     "the ground force of the hop's stance reaches zero for good (the foot still in the contact's deformation zone)"),
     (opt, hop_touchdown_s, {}, "s", any, "touchdown that ends the hop"),
     (opt, hop_max_foot_height_m, {}, "m", any, "highest foot point in the hop"),
     (opt, hop_liftoff_Hc_Nms, {}, "N m s", any, "angular momentum about the CoM at the hop's lift-off (constant in the flight)"),
     (opt, second_landing_max_compression_m, {}, "m", any, "largest compression after the hop, before tracking"),
-    (opt, settle_time_s, {}, "s", any,
-     "at rest after the second landing, before tracking: |q1'|, |q3'| < 0.05 rad/s, |q2'| < 5 mm/s (null: never)"),
+    (double, tracking_start_s, NAN, "s", any, "start of the command in this run (track_start)"),
+    (bool, tracking_start_settled, false, "", any, "the command started because the robot had settled (false: t_track or the cap)"),
+    (opt, settled_after_second_landing_s, {}, "s", any,
+     "from the touchdown ending the hop to settled (track_start's criterion; null: not settled before the cap)"),
+    (long, flights_after_second_landing, 0, "-", any, "flights between the touchdown ending the hop and tracking"),
     (std::vector<FlightInterval>, flights, {}, "", any, "every flight interval"),
     (opt, Ks_hat_final, {}, "N/m", any, "observer's stiffness at the end (hosm variant only)"),
     (opt, Ds_hat_final, {}, "N s/m", any, "observer's damping at the end (hosm variant only)"),
     (opt, tracking_rms_vs_theory_rad, {}, "rad", any, "RMS qa - theory q_t over tracking (null: fell before)"),
     (opt, tracking_rms_vs_rigid_rad, {}, "rad", any, "RMS qa - rigid qa over tracking"),
-    (opt, Tc_min_s, {}, "s", any, "smallest Tc during tracking"),
-    (opt, Tc_max_s, {}, "s", any, "largest Tc during tracking"),
+    (opt, tracking_rms_vs_command_rad, {}, "rad", any, "RMS qa - qc over tracking (null: fell before its end)"),
+    (opt, Tc_min_s, {}, "s", any, "smallest Tc passed during tracking (a transient extreme, not the paper's reading)"),
+    (opt, Tc_max_s, {}, "s", any, "largest Tc passed during tracking"),
     (opt, flight_tau3_max_Nm, {}, "N m", any, "largest |tau3| with the foot off the ground (null: no flight)"),
     (opt, second_touchdown_qa_rad, {}, "rad", any, "qa at the touchdown that ends the hop"),
     (opt, second_touchdown_cx_m, {}, "m", any, "CoM x - foot x at the touchdown that ends the hop"),
@@ -118,14 +154,61 @@ struct HosmVariants {
     (HosmVariantSummary, measured, {}, "", any, "torque map fed the true spring force"))
 };
 
+// One hold of the command: its level, Tc at the failed robot's balanced pose there (what the
+// paper's "Tc varies between 0.1562 s at qa = -0.6 rad and 0.2507 s at qa = 0.8 rad" reads as),
+// and Tc as logged over the hold's second half (null: fell before).
+struct HosmHold {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(HosmHold,
+    (double, t_start_s, NAN, "s", any, "start of the hold"),
+    (double, qc_rad, NAN, "rad", any, "the command held"),
+    (double, Tc_balanced_s, NAN, "s", any, "Tc at the balanced pose qa = qc of the failed robot"),
+    (opt, Tc_logged_mean_s, {}, "s", any, "mean Tc logged over the hold's second half"),
+    (opt, qa_logged_mean_rad, {}, "rad", any, "mean qa over the hold's second half"))
+};
+
+// One variant's survival over the neighbourhood (null: not run).
+struct HosmSurvivalVariant {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(HosmSurvivalVariant,
+    (opt, fraction, {}, "-", any, "points at which the variant is up at the end of the command / points run"),
+    (long, survived, 0, "-", any, "points survived"),
+    (long, points, 0, "-", any, "points run"))
+};
+struct HosmSurvivalPoint {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(HosmSurvivalPoint,
+    (double, touchdown_cx_m, NAN, "m", any, "CoM offset at touchdown"),
+    (double, touchdown_q2_m, NAN, "m", any, "spring coordinate at touchdown"),
+    (double, tick_s, NAN, "s", any, "controller period"),
+    (bool, hosm_up, false, "", any, "the hosm variant is up at the end of the command"),
+    (bool, unbroken_up, false, "", any, "the unbroken variant is up at the end"),
+    (bool, measured_up, false, "", any, "the measured variant is up at the end"),
+    (opt, hosm_fell_s, {}, "s", any, "when the hosm variant fell (null: up, or an integrator fault)"),
+    (unsigned, faults, 0u, "-", any, "monopod::Fault bits of the three runs"))
+};
+struct HosmSurvival {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(HosmSurvival,
+    (HosmSurvivalVariant, hosm, {}, "", any, "the observer's estimate"),
+    (HosmSurvivalVariant, unbroken, {}, "", any, "the intact spring assumed"),
+    (HosmSurvivalVariant, measured, {}, "", any, "the true spring force"),
+    (std::vector<HosmSurvivalPoint>, points, {}, "", any, "every point of the grid and who survived it"),
+    (opt, wall_time_s, {}, "s", any, "wall time of the neighbourhood"))
+};
+
 // The figures (top level: the hosm variant, the paper's experiment).
 struct HosmSpringFailureSummary {
   using opt = std::optional<double>;
   MONOPOD_PARAMS(HosmSpringFailureSummary,
     (double, touchdown_q2_m, NAN, "m", any, "spring coordinate at touchdown (chosen)"),
     (opt, spring_failure_time_s, {}, "s", any, "located failure"),
+    (bool, spring_failure_time_fitted, true, "", any,
+     "fitted, not predicted: touchdown_q2 was chosen so that the failure falls at the paper's 0.0114 s"),
     (double, landing_max_compression_m, NAN, "m", any, "largest compression of the first landing"),
-    (opt, hop_liftoff_s, {}, "s", any, "hop lift-off"),
+    (opt, hop_liftoff_s, {}, "s", any, "hop lift-off (= liftoff_surface_s)"),
+    (opt, liftoff_force_zero_s, {}, "s", any, "hop: the ground force reaches zero for good (the paper's 0.1456 s)"),
+    (opt, liftoff_surface_s, {}, "s", any, "hop: the foot leaves the ground surface (located)"),
     (opt, hop_touchdown_s, {}, "s", any, "hop touchdown"),
     (opt, hop_max_foot_height_m, {}, "m", any, "highest foot point in the hop"),
     (opt, second_landing_max_compression_m, {}, "m", any, "largest compression after the hop"),
@@ -135,16 +218,24 @@ struct HosmSpringFailureSummary {
     (double, Ds_true, NAN, "N s/m", any, "damping after the failure"),
     (bool, fell, false, "", any, "the hosm variant fell"),
     (opt, fell_time_s, {}, "s", any, "when (null: stays up)"),
-    (opt, settle_time_s, {}, "s", any, "at rest after the second landing within (null: never)"),
+    (double, tracking_start_s, NAN, "s", any, "start of the command (track_start)"),
+    (bool, tracking_start_settled, false, "", any, "the command started because the robot had settled"),
+    (opt, settled_after_second_landing_s, {}, "s", any,
+     "from the touchdown ending the hop to settled (track_start's criterion; null: not before the cap)"),
     (std::vector<FlightInterval>, flights, {}, "", any, "every flight interval"),
+    (opt, tracking_rms_vs_command_rad, {}, "rad", any, "RMS qa - qc over tracking"),
     (opt, tracking_rms_vs_theory_rad, {}, "rad", any, "RMS springy qa - theory over tracking"),
     (opt, tracking_rms_springy_vs_rigid_rad, {}, "rad", any, "RMS springy qa - rigid qa over tracking"),
     (opt, tracking_rms_rigid_vs_theory_rad, {}, "rad", any, "RMS rigid qa - theory over tracking"),
     (opt, tracking_spring_range_m, {}, "m", any, "range of q2 during tracking"),
-    (opt, Tc_min_s, {}, "s", any, "smallest Tc during tracking"),
-    (opt, Tc_max_s, {}, "s", any, "largest Tc during tracking"),
+    (opt, Tc_min_s, {}, "s", any, "smallest Tc passed during tracking (a transient extreme)"),
+    (opt, Tc_max_s, {}, "s", any, "largest Tc passed during tracking"),
+    (opt, Tc_balanced_min_s, {}, "s", any, "smallest Tc at the balanced pose of a hold of the command (the paper's reading)"),
+    (opt, Tc_balanced_max_s, {}, "s", any, "largest Tc at the balanced pose of a hold of the command"),
+    (std::vector<HosmHold>, holds, {}, "", any, "each hold of the command: Tc at its balanced pose and as logged"),
     (opt, rigid_q2_locked_m, {}, "m", any, "the rigid robot's joint 2 (static balance of the failed spring)"),
     (HosmVariants, variants, {}, "", any, "the three spring-force variants"),
+    (HosmSurvival, survival, {}, "", any, "survival over the neighbourhood of the landing (parameter survival)"),
     (PhaseSummary, steps_rigid, {}, "", any, "rigid-leg run"),
     (std::vector<FlightInterval>, rigid_flights, {}, "", any, "every flight interval of the rigid-leg run"),
     (opt, rigid_start_foot_vy_mps, {}, "m/s", any, "the rigid robot's foot vertical speed at its start (up > 0)"),
@@ -183,9 +274,41 @@ struct HosmMapVariant {
     (double, fraction, 0.0, "-", any, "survived / cells"))
 };
 
+// Cells up at the horizon per variant for one landing law (null: the law was not mapped).
+struct HosmMapCells {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(HosmMapCells,
+    (opt, hosm, {}, "-", any, "cells up, torque map fed the HOSM estimate"),
+    (opt, unbroken, {}, "-", any, "cells up, the intact spring assumed"),
+    (opt, measured, {}, "-", any, "cells up, the true spring force"))
+};
+// One entry per landing_law choice, by its name (cells_up.<law>.<variant>).
+struct HosmMapLawCells {
+  MONOPOD_PARAMS(HosmMapLawCells,
+    (HosmMapCells, paper, {}, "", any, "the paper's law"),
+    (HosmMapCells, flight_zero_momentum, {}, "", any, "landing_law = flight_zero_momentum"),
+    (HosmMapCells, flight_com_over_foot, {}, "", any, "landing_law = flight_com_over_foot"),
+    (HosmMapCells, flight_stance_effort, {}, "", any, "landing_law = flight_stance_effort"),
+    (HosmMapCells, takeoff_stance_effort, {}, "", any, "landing_law = takeoff_stance_effort"))
+};
+// Whether a law's surviving hosm cells contain every cell the paper's law survives: 1 yes,
+// 0 no, null not mapped (superset_of_paper.<law>).
+struct HosmMapSuperset {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(HosmMapSuperset,
+    (opt, flight_zero_momentum, {}, "-", any, "1: keeps every hosm cell of the paper's law, 0: not, null: not mapped"),
+    (opt, flight_com_over_foot, {}, "-", any, "as above"),
+    (opt, flight_stance_effort, {}, "-", any, "as above"),
+    (opt, takeoff_stance_effort, {}, "-", any, "as above"))
+};
+
 struct HosmLandingMapSummary {
   using opt = std::optional<double>;
   MONOPOD_PARAMS(HosmLandingMapSummary,
+    (HosmMapLawCells, cells_up, {}, "", any, "cells up at the horizon, per law and variant"),
+    (HosmMapSuperset, superset_of_paper, {}, "", any, "hosm cells of the paper's law all kept, per law"),
+    (HosmLandingLaw, best_law, HosmLandingLaw::paper, "", any,
+     "of the laws mapped, the one with the most hosm cells among those keeping every cell of the paper's law"),
     (HosmMapVariant, hosm, {}, "", any, "torque map fed the HOSM estimate"),
     (HosmMapVariant, unbroken, {}, "", any, "torque map assumes the intact spring"),
     (HosmMapVariant, measured, {}, "", any, "torque map fed the true spring force"),

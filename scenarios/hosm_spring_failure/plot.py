@@ -17,12 +17,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 
 def read_csv(path):
-    """Columns by name, the unit dropped: the header "q2 [m]" is the key "q2"."""
+    """Columns by name, the unit dropped: the header "q2 [m]" is the key "q2"; an empty field
+    (a figure that does not apply, e.g. the observer's columns in unbroken.csv) is NaN."""
     with open(path) as f:
         rows = list(csv.DictReader(f))
     if not rows:
         return None
-    return {k.split(" [")[0]: [float(r[k]) for r in rows] for k in rows[0]}
+    return {k.split(" [")[0]: [float(r[k]) if r[k] != "" else math.nan for r in rows] for k in rows[0]}
 
 
 def shade_flights(ax, flights):
@@ -43,7 +44,7 @@ def window(log, t0, t1):
 def main(out):
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
-    t_track = s["parameters"]["t_track"]
+    t_track = s["tracking_start_s"]  # track_start = settled: when the robot came to rest
     h = read_csv(os.path.join(out, "hosm.csv"))
     flights = s["variants"]["hosm"]["flights"]
     land = window(h, 0.0, t_track)

@@ -36,6 +36,13 @@ scenarios::Outcome<scenarios::HosmSpringFailureSummary> scenarios::HosmSpringFai
   const auto r = simulate_hosm_spring_failure(o);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   auto s = summarize(r, o);
+  if (files && o.survival.enabled) {
+    std::printf("hosm-spring-failure: survival over the neighbourhood (%d x %d x %d points)...\n", o.survival.cx_steps,
+                o.survival.q2_steps, o.survival.tick_steps);
+    std::fflush(stdout);
+  }
+  s.survival = hosm_survival(o);
+  if (!files) s.survival.wall_time_s.reset();  // measured: left out of a sweep's rows
   if (files) {
     s.wall_time_s = wall;  // measured: left out of a sweep's rows, which are reproducible
     s.real_time_factor = s.simulated_s / wall;
@@ -49,28 +56,43 @@ scenarios::Outcome<scenarios::HosmSpringFailureSummary> scenarios::HosmSpringFai
   using opt = std::optional<double>;
   const auto k = [](opt v, double f) { return v ? opt(f * *v) : v; };
   const auto finite = [](double v) { return std::isfinite(v) ? opt(v) : std::nullopt; };
-  const char* fitted = "a prediction from the touchdown spring compression fitted to the failure time";
+  const char* predicted = "a prediction from the touchdown spring compression fitted to the failure time";
+  const bool settled = s.tracking_start_settled;
   std::vector<FigureRow> rows = {
       {"spring at touchdown", "(not given)", 1000 * s.touchdown_q2_m, "mm",
        "chosen: fitted to the failure time; a spring at rest cannot reach 70 mm by 0.0114 s at 5 m/s", false},
-      {"spring failure (70 mm compression)", "0.0114 s", s.spring_failure_time_s, "s", "fitted", true},
-      {"peak compression, first landing", "164 mm (also 16.7 cm)", k(finite(s.landing_max_compression_m), 1000), "mm",
-       fitted, true},
-      {"hop lift-off", "0.1456 s", s.hop_liftoff_s, "s", fitted, false},
-      {"hop touchdown", "0.7510 s", s.hop_touchdown_s, "s", fitted, false},
-      {"hop max foot height", "0.45 m", s.hop_max_foot_height_m, "m", fitted, true},
-      {"second landing compression", "62 mm", k(s.second_landing_max_compression_m, 1000), "mm", fitted, false},
-      {"at rest after the second landing within", "about 1 s", s.settle_time_s, "s",
-       "null: it bounces twice more before tracking", false},
+      {"spring failure at 70 mm (fitted)", "0.0114 s", s.spring_failure_time_s, "s",
+       "fitted: touchdown_q2 was chosen to give it (not a prediction)", true},
+      {"peak compression (not reproduced)", "164 mm (also 16.7 cm)", k(finite(s.landing_max_compression_m), 1000), "mm",
+       "not reproduced: the paper gives no touchdown state and prints two peaks; the model gives 187 mm from this "
+       "touchdown (an independent implementation: 186.6 mm)",
+       true},
+      {"hop lift-off: ground force zero", "0.1456 s", s.liftoff_force_zero_s, "s",
+       "the paper's figure: the foot unloads inside the contact's deformation zone", false},
+      {"hop lift-off: foot leaves the surface", "(0.1456 s)", s.liftoff_surface_s, "s", predicted, false},
+      {"hop touchdown", "0.7510 s", s.hop_touchdown_s, "s", predicted, false},
+      {"hop max foot height", "0.45 m", s.hop_max_foot_height_m, "m", predicted, true},
+      {"second landing compression", "62 mm", k(s.second_landing_max_compression_m, 1000), "mm", predicted, false},
+      {"at rest after 2nd landing (not reproduced)", "about 1 s", s.settled_after_second_landing_s, "s",
+       settled ? "track_start's criterion held for settle_window; the command starts there; the broken "
+                 "spring's mode decays with 0.69 s (docs/modeling.md)"
+               : "null: not settled before the command", false},
+      {"tracking starts", "2.011 s", s.tracking_start_s, "s",
+       settled ? "track_start = settled: when the robot has come to rest" : "t_track or the cap t_track_max", false},
       {"Ks_hat at the end", "near 1000 N/m", s.Ks_hat_final, "N/m", "", true},
       {"Ds_hat at the end", "(8 N s/m true)", s.Ds_hat_final, "N s/m", "", false},
-      {"Tc min during tracking", "0.1562 s (qa = -0.6)", s.Tc_min_s, "s", "", false},
-      {"Tc max during tracking", "0.2507 s (qa = 0.8)", s.Tc_max_s, "s", "", false},
+      {"Tc balanced, qa = -0.6 (not reproduced)", "0.1562 s", s.Tc_balanced_min_s, "s",
+       "not reproduced: the failed robot balanced at qa = -0.6 rad (the paper's reading) has this Tc", false},
+      {"Tc balanced, qa = 0.8", "0.2507 s", s.Tc_balanced_max_s, "s", "", false},
+      {"Tc min passed during tracking", "(not the paper's reading)", s.Tc_min_s, "s",
+       "a transient extreme in a ramp, not a balanced pose", false},
       {"spring range during tracking", "5.5 cm", k(s.tracking_spring_range_m, 100), "cm", "", false},
+      {"tracking RMS qa - qc", "(figure only)", s.tracking_rms_vs_command_rad, "rad", "", false},
       {"tracking RMS springy vs theory", "(figure only)", s.tracking_rms_vs_theory_rad, "rad", "", true},
       {"tracking RMS springy vs rigid", "\"almost the same\"", s.tracking_rms_springy_vs_rigid_rad, "rad",
-       "the lock of joint 2 at t_track launches the rigid robot (its spring still extends): a hop, then the "
-       "overshoot; docs/modeling.md",
+       o.rigid_start == HosmRigidStart::lock
+           ? "rigid_start = lock launches the rigid robot when its spring still extends; docs/modeling.md"
+           : "",
        false},
       {"rigid robot: highest qa", "(figure only)", s.rigid_qa_max_rad, "rad", "the first ramp commands 0.8 rad", false},
       {"rigid robot: foot speed at its start", "(not given)", s.rigid_start_foot_vy_mps, "m/s",
@@ -78,11 +100,21 @@ scenarios::Outcome<scenarios::HosmSpringFailureSummary> scenarios::HosmSpringFai
   };
   const auto variant = [&](const char* name, const HosmVariantSummary& v, const char* paper) {
     rows.push_back({std::string("variant ") + name + ": fell at", paper, v.fell_time_s, "s",
-                    v.fell ? "" : "null: stays up through the whole command", true});
+                    v.fell ? "" : "null: stays up through the whole command", false});
   };
   variant("hosm", s.variants.hosm, "stays up");
   variant("unbroken", s.variants.unbroken, "falls (the motivation)");
   variant("measured", s.variants.measured, "(not run)");
+  const auto survival = [&](const char* name, const HosmSurvivalVariant& v, const char* paper) {
+    rows.push_back({std::string("survival fraction, ") + name, paper, v.fraction, "-",
+                    v.fraction ? std::to_string(v.survived) + " of " + std::to_string(v.points) +
+                                     " points: CoM offset, touchdown q2, controller period (parameter survival)"
+                               : std::string("null: survival.enabled = false"),
+                    true});
+  };
+  survival("hosm", s.survival.hosm, "stays up (one point)");
+  survival("unbroken", s.survival.unbroken, "falls (one point)");
+  survival("measured", s.survival.measured, "(not run)");
   if (files)
     std::printf("  simulated %.3f s (3 variants + rigid) in %.3f s wall: %.0fx real time; %ld steps\n", s.simulated_s,
                 wall, s.simulated_s / wall, s.steps_total);

@@ -4,8 +4,8 @@
 // two parallel springs breaks the first time the compression reaches 70 mm (K, D -> 50 %), a
 // located guard with a reset of robots::PassiveFailurePlant; the balance controller (qa =
 // q1 + q3, poles -20, -20, -20, -1/Tc, zeros -20, -20) and the HOSM observer run from
-// touchdown; the robot hops, lands again, settles, and from t_track tracks the paper's
-// command sequence. The torque map's spring force comes from one of three sources
+// touchdown; the robot hops, lands again, settles, and then (track_start: from rest, or at
+// t_track) tracks the paper's command sequence. The torque map's spring force comes from one of three sources
 // (variants): the observer's estimate (hosm, the paper), the intact spring (unbroken: the
 // paper's motivation), or the true failed spring (measured). The rigid-leg robot (joint 2
 // locked at the failed spring's static balance) tracks the same command from the hosm run's
@@ -23,12 +23,16 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -95,6 +99,9 @@ struct HosmVariantRun {
   std::optional<double> fell_time_s;
   hosm_detail::X x_at_track = hosm_detail::X::Zero();
   bool reached_track = false;
+  double t_track = 0.0;        // s: the command's start in this run (track_start)
+  double t_end = 0.0;          // s: the run's planned end
+  bool track_settled = false;  // the command started because the robot had settled
 };
 
 struct HosmSpringFailureResult {
@@ -106,7 +113,7 @@ struct HosmSpringFailureResult {
   Fault rigid_faults = Fault::none;
   double rigid_simulated_s = 0.0;
   std::optional<double> q2_locked;
-  double t_end = 0.0;
+  double t_end = 0.0;  // the hosm run's
   hosm_detail::X touchdown = hosm_detail::X::Zero();
 };
 
@@ -176,13 +183,33 @@ HosmRow make_row(const Loop& l, const Robot& robot) {
   return r;
 }
 
+// track_start = settled: the first time at which every logged row of the last settle_window
+// had |q1'|, |q3'| < settle_rate, |q2'| < settle_spring_rate and the foot loaded (fy > 0).
+inline std::optional<double> settled_time(const std::vector<HosmRow>& rows, const HosmSpringFailureParams& o,
+                                          std::size_t from = 0) {
+  double quiet_since = NAN;
+  for (std::size_t i = from; i < rows.size(); ++i) {
+    const HosmRow& r = rows[i];
+    const bool quiet = std::abs(r.dq1) < o.settle_rate && std::abs(r.dq3) < o.settle_rate &&
+                       std::abs(r.dq2) < o.settle_spring_rate && r.fy > 0.0;
+    if (!quiet) {
+      quiet_since = NAN;
+      continue;
+    }
+    if (std::isnan(quiet_since)) quiet_since = r.t;
+    if (r.t - quiet_since >= o.settle_window - 1e-9) return r.t;
+  }
+  return std::nullopt;
+}
+
 inline bool fallen(const Robot& robot, const X& x) {
   const Eigen::Matrix<double, 5, 1> q = x.head<5>();
   return robot.com(q)(1) < fall_com_height || std::abs(q(2) + q(4)) > fall_qa;
 }
 
 template <SpringVariant V, class P, class Chain>
-HosmVariantRun run_variant(const HosmSpringFailureParams& o, const P& plant, const Chain& chain, double t_end) {
+HosmVariantRun run_variant(const HosmSpringFailureParams& o, const P& plant, const Chain& chain, double t_end,
+                           bool stop_when_settled = false) {
   using Integrator = integrators::ImplicitTrapezoidal<sim::state_size<P, Chain>>;
   static_assert(sim::state_size<P, Chain> == Plant::state_size, "the springy chains hold no continuous state");
   integrators::AdaptiveOptions io;
@@ -228,8 +255,16 @@ HosmVariantRun run_variant(const HosmSpringFailureParams& o, const P& plant, con
       continue;
     }
     faults |= loop.run_until(t_next, observer);
+    if (stop_when_settled) {  // the first run of track_start = settled: stop once at rest
+      const double t0 = loop.state().t - o.settle_window - 2 * chunk;
+      std::size_t from = run.rows.size();
+      while (from > 0 && run.rows[from - 1].t > t0) --from;
+      if (settled_time(run.rows, o, from)) break;
+    }
   }
   if (observer.fell) run.fell_time_s = observer.fell_t;
+  run.t_track = o.t_track;
+  run.t_end = t_end;
   run.faults = faults;
   run.steps = loop.integrator().stats();
   run.simulated_s = loop.state().t;
@@ -338,45 +373,85 @@ inline Plant hosm_plant(const HosmSpringFailureParams& o) {
 
 template <laws::HosmStep St, laws::RegressorModel Rm>
 HosmVariantRun run_hosm(const HosmSpringFailureParams& o, const Plant& plant, const laws::Schedule<double, 24>& plan,
-                        double t_end) {
+                        double t_end, bool stop_when_settled) {
   if (o.landing_law == HosmLandingLaw::paper)
-    return run_variant<SpringVariant::hosm>(o, plant, hosm_controller<St, Rm>(o, plant.model(), plan), t_end);
+    return run_variant<SpringVariant::hosm>(o, plant, hosm_controller<St, Rm>(o, plant.model(), plan), t_end,
+                                            stop_when_settled);
   if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
     const auto stage = torque_stage<laws::SpringSource::signal, true>(o, plant.model());
     return run_variant<SpringVariant::hosm>(o, phase_plant(o, plant), hosm_controller<St, Rm>(o, plant.model(), plan, stage),
-                                            t_end);
+                                            t_end, stop_when_settled);
   }
   const auto stage = torque_stage<laws::SpringSource::signal>(o, plant.model());
   return run_variant<SpringVariant::hosm>(o, PhasePlant{plant}, hosm_controller<St, Rm>(o, plant.model(), plan, stage),
-                                          t_end);
+                                          t_end, stop_when_settled);
 }
 
 // The unbroken and measured variants, with the paper's torque map or the flight law.
-inline void run_other_variants(const HosmSpringFailureParams& o, const Plant& plant,
-                               const laws::Schedule<double, 24>& plan, HosmSpringFailureResult& res) {
+template <SpringVariant V>
+HosmVariantRun run_other(const HosmSpringFailureParams& o, const Plant& plant, const laws::Schedule<double, 24>& plan,
+                         double t_end, bool stop_when_settled) {
+  static_assert(V != SpringVariant::hosm);
   const Robot& robot = plant.model();
   const laws::IcraBalanceOptions lo = law_options(o);
   const auto base = laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
                     laws::ZeroInsertion<double>{lo.zero2, lo.zero3} | laws::FixedModelEvaluation<double, Robot>{robot} |
                     laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles};
   using laws::SpringSource;
+  const auto go = [&](const auto& p, const auto& chain) {
+    return run_variant<V>(o, p, chain, t_end, stop_when_settled);
+  };
   if (o.landing_law == HosmLandingLaw::paper) {
-    res.unbroken = run_variant<SpringVariant::unbroken>(o, plant, base | torque_stage<SpringSource::model>(robot), res.t_end);
-    res.measured = run_variant<SpringVariant::measured>(
-        o, plant, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal>(robot), res.t_end);
+    if constexpr (V == SpringVariant::unbroken) return go(plant, base | torque_stage<SpringSource::model>(robot));
+    else return go(plant, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal>(robot));
   } else if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
     const PhasePlant pp = phase_plant(o, plant);
-    res.unbroken = run_variant<SpringVariant::unbroken>(o, pp, base | torque_stage<SpringSource::model, true>(o, robot),
-                                                        res.t_end);
-    res.measured = run_variant<SpringVariant::measured>(
-        o, pp, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal, true>(o, robot), res.t_end);
+    if constexpr (V == SpringVariant::unbroken) return go(pp, base | torque_stage<SpringSource::model, true>(o, robot));
+    else return go(pp, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal, true>(o, robot));
   } else {
     const PhasePlant pp{plant};
-    res.unbroken =
-        run_variant<SpringVariant::unbroken>(o, pp, base | torque_stage<SpringSource::model>(o, robot), res.t_end);
-    res.measured = run_variant<SpringVariant::measured>(
-        o, pp, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal>(o, robot), res.t_end);
+    if constexpr (V == SpringVariant::unbroken) return go(pp, base | torque_stage<SpringSource::model>(o, robot));
+    else return go(pp, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal>(o, robot));
   }
+}
+
+// One variant with the command's start of track_start: `fixed` at t_track; `settled` after a
+// first run without a command (its start beyond the cap and the preview's reach) that stops
+// when the robot has settled: the command then starts at that time (or at t_track_max), in a
+// second run from touchdown (the preview anticipates the command, so the first run's motion
+// before the start is not the second's). A first run that ended (fell) before the preview
+// could see the command at the cap, and before the second run's end, is the second run already.
+template <class RunOne>
+HosmVariantRun with_track_start(const HosmSpringFailureParams& o, RunOne&& run_one) {
+  const auto end_of = [&](const HosmSpringFailureParams& p, const laws::Schedule<double, 24>& plan) {
+    return p.stop_at > 0.0 ? std::min(p.stop_at, plan.t_end()) : plan.t_end();
+  };
+  if (o.track_start == HosmTrackStart::fixed) {
+    const auto plan = hosm_tracking(o);
+    return run_one(o, plan, end_of(o, plan), false);
+  }
+  const double reach = window * o.tick;  // the preview sees the command this far ahead
+  auto first = o;
+  first.t_track = o.t_track_max + reach + 1.0;
+  const auto plan1 = hosm_tracking(first);
+  const double t_cap = o.stop_at > 0.0 ? std::min(o.stop_at + reach, o.t_track_max) : o.t_track_max;
+  HosmVariantRun r1 = run_one(first, plan1, t_cap, true);
+  const auto t_settled = settled_time(r1.rows, o);
+  auto second = o;
+  second.t_track = t_settled ? *t_settled : o.t_track_max;
+  const auto plan = hosm_tracking(second);
+  const double t_end = end_of(second, plan);
+  // reused only when it ended (fell, or a fault) within the second run's span: a first run
+  // that fell after stop_at would report a fall the second run does not reach
+  if (!t_settled && r1.simulated_s < second.t_track - reach && r1.simulated_s <= t_end + 1e-9 &&
+      (r1.fell_time_s || any(r1.faults))) {
+    r1.t_track = second.t_track;
+    r1.t_end = t_end;
+    return r1;
+  }
+  HosmVariantRun r = run_one(second, plan, t_end, false);
+  r.track_settled = t_settled.has_value();
+  return r;
 }
 
 }  // namespace hosm_detail
@@ -389,9 +464,7 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
   auto failed_params = o.robot;
   failed_params.K *= o.failure_fraction;
   failed_params.D *= o.failure_fraction;
-  const auto plan = hosm_tracking(o);
   HosmSpringFailureResult res;
-  res.t_end = o.stop_at > 0.0 ? std::min(o.stop_at, plan.t_end()) : plan.t_end();
   res.touchdown = hosm_touchdown(robot, o);
 
   const laws::IcraBalanceOptions lo = law_options(o);
@@ -399,16 +472,28 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
   using laws::RegressorModel;
   const bool imp = o.observer_step == HosmObserverStep::implicit;
   const bool flo = o.regressor == HosmRegressor::floating;
-  res.hosm = imp ? (flo ? run_hosm<HosmStep::implicit, RegressorModel::floating>(o, plant, plan, res.t_end)
-                        : run_hosm<HosmStep::implicit, RegressorModel::pinned>(o, plant, plan, res.t_end))
-                 : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(o, plant, plan, res.t_end)
-                        : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(o, plant, plan, res.t_end));
-  run_other_variants(o, plant, plan, res);
+  res.hosm = with_track_start(o, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, bool stop) {
+    return imp ? (flo ? run_hosm<HosmStep::implicit, RegressorModel::floating>(p, plant, plan, t_end, stop)
+                      : run_hosm<HosmStep::implicit, RegressorModel::pinned>(p, plant, plan, t_end, stop))
+               : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(p, plant, plan, t_end, stop)
+                      : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(p, plant, plan, t_end, stop));
+  });
+  res.unbroken = with_track_start(o, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, bool stop) {
+    return run_other<SpringVariant::unbroken>(p, plant, plan, t_end, stop);
+  });
+  res.measured = with_track_start(o, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, bool stop) {
+    return run_other<SpringVariant::measured>(p, plant, plan, t_end, stop);
+  });
+  res.t_end = res.hosm.t_end;
+  // the rigid run tracks the hosm run's command, from its start
+  auto oh = o;
+  oh.t_track = res.hosm.t_track;
+  const auto plan = hosm_tracking(oh);
 
   // ---- rigid leg from the hosm run's state at t_track: joint 2 locked at the static balance
   // of the failed spring (qa = 0), the velocities of an instantaneous lock (the momenta
   // conjugate to x, y, q1, q3 kept), as in the springy-leg scenario.
-  if (o.rigid && res.hosm.reached_track && o.failure_fraction > 0.0 && res.t_end > o.t_track) {
+  if (o.rigid && res.hosm.reached_track && o.failure_fraction > 0.0 && res.t_end > oh.t_track) {
     res.q2_locked = o.failure_fraction > 0.0
                         ? robots::balance_point(Robot{failed_params}, 0.0, robots::Angle::absolute).q(1)
                         : std::optional<double>{};
@@ -432,8 +517,8 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
     io.atol = o.atol;
     sim::ClosedLoop rl{rigid_plant, rigid_ctrl, integrators::ImplicitTrapezoidal<10>{io},
                        {o.tick, sim::ControllerEvaluation::continuous, 1}};
-    rl.reset(o.t_track, xr);
-    res.rigid.reserve(static_cast<std::size_t>((res.t_end - o.t_track) / o.tick) + 8);
+    rl.reset(oh.t_track, xr);
+    res.rigid.reserve(static_cast<std::size_t>((res.t_end - oh.t_track) / o.tick) + 8);
     const auto rec = [&](const auto& l) {
       const auto& b = l.bus();
       const bool fresh = res.rigid.empty() || l.state().t > res.rigid.back().t;
@@ -454,7 +539,7 @@ inline HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFail
     rec(rl);
     res.rigid_faults = rl.run_until(res.t_end, robs);
     res.rigid_steps = rl.integrator().stats();
-    res.rigid_simulated_s = rl.state().t - o.t_track;
+    res.rigid_simulated_s = rl.state().t - oh.t_track;
   }
   return res;
 }
@@ -497,9 +582,9 @@ inline HosmVariantSummary summarize_variant(const HosmVariantRun& run, const Hos
     for (const auto& f : s.flights)
       if (r.t > f.liftoff_s && (!f.touchdown_s || r.t < *f.touchdown_s))
         s.flight_tau3_max_Nm = std::max(s.flight_tau3_max_Nm.value_or(0.0), std::abs(r.tau3));
-  const double t_first_lift = s.flights.empty() ? o.t_track : s.flights.front().liftoff_s;
+  const double t_first_lift = s.flights.empty() ? run.t_track : s.flights.front().liftoff_s;
   std::optional<double> t_second;
-  if (!s.flights.empty() && s.flights.front().liftoff_s < o.t_track) {
+  if (!s.flights.empty() && s.flights.front().liftoff_s < run.t_track) {
     s.hop_liftoff_s = s.flights.front().liftoff_s;
     s.hop_touchdown_s = s.flights.front().touchdown_s;
     s.hop_max_foot_height_m = s.flights.front().max_foot_height_m;
@@ -516,7 +601,7 @@ inline HosmVariantSummary summarize_variant(const HosmVariantRun& run, const Hos
   double q2min = 0.0, qamin = 0.0, qamax = 0.0;
   std::optional<double> q2min2;
   for (const auto& r : R) {
-    if (r.t >= o.t_track) break;
+    if (r.t >= run.t_track) break;
     if (r.t <= t_first_lift) q2min = std::min(q2min, r.q2);
     if (t_second && r.t >= *t_second) q2min2 = std::min(q2min2.value_or(0.0), r.q2);
     qamin = std::min(qamin, r.qa);
@@ -526,15 +611,27 @@ inline HosmVariantSummary summarize_variant(const HosmVariantRun& run, const Hos
   if (q2min2) s.second_landing_max_compression_m = -*q2min2;
   s.qa_min_landing_rad = qamin;
   s.qa_max_landing_rad = qamax;
-  // Settling after the second landing: the last row before t_track with a rate above the
-  // springy-leg criterion; null if it is still moving 50 ms before tracking, or fell.
-  if (t_second && run.reached_track) {
-    double last_moving = *t_second;
-    for (const auto& r : R) {
-      if (r.t < *t_second || r.t >= o.t_track) continue;
-      if (std::abs(r.dq1) > 0.05 || std::abs(r.dq3) > 0.05 || std::abs(r.dq2) > 0.005) last_moving = r.t;
+  s.tracking_start_s = run.t_track;
+  s.tracking_start_settled = run.track_settled;
+  if (t_second && run.track_settled && run.t_track > *t_second) s.settled_after_second_landing_s = run.t_track - *t_second;
+  if (t_second)
+    for (const auto& f : s.flights)
+      if (f.liftoff_s > *t_second && f.liftoff_s < run.t_track) ++s.flights_after_second_landing;
+  // The hop's ground force reaching zero: the foot unloads inside the contact's deformation
+  // zone (the normal force sqrt(d)(Kn d + Dn d') is clamped at 0 once the depth recovers faster
+  // than it can push) before it leaves the surface (the located lift-off). Found on the logged
+  // ticks: k is the first tick of the unloaded stretch that ends at the lift-off; the zero lies
+  // in (t[k-1], t[k]]: the loaded side's slope over the two ticks before, extrapolated to zero
+  // (the force is clamped, so the unloaded tick gives no slope), within that tick.
+  if (s.hop_liftoff_s) {
+    std::size_t k = 0;
+    while (k < R.size() && R[k].t < *s.hop_liftoff_s) ++k;
+    while (k > 0 && R[k - 1].fy <= 0.0) --k;
+    if (k >= 2 && k < R.size()) {
+      const HosmRow &a = R[k - 1], &a0 = R[k - 2], &b = R[k];
+      const double slope = (a.fy - a0.fy) / (a.t - a0.t);
+      s.hop_force_zero_s = slope < 0.0 ? std::min(b.t, a.t - a.fy / slope) : b.t;
     }
-    if (last_moving < o.t_track - 0.05) s.settle_time_s = last_moving - *t_second;
   }
   if (!R.empty() && !std::isnan(R.back().Ks_hat)) {
     s.Ks_hat_final = R.back().Ks_hat;
@@ -544,9 +641,14 @@ inline HosmVariantSummary summarize_variant(const HosmVariantRun& run, const Hos
   if (run.reached_track && !s.fell) {
     double tcmin = 1e9, tcmax = -1e9;
     for (const auto& r : R)
-      if (r.t >= o.t_track) tcmin = std::min(tcmin, r.tc), tcmax = std::max(tcmax, r.tc);
+      if (r.t >= run.t_track) tcmin = std::min(tcmin, r.tc), tcmax = std::max(tcmax, r.tc);
     s.Tc_min_s = tcmin;
     s.Tc_max_s = tcmax;
+    double ec = 0;
+    std::size_t mc = 0;
+    for (const auto& r : R)
+      if (r.t >= run.t_track) ec += (r.qa - r.qc) * (r.qa - r.qc), ++mc;
+    if (mc > 0 && run.simulated_s >= run.t_end - 1e-9) s.tracking_rms_vs_command_rad = std::sqrt(ec / mc);
     if (rigid != nullptr && !rigid->empty()) {
       double et = 0, er = 0;
       std::size_t m = 0;
@@ -581,6 +683,8 @@ inline HosmSpringFailureSummary summarize(const HosmSpringFailureResult& res, co
   s.spring_failure_time_s = h.spring_failure_time_s;
   s.landing_max_compression_m = h.landing_max_compression_m;
   s.hop_liftoff_s = h.hop_liftoff_s;
+  s.liftoff_surface_s = h.hop_liftoff_s;
+  s.liftoff_force_zero_s = h.hop_force_zero_s;
   s.hop_touchdown_s = h.hop_touchdown_s;
   s.hop_max_foot_height_m = h.hop_max_foot_height_m;
   s.second_landing_max_compression_m = h.second_landing_max_compression_m;
@@ -590,12 +694,46 @@ inline HosmSpringFailureSummary summarize(const HosmSpringFailureResult& res, co
   s.Ds_true = o.robot.D * o.failure_fraction;
   s.fell = h.fell;
   s.fell_time_s = h.fell_time_s;
-  s.settle_time_s = h.settle_time_s;
+  s.tracking_start_s = h.tracking_start_s;
+  s.tracking_start_settled = h.tracking_start_settled;
+  s.settled_after_second_landing_s = h.settled_after_second_landing_s;
+  s.tracking_rms_vs_command_rad = h.tracking_rms_vs_command_rad;
   s.flights = h.flights;
   s.tracking_rms_vs_theory_rad = h.tracking_rms_vs_theory_rad;
   s.tracking_rms_springy_vs_rigid_rad = h.tracking_rms_vs_rigid_rad;
   s.Tc_min_s = h.Tc_min_s;
   s.Tc_max_s = h.Tc_max_s;
+  // Tc at the balanced pose of each hold of the command (the failed robot: the spring holding
+  // the load at qa = qc), beside Tc as logged over the hold's second half.
+  if (o.failure_fraction > 0.0) {
+    auto oh = o;
+    oh.t_track = res.hosm.t_track;
+    const auto plan = hosm_tracking(oh);
+    auto failed = o.robot;
+    failed.K *= o.failure_fraction;
+    failed.D *= o.failure_fraction;
+    const hosm_detail::Robot robot_failed{failed};
+    for (int i = 0; i < plan.size(); ++i) {
+      const auto& g = plan.segments()[static_cast<std::size_t>(i)];
+      if (g.kind != laws::SegmentKind::hold) continue;
+      HosmHold hold;
+      hold.t_start_s = g.t_start;
+      hold.qc_rad = g.q_start;
+      hold.Tc_balanced_s = robots::balance_point(robot_failed, g.q_start, robots::Angle::absolute).Tc;
+      double tc = 0, qa = 0;
+      std::size_t m = 0;
+      for (const auto& r : res.hosm.rows)
+        if (r.t >= g.t_start + 0.5 * g.duration && r.t <= g.t_start + g.duration) tc += r.tc, qa += r.qa, ++m;
+      const bool covered = !res.hosm.rows.empty() && res.hosm.rows.back().t >= g.t_start + g.duration - o.tick;
+      if (m > 0 && covered) {
+        hold.Tc_logged_mean_s = tc / m;
+        hold.qa_logged_mean_rad = qa / m;
+      }
+      s.Tc_balanced_min_s = std::min(s.Tc_balanced_min_s.value_or(hold.Tc_balanced_s), hold.Tc_balanced_s);
+      s.Tc_balanced_max_s = std::max(s.Tc_balanced_max_s.value_or(hold.Tc_balanced_s), hold.Tc_balanced_s);
+      s.holds.push_back(hold);
+    }
+  }
   if (!res.rigid.empty()) {
     double e = 0;
     for (const auto& g : res.rigid) e += (g.qa - g.q_t) * (g.qa - g.q_t);
@@ -618,7 +756,7 @@ inline HosmSpringFailureSummary summarize(const HosmSpringFailureResult& res, co
   if (res.hosm.reached_track && !h.fell) {
     double lo = 1e9, hi = -1e9;
     for (const auto& r : res.hosm.rows)
-      if (r.t >= o.t_track) lo = std::min(lo, r.q2), hi = std::max(hi, r.q2);
+      if (r.t >= res.hosm.t_track) lo = std::min(lo, r.q2), hi = std::max(hi, r.q2);
     s.tracking_spring_range_m = hi - lo;
   }
   s.steps_rigid = PhaseSummary{res.rigid_steps.accepted, res.rigid_steps.rejected, res.rigid_steps.rhs_evals,
@@ -629,6 +767,77 @@ inline HosmSpringFailureSummary summarize(const HosmSpringFailureResult& res, co
   s.simulated_s = res.hosm.simulated_s + res.unbroken.simulated_s + res.measured.simulated_s + res.rigid_simulated_s;
   s.faults = static_cast<unsigned>(res.hosm.faults | res.unbroken.faults | res.measured.faults | res.rigid_faults);
   return s;
+}
+
+// Survival over the neighbourhood of the paper's landing (HosmSurvivalParams): every point of
+// the grid touchdown_cx x touchdown_q2 x tick runs the whole experiment without the rigid run,
+// on `threads` threads (each point is independent and deterministic: the result does not
+// depend on the thread count). Null fractions when survival.enabled is false.
+inline HosmSurvival hosm_survival(const HosmSpringFailureParams& o) {
+  HosmSurvival out;
+  const auto& n = o.survival;
+  if (!n.enabled) return out;
+  const auto lin = [](double lo, double hi, int k, int i) { return k == 1 ? lo : lo + (hi - lo) * i / (k - 1); };
+  const auto geo = [](double lo, double hi, int k, int i) {
+    return k == 1 ? lo : lo * std::pow(hi / lo, static_cast<double>(i) / (k - 1));
+  };
+  for (int c = 0; c < n.cx_steps; ++c)
+    for (int q = 0; q < n.q2_steps; ++q)
+      for (int k = 0; k < n.tick_steps; ++k) {
+        HosmSurvivalPoint p;
+        p.touchdown_cx_m = n.cx_steps == 1 ? 0.0 : lin(-n.cx_half_width, n.cx_half_width, n.cx_steps, c);
+        p.touchdown_q2_m = lin(n.q2_min, n.q2_max, n.q2_steps, q);
+        p.tick_s = geo(n.tick_min, n.tick_max, n.tick_steps, k);
+        out.points.push_back(p);
+      }
+  const auto run_point = [&](HosmSurvivalPoint& p) {
+    auto op = o;
+    op.touchdown_cx = p.touchdown_cx_m;
+    op.touchdown_q2 = p.touchdown_q2_m;
+    op.tick = p.tick_s;
+    op.rigid = false;
+    op.survival.enabled = false;
+    const auto r = simulate_hosm_spring_failure(op);
+    const auto up = [](const HosmVariantRun& v) {
+      return !v.fell_time_s && !any(v.faults) && v.simulated_s >= v.t_end - 1e-9;
+    };
+    p.hosm_up = up(r.hosm);
+    p.unbroken_up = up(r.unbroken);
+    p.measured_up = up(r.measured);
+    p.hosm_fell_s = r.hosm.fell_time_s;
+    p.faults = static_cast<unsigned>(r.hosm.faults | r.unbroken.faults | r.measured.faults);
+  };
+  const auto wall0 = std::chrono::steady_clock::now();
+  unsigned threads = n.threads > 0 ? static_cast<unsigned>(n.threads) : std::max(1u, std::thread::hardware_concurrency());
+  threads = std::min<unsigned>(threads, static_cast<unsigned>(out.points.size()));
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(threads);
+  const auto worker = [&](unsigned w) {
+    try {
+      for (std::size_t i = next++; i < out.points.size(); i = next++) run_point(out.points[i]);
+    } catch (...) {
+      errors[w] = std::current_exception();
+      next = out.points.size();  // the others stop at their next point
+    }
+  };
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker, t);
+  worker(0);
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  HosmSurvivalVariant* v[3] = {&out.hosm, &out.unbroken, &out.measured};
+  for (const auto& p : out.points) {
+    const bool up[3] = {p.hosm_up, p.unbroken_up, p.measured_up};
+    for (int k = 0; k < 3; ++k) {
+      ++v[k]->points;
+      v[k]->survived += up[k] ? 1 : 0;
+    }
+  }
+  for (auto* x : v)
+    if (x->points > 0) x->fraction = static_cast<double>(x->survived) / static_cast<double>(x->points);
+  return out;
 }
 
 // CSV of one springy run / of the rigid run (after the simulation).
@@ -642,7 +851,9 @@ inline void write_hosm_csv(const HosmVariantRun& run, const std::string& path) {
     f << r.t << ',' << r.qc << ',' << r.q1 << ',' << r.q2 << ',' << r.q3 << ',' << r.dq1 << ',' << r.dq2 << ','
       << r.dq3 << ',' << r.foot_x << ',' << r.foot_y << ',' << r.fx << ',' << r.fy << ',' << r.L << ',' << r.Ld
       << ',' << r.Ldd << ',' << r.qa << ',' << r.tc << ',' << r.tau3 << ',' << r.tau_s_used << ',' << r.tau_s_true
-      << ',' << r.Ks_hat << ',' << r.Ds_hat << ',' << r.e << ',' << r.scale << '\n';
+      // the observer's columns are empty in the variants without one (sim::CsvField)
+      << ',' << sim::CsvField{r.Ks_hat} << ',' << sim::CsvField{r.Ds_hat} << ',' << sim::CsvField{r.e} << ','
+      << r.scale << '\n';
 }
 inline void write_rigid_csv(const std::vector<RigidRow>& rows, const std::string& path) {
   std::ofstream f(path);

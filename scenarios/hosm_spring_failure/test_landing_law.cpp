@@ -18,6 +18,7 @@ using namespace monopod;
 TEST_CASE("hosm-spring-failure: landing_law = paper is the paper's experiment, unchanged") {
   scenarios::HosmSpringFailureParams o;
   CHECK(o.landing_law == scenarios::HosmLandingLaw::paper);
+  o.track_start = scenarios::HosmTrackStart::fixed;  // the figures were measured with the command at 2.011 s
   o.rigid = false;
   o.stop_at = 2.0;
   const auto r = scenarios::simulate_hosm_spring_failure(o);

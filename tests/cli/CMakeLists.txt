@@ -57,9 +57,9 @@ monopod_cli_test(balance_point_json 0 "\"Tc\": 0.257" balance-point springy-dip 
 # The paper scenario through the CLI, as a user runs it (label scenario).
 monopod_cli_test(run_springy_leg 0 "Tc min during tracking +0.2112 s +0.21" run springy-leg --out ${out}/springy-leg)
 set_tests_properties(cli:run_springy_leg PROPERTIES LABELS scenario)
-monopod_cli_test(run_hosm_spring_failure 0 "spring failure \\(70 mm compression\\) +0.0114 s +0.0114" run hosm-spring-failure --out ${out}/hosm-spring-failure)
+monopod_cli_test(run_hosm_spring_failure 0 "spring failure at 70 mm \\(fitted\\) +0.0114 s +0.0114.*survival fraction, hosm +stays up \\(one point\\) +0\\.[0-9]" run hosm-spring-failure --out ${out}/hosm-spring-failure)
 set_tests_properties(cli:run_hosm_spring_failure PROPERTIES LABELS scenario)
-monopod_cli_test(run_hosm_landing_map 0 "cells up at t = 2 s \\(of 3\\)" run hosm-landing-map --out ${out}/hosm-landing-map --set cx_steps=3 --set speed_steps=1 --set speed_min=5 --set speed_max=5)
+monopod_cli_test(run_hosm_landing_map 0 "cells up at t = 2 s \\(of 3\\).*\n  hosm +1 +0 +1 +0\n.*kept by landing_law: all; best_law = paper" run hosm-landing-map --out ${out}/hosm-landing-map --set cx_steps=3 --set speed_steps=1 --set speed_min=5 --set speed_max=5)
 set_tests_properties(cli:run_hosm_landing_map PROPERTIES LABELS scenario)
 foreach(scenario damped-oscillator springy-leg hosm-spring-failure)
   file(MAKE_DIRECTORY ${out}/round-trip-${scenario})

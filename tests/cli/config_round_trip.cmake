@@ -1,5 +1,5 @@
 # `monopod run S --print-config > a.toml; monopod run S --config a.toml` gives the same
-# summary.json as a run on the defaults, wall-time figures aside.
+# summary.json as a run on the defaults, wall-time figures (top level, survival) aside.
 execute_process(COMMAND ${CLI} run ${SCENARIO} --print-config OUTPUT_FILE ${OUT}/a.toml RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "--print-config failed (${rc})")
@@ -18,6 +18,8 @@ foreach(run defaults config)
   foreach(key wall_time_s real_time_factor)
     string(JSON json_${run} ERROR_VARIABLE ignored REMOVE "${json_${run}}" ${key})
   endforeach()
+  # hosm-spring-failure's survival neighbourhood times itself too
+  string(JSON json_${run} ERROR_VARIABLE ignored REMOVE "${json_${run}}" survival wall_time_s)
   string(JSON status GET "${json_${run}}" status)
   if(NOT status STREQUAL "ok")
     message(FATAL_ERROR "run ${run}: status ${status}")

@@ -1,6 +1,6 @@
 # Determinism: every scenario `monopod list` shows, run twice, writes byte-identical files
-# (every CSV log, events, summary.json), and every CSV's header names each column with its
-# unit ("q2 [m]", "mode [-]"). The only figures allowed to differ are the wall
+# (every CSV log, events, summary.json), every CSV's header names each column with its
+# unit ("q2 [m]", "mode [-]"), and no CSV field is nan or inf (not applicable: empty). The only figures allowed to differ are the wall
 # clock's: summary fields named wall_time_s and real_time_factor, and frank-step-length's
 # planner_time_*_us (measured, not computed), removed before comparing, and files named
 # *_times.csv (frank-step-length's planner_times.csv: measured CPU times), not compared. -DCLI=<monopod> -DOUT=<scratch dir>
@@ -48,6 +48,10 @@ foreach(s IN LISTS scenarios)
           message(FATAL_ERROR "determinism: ${s}/${f}: column '${c}' has no unit, should read 'NAME [UNIT]'")
         endif()
       endforeach()
+      # a figure that does not apply is an empty field, never nan or inf (sim::CsvField)
+      if(ta MATCHES "(^|[,\n])[-+]?([nN][aA][nN]|[iI][nN][fF]([iI][nN][iI][tT][yY])?)([,\n]|$)")
+        message(FATAL_ERROR "determinism: ${s}/${f} holds a field '${CMAKE_MATCH_0}': write an empty field for a figure that does not apply")
+      endif()
     endif()
   endforeach()
   list(LENGTH files n)

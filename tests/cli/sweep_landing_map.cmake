@@ -12,7 +12,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "hosm-landing-map failed (${rc}): ${o}${e}")
 endif()
 execute_process(COMMAND ${CLI} sweep hosm-spring-failure --grid touchdown_speed=4:5:2 --grid touchdown_cx=-0.005:0.005:3
-                        --set stop_at=2 --set rigid=false --quiet --out ${OUT}/sweep
+                        --set stop_at=2 --set rigid=false --set survival.enabled=false --quiet --out ${OUT}/sweep
                 RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "sweep failed (${rc}): ${o}${e}")
