@@ -3,8 +3,10 @@
 // rename keeps the components.
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -57,5 +59,26 @@ TEST_CASE("the header is the first line of write_csv") {
   std::getline(in, row);
   CHECK(header == "t [s],q1 [rad],q3 [rad]");
   CHECK(row == "0.5,0.1,-0.2");
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("a number that does not apply is an empty CSV field, never nan or inf") {
+  std::ostringstream out;
+  out.precision(4);
+  out << sim::CsvField{1.23456} << ',' << sim::CsvField{NAN} << ',' << sim::CsvField{-INFINITY} << ','
+      << sim::CsvField{0.0};
+  CHECK(out.str() == "1.235,,,0");
+  sim::Logger<sig::t, sig::dip_q<2>> log{2};
+  bus<double, sig::t, sig::dip_q<2>> b;
+  get<sig::t>(b) = 0.5;
+  get<sig::q<2>>(b) << NAN, -0.2;
+  log.record(b);
+  const auto path = std::filesystem::temp_directory_path() / "monopod_csv_field.csv";
+  log.write_csv(path.string());
+  std::ifstream in(path);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  CHECK(row == "0.5,,-0.2");
   std::filesystem::remove(path);
 }
