@@ -4,36 +4,6 @@
 
 namespace monopod::scenarios {
 
-namespace hosm_detail {
-// The unbroken and measured variants, with the paper's torque map or the flight law.
-void run_other_variants(const HosmSpringFailureParams& o, const Plant& plant,
-                        const laws::Schedule<double, 24>& plan, HosmSpringFailureResult& res) {
-  const Robot& robot = plant.model();
-  const laws::IcraBalanceOptions lo = law_options(o);
-  const auto base = laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
-                    laws::ZeroInsertion<double>{lo.zero2, lo.zero3} | laws::FixedModelEvaluation<double, Robot>{robot} |
-                    laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles};
-  using laws::SpringSource;
-  if (o.landing_law == HosmLandingLaw::paper) {
-    res.unbroken = run_variant<SpringVariant::unbroken>(o, plant, base | torque_stage<SpringSource::model>(robot), res.t_end);
-    res.measured = run_variant<SpringVariant::measured>(
-        o, plant, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal>(robot), res.t_end);
-  } else if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
-    const PhasePlant pp = phase_plant(o, plant);
-    res.unbroken = run_variant<SpringVariant::unbroken>(o, pp, base | torque_stage<SpringSource::model, true>(o, robot),
-                                                        res.t_end);
-    res.measured = run_variant<SpringVariant::measured>(
-        o, pp, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal, true>(o, robot), res.t_end);
-  } else {
-    const PhasePlant pp{plant};
-    res.unbroken =
-        run_variant<SpringVariant::unbroken>(o, pp, base | torque_stage<SpringSource::model>(o, robot), res.t_end);
-    res.measured = run_variant<SpringVariant::measured>(
-        o, pp, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal>(o, robot), res.t_end);
-  }
-}
-}  // namespace hosm_detail
-
 HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailureParams& o) {
   using namespace hosm_detail;
   const Robot robot{o.robot};
@@ -42,9 +12,7 @@ HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailurePara
   auto failed_params = o.robot;
   failed_params.K *= o.failure_fraction;
   failed_params.D *= o.failure_fraction;
-  const auto plan = hosm_tracking(o);
   HosmSpringFailureResult res;
-  res.t_end = o.stop_at > 0.0 ? std::min(o.stop_at, plan.t_end()) : plan.t_end();
   res.touchdown = hosm_touchdown(robot, o);
 
   const laws::IcraBalanceOptions lo = law_options(o);
@@ -52,16 +20,28 @@ HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailurePara
   using laws::RegressorModel;
   const bool imp = o.observer_step == HosmObserverStep::implicit;
   const bool flo = o.regressor == HosmRegressor::floating;
-  res.hosm = imp ? (flo ? run_hosm<HosmStep::implicit, RegressorModel::floating>(o, plant, plan, res.t_end)
-                        : run_hosm<HosmStep::implicit, RegressorModel::pinned>(o, plant, plan, res.t_end))
-                 : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(o, plant, plan, res.t_end)
-                        : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(o, plant, plan, res.t_end));
-  run_other_variants(o, plant, plan, res);
+  res.hosm = with_track_start(o, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, bool stop) {
+    return imp ? (flo ? run_hosm<HosmStep::implicit, RegressorModel::floating>(p, plant, plan, t_end, stop)
+                      : run_hosm<HosmStep::implicit, RegressorModel::pinned>(p, plant, plan, t_end, stop))
+               : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(p, plant, plan, t_end, stop)
+                      : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(p, plant, plan, t_end, stop));
+  });
+  res.unbroken = with_track_start(o, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, bool stop) {
+    return run_other<SpringVariant::unbroken>(p, plant, plan, t_end, stop);
+  });
+  res.measured = with_track_start(o, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, bool stop) {
+    return run_other<SpringVariant::measured>(p, plant, plan, t_end, stop);
+  });
+  res.t_end = res.hosm.t_end;
+  // the rigid run tracks the hosm run's command, from its start
+  auto oh = o;
+  oh.t_track = res.hosm.t_track;
+  const auto plan = hosm_tracking(oh);
 
   // ---- rigid leg from the hosm run's state at t_track: joint 2 locked at the static balance
   // of the failed spring (qa = 0), the velocities of an instantaneous lock (the momenta
   // conjugate to x, y, q1, q3 kept), as in the springy-leg scenario.
-  if (o.rigid && res.hosm.reached_track && o.failure_fraction > 0.0 && res.t_end > o.t_track) {
+  if (o.rigid && res.hosm.reached_track && o.failure_fraction > 0.0 && res.t_end > oh.t_track) {
     res.q2_locked = o.failure_fraction > 0.0
                         ? robots::balance_point(Robot{failed_params}, 0.0, robots::Angle::absolute).q(1)
                         : std::optional<double>{};
@@ -85,8 +65,8 @@ HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailurePara
     io.atol = o.atol;
     sim::ClosedLoop rl{rigid_plant, rigid_ctrl, integrators::ImplicitTrapezoidal<10>{io},
                        {o.tick, sim::ControllerEvaluation::continuous, 1}};
-    rl.reset(o.t_track, xr);
-    res.rigid.reserve(static_cast<std::size_t>((res.t_end - o.t_track) / o.tick) + 8);
+    rl.reset(oh.t_track, xr);
+    res.rigid.reserve(static_cast<std::size_t>((res.t_end - oh.t_track) / o.tick) + 8);
     const auto rec = [&](const auto& l) {
       const auto& b = l.bus();
       const bool fresh = res.rigid.empty() || l.state().t > res.rigid.back().t;
@@ -107,7 +87,7 @@ HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailurePara
     rec(rl);
     res.rigid_faults = rl.run_until(res.t_end, robs);
     res.rigid_steps = rl.integrator().stats();
-    res.rigid_simulated_s = rl.state().t - o.t_track;
+    res.rigid_simulated_s = rl.state().t - oh.t_track;
   }
   return res;
 }
