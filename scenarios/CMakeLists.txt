@@ -22,6 +22,9 @@ foreach(src IN LISTS scenario_simulations)
   target_include_directories(monopod_scenario_${dir} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(monopod_scenario_${dir} PUBLIC monopod::monopod PRIVATE monopod_warnings)
   target_link_libraries(monopod_scenarios PUBLIC monopod_scenario_${dir})
+  if(MONOPOD_PYTHON)  # linked into the Python module, a shared object
+    set_target_properties(monopod_scenario_${dir} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  endif()
 endforeach()
 
 # The figure scripts, as `monopod run` finds them (apps/monopod/report.hpp): NAME.py (from

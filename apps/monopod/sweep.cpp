@@ -67,7 +67,8 @@ void flatten(const nlohmann::ordered_json& j, const std::string& prefix, std::ve
     else if (v.is_array()) continue;
     else if (v.is_null()) out.emplace_back(name, "");
     else if (v.is_string()) out.emplace_back(name, v.get<std::string>());
-    else if (v.is_number_float()) out.emplace_back(name, params::format_number(v.get<double>()));
+    else if (v.is_number_float())  // a figure that did not happen (NaN, null in summary.json): empty
+      out.emplace_back(name, std::isfinite(v.get<double>()) ? params::format_number(v.get<double>()) : std::string());
     else out.emplace_back(name, v.dump());
   }
 }

@@ -4,6 +4,7 @@ Environment (tests/python/CMakeLists.txt sets it): PYTHONPATH holds build/python
 MONOPOD_CLI is the `monopod` binary of the same build.
 """
 import csv
+import re
 import glob
 import json
 import os
@@ -160,6 +161,8 @@ def test_sweep_rows_equal_monopod_sweep(tmp_path):
     with open(tmp_path / "runs.csv") as f:
         text = f.read()
     assert "\n".join([",".join(s.columns)] + s.lines) + "\n" == text  # byte for byte
+    # figures of failed runs that did not happen are empty fields, never nan or inf
+    assert not re.search(r"(^|,)-?(nan|inf)(,|$)", text, re.M | re.I)
     with open(tmp_path / "runs.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     assert len(s) == len(rows) == 24
@@ -169,7 +172,10 @@ def test_sweep_rows_equal_monopod_sweep(tmp_path):
         np.testing.assert_array_equal(s[name], np.array([float(v) if v else np.nan for v in column]))
     counts = s.counts()
     assert counts["survived"] > 0 and counts["failed"] > 0  # tick = 0.9: RK4 unstable
-    assert all("the integrator refused the step" in reason for reason, c in zip(s["reason"], s["class"]) if c == "failed")
+    # each failed run says what failed first and where (the CLI's one line)
+    assert all(reason.endswith("in the run phase") and ("the integrator refused the step" in reason or
+                                                        "a block computed a non-finite output" in reason)
+               for reason, c in zip(s["reason"], s["class"]) if c == "failed")
 
 
 def test_sweep_with_out_is_monopod_sweep(tmp_path):
