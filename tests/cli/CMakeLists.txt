@@ -79,15 +79,16 @@ if(TARGET compose_pipeline)
   add_test(NAME example:compose_pipeline COMMAND compose_pipeline WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(example:compose_pipeline PROPERTIES LABELS scenario PASS_REGULAR_EXPRESSION "qa = 0.3000 rad after the ramp to 0.3 rad; faults: 0;")
 endif()
-# Two runs of every scenario write byte-identical logs and summaries (label scenario).
-add_test(NAME cli:determinism
-         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out}/determinism
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
-set_tests_properties(cli:determinism PROPERTIES LABELS scenario)
 # Every scenario into DIR/NAME/, then one table of the key figures (label scenario).
 monopod_cli_test(run_all 0 "all scenarios: key figures.*springy-leg +bounce lift-off +2.5091 s +2.49[0-9]* s.*scenarios, 0 failed" run all --out ${out}/all --quiet)
-set_tests_properties(cli:run_all PROPERTIES LABELS scenario)
-monopod_cli_test(run_all_no_set 2 "run all: runs every scenario with its defaults" run all --out ${out}/all --set K=1)
+set_tests_properties(cli:run_all PROPERTIES LABELS scenario FIXTURES_SETUP run_all)
+monopod_cli_test(run_all_no_set 2 "run all: runs every scenario with its defaults" run all --out ${out}/all-no-set --set K=1)
+# A second run of every scenario writes the logs and summaries of cli:run_all's, byte for
+# byte (label scenario).
+add_test(NAME cli:determinism
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DOUT=${out}/determinism -DFIRST=${out}/all
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/determinism.cmake)
+set_tests_properties(cli:determinism PROPERTIES LABELS scenario FIXTURES_REQUIRED run_all)
 add_test(NAME cli:scenario_folders
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:monopod_cli> -DDIR=${PROJECT_SOURCE_DIR}/scenarios
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/scenario_folders.cmake)
