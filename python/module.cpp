@@ -33,6 +33,7 @@
 #include <scenarios/registry.hpp>
 
 #include "assignments.hpp"
+#include "run_folder.hpp"
 #include "run_summary.hpp"
 #include "sweep.hpp"
 
@@ -67,7 +68,7 @@ typename S::params resolved(const std::vector<std::string>& sets) {
   typename S::params p{};
   params::Spelling spelling;
   cli::apply_assignments(p, sets, spelling);
-  params::validate(p, &spelling);
+  scenarios::validate<S>(p, &spelling);  // bounds, relations and the run's length, as the CLI
   return p;
 }
 
@@ -201,21 +202,19 @@ class TempDir {
 // One run: (summary.json as JSON text, the failure's one line or "", the logs or None).
 // out empty and logs false: computes only, no file written. out empty and logs true: the
 // logs go to a private temporary folder, read and removed. out given: the folder holds
-// the logs, config.toml and summary.json, as `monopod run --no-report` leaves it.
+// the logs, config.toml, summary.json and manifest.json, as `monopod run --no-report`
+// leaves it: the folder is locked and what earlier runs wrote there is removed first
+// (apps/monopod/run_folder.hpp).
 py::tuple run(const std::string& name, const std::vector<std::string>& sets, const std::string& out, bool logs) {
   std::string summary, failure, write_error;
   std::vector<Table> tables;
   with_scenario(name, [&](auto s) {
     using S = typename decltype(s)::type;
     const auto p = resolved<S>(sets);
-    if (!out.empty()) {
-      std::error_code ec;
-      fs::create_directories(out, ec);
-      if (ec || !fs::is_directory(out))
-        throw std::invalid_argument("out " + params::user_text(out) + ": the output folder cannot be written (" +
-                                    (ec ? ec.message() : std::string("not a folder")) + ")");
-    }
+    std::optional<cli::OwnedFolder> folder;
+    if (!out.empty()) folder.emplace(fs::path(out), out, std::string(S::name));
     py::gil_scoped_release release;
+    if (folder) folder->claim();
     std::optional<TempDir> tmp;
     if (out.empty() && logs) tmp.emplace();
     const fs::path dir = !out.empty() ? fs::path(out) : tmp ? tmp->path() : fs::path();
@@ -225,6 +224,7 @@ py::tuple run(const std::string& name, const std::vector<std::string>& sets, con
       try {
         sim::write_whole_file(dir / "config.toml", [&](std::ostream& f) { f << cli::config_text<S>(p); });
         sim::write_whole_file(dir / "summary.json", [&](std::ostream& f) { f << r.json.dump(2) << '\n'; });
+        folder->write_manifest();
       } catch (const std::exception& e) {
         write_error = e.what();
       }

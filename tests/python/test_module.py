@@ -106,9 +106,18 @@ def test_files_only_with_out(tmp_path, monkeypatch):
         assert r.logs is None and r.summary["status"] == "ok"
         out = tmp_path / "out"
         r = monopod.run("damped-oscillator", duration=1, out=out)
-        assert sorted(os.listdir(out)) == ["config.toml", "log.csv", "summary.json"]
+        # what `monopod run --no-report` leaves: the run owns the folder (lock, manifest)
+        assert sorted(os.listdir(out)) == [".monopod.lock", "config.toml", "log.csv", "manifest.json", "summary.json"]
         with open(out / "summary.json") as f:
             assert json.load(f) == r.summary
+        with open(out / "manifest.json") as f:
+            assert "log.csv" in json.dumps(json.load(f))
+        (out / "other.csv").write_text("a file no run wrote\n")
+        # a second run into the folder replaces what the first wrote, keeps what no run wrote
+        r2 = monopod.run("damped-oscillator", duration=0.5, out=out)
+        with open(out / "summary.json") as f:
+            assert json.load(f) == r2.summary and r2.summary["parameters"]["duration"] == 0.5
+        assert (out / "other.csv").exists()
     finally:
         tempfile.tempdir = None
 
@@ -119,6 +128,9 @@ def test_files_only_with_out(tmp_path, monkeypatch):
     (["run", "damped-oscillator", "--set", "kp=abc", "--print-config"], {"kp": "abc"}),
     (["run", "springy-leg", "--set", "robot.c2=0.4", "--print-config"], {"robot__c2": 0.4}),
     (["run", "springy-leg", "--set", "integrator=rk4", "--print-config"], {"integrator": "rk4"}),
+    # the run-length check every run goes through (a row count that would wrap)
+    (["run", "damped-oscillator", "--set", "duration=4.611686018427388e18", "--set", "tick=1", "--print-config"],
+     {"duration": 4.611686018427388e18, "tick": 1}),
 ])
 def test_bad_parameter_is_value_error_with_the_cli_message(args, kwargs):
     expected = cli_error(*args)
