@@ -149,19 +149,11 @@ bool report_disabled_by_environment() {
 }
 
 std::string make_report(const std::string& scenario, const fs::path& dir) {
-  const auto plots = plots_dir();
-  if (!plots)
-    return "the figure scripts (report.py) were not found: set MONOPOD_PLOTS_DIR to the plots folder "
-           "(share/monopod/plots in the build tree)";
-  const auto python = python3();
-  if (!python) return "python3 was not found (apt-get install python3-matplotlib)";
-  std::vector<fs::path> scripts;
   std::error_code ec;
-  if (fs::is_regular_file(*plots / (scenario + ".py"), ec)) scripts.push_back(*plots / (scenario + ".py"));
-  scripts.push_back(*plots / "report.py");
-  for (const auto& script : scripts)
-    if (auto why = script_failure(*python, script, {dir.string()}); !why.empty()) return why;
-  return {};
+  const auto plots = plots_dir();
+  if (plots && fs::is_regular_file(*plots / (scenario + ".py"), ec))
+    if (auto why = run_report_script(scenario + ".py", {dir.string()}); !why.empty()) return why;
+  return run_report_script("report.py", {dir.string()});
 }
 
 std::string run_report_script(const std::string& script_name, const std::vector<std::string>& args) {
