@@ -35,6 +35,7 @@
 #include "assignments.hpp"
 #include "run_folder.hpp"
 #include "run_summary.hpp"
+#include "sweep_spec.hpp"
 #include "sweep.hpp"
 
 namespace py = pybind11;
@@ -74,23 +75,7 @@ typename S::params resolved(const std::vector<std::string>& sets) {
 
 // CSV fields of one line (RFC 4180 quoting, as sweep.cpp's csv_field writes it).
 std::vector<std::string> split_csv(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') out.back() += '"', ++i;
-      else if (c == '"') quoted = false;
-      else out.back() += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else {
-      out.back() += c;
-    }
-  }
-  return out;
+  return cli::csv_fields(line).value_or(std::vector<std::string>{line});
 }
 
 // A table read from CSV: each column numbers when every field parses as one (an empty

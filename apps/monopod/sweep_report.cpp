@@ -10,35 +10,14 @@
 #include <monopod/params.hpp>
 
 #include "report.hpp"
+#include "sweep_spec.hpp"
 
 namespace monopod::cli {
 
-namespace {
-// runs.csv's header, split (a header field holding a comma is quoted: sweep.cpp's csv_field).
-std::vector<std::string> columns(const std::string& header) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    const char c = header[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < header.size() && header[i + 1] == '"') out.back() += '"', ++i;
-      else if (c == '"') quoted = false;
-      else out.back() += c;
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      out.emplace_back();
-    } else {
-      out.back() += c;
-    }
-  }
-  return out;
-}
-}  // namespace
 
 std::string sweep_figure_column(const SweepJob& job, const std::string& figure) {
   if (figure.empty()) return {};
-  const auto cols = columns(job.header);
+  const auto cols = csv_fields(job.header).value_or(std::vector<std::string>{});
   // The summary figures follow the `reason` column.
   std::vector<std::string> figures(cols.begin() + static_cast<long>(job.class_column) + 2, cols.end());
   std::vector<std::string> hits;
