@@ -44,5 +44,5 @@ cmake -S . -B "$build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_
       -DCMAKE_CXX_COMPILER=clang++-14 -DMONOPOD_FUZZ=ON \
       -DMONOPOD_BUILD_TESTS=OFF -DMONOPOD_BUILD_BENCHMARKS=OFF -DMONOPOD_BUILD_EXAMPLES=OFF -DMONOPOD_BUILD_APPS=OFF
 cmake --build "$build-fuzz" -j"$jobs"
-ctest --test-dir "$build-fuzz" --output-on-failure -L fuzz
+ctest --test-dir "$build-fuzz" --output-on-failure -j"$jobs" -L fuzz
 phase "fuzz build and smoke"
