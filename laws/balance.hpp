@@ -2,7 +2,8 @@
 // balance controller of the springy-leg double inverted pendulum,
 //     Command | PreviewFilter | ZeroInsertion | BalanceLaw | TorqueMap
 // with its pole placement, the shared model evaluation, the sampled torque, the lag
-// reference, and the landing laws (flight foot placement, take-off spin null).
+// reference, and the landing laws (flight foot placement, take-off spin null, the first-flight
+// latch and the spring-damping stance law).
 // See docs/modeling.md, "Balance laws".
 #pragma once
 #include <monopod/laws/balance/signals.hpp>
@@ -18,6 +19,8 @@
 #include <monopod/laws/balance/sampled_torque.hpp>
 #include <monopod/laws/balance/flight_foot_placement.hpp>
 #include <monopod/laws/balance/takeoff_spin_null.hpp>
+#include <monopod/laws/balance/first_flight_latch.hpp>
+#include <monopod/laws/balance/spring_mode_balance.hpp>
 #include <monopod/catalog.hpp>
 
 namespace monopod::laws {
@@ -40,6 +43,10 @@ struct balance_family {
       catalog::entry<FlightFootPlacement<>, "laws/balance/flight_foot_placement.hpp",
                      "hip torque in flight that places the foot for the next touchdown">,
       catalog::entry<TakeoffSpinNull<>, "laws/balance/takeoff_spin_null.hpp",
-                     "hip torque in the rebound that removes the spin about the CoM before lift-off">>;
+                     "hip torque in the rebound that removes the spin about the CoM before lift-off">,
+      catalog::entry<FirstFlightLatch, "laws/balance/first_flight_latch.hpp",
+                     "1 from the first located lift-off on: first landing or a later one">,
+      catalog::entry<SpringModeBalance<>, "laws/balance/spring_mode_balance.hpp",
+                     "stance balance law with two more gains that damp the spring's bounce, n = 6">>;
 };
 }  // namespace monopod::laws

@@ -58,6 +58,7 @@ map hosm     variants.hosm
 map unbroken variants.unbroken
 map measured variants.measured
 map hosm-takeoff variants.hosm landing_law=takeoff_stance_effort
+map hosm-spring-damping variants.hosm landing_law=takeoff_spring_damping
 
 # Every map's counts and survival area in one file.
 "$python" - "$out" "$docs/maps.json" "${maps[@]}" <<'EOF'

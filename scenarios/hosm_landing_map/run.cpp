@@ -105,6 +105,9 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
     case HosmLandingLaw::takeoff_stance_effort:
       cells(s.cells_up.takeoff_stance_effort, 1), sup = &s.superset_of_paper.takeoff_stance_effort;
       break;
+    case HosmLandingLaw::takeoff_spring_damping:
+      cells(s.cells_up.takeoff_spring_damping, 1), sup = &s.superset_of_paper.takeoff_spring_damping;
+      break;
   }
   if (sup) *sup = superset ? 1.0 : 0.0;
   s.best_law = sup && superset && s.law_hosm.survived > s.hosm.survived ? p.landing_law : HosmLandingLaw::paper;

@@ -37,8 +37,12 @@ MONOPOD_CHOICES(HosmRigidStart, lock, foot_held)
 // robot has come to rest within about 1 s after the second landing", then the command), found
 // by a first run without a command; or at the fixed time t_track (the paper's 2.011 s).
 MONOPOD_CHOICES(HosmTrackStart, settled, fixed)
+// takeoff_spring_damping: the take-off law in the first landing's rebound only, the
+// least-stance-effort flight law in every flight, and laws::SpringModeBalance in every stance
+// after the first lift-off (the paper's balance law with two more gains that damp the spring's
+// bounce: docs/modeling.md, "A stance law that damps the spring").
 MONOPOD_CHOICES(HosmLandingLaw, paper, flight_zero_momentum, flight_com_over_foot, flight_stance_effort,
-                takeoff_stance_effort)
+                takeoff_stance_effort, takeoff_spring_damping)
 
 // The neighbourhood of the paper's landing over which hosm-spring-failure reports each
 // variant's survival fraction (docs/modeling.md, "Survival over a neighbourhood"): a grid of
@@ -95,11 +99,13 @@ struct HosmSpringFailureParams {
     (HosmRigidStart, rigid_start, HosmRigidStart::foot_held, "", any,
      "rigid run's start from the springy state: a lock of joint 2 with the foot held, or an instantaneous lock"),
     (HosmLandingLaw, landing_law, HosmLandingLaw::paper, "", any,
-     "hip torque in flight: the paper's stance law throughout, or the flight foot-placement law (takeoff_: with the take-off law in each rebound)"),
+     "hip torque in flight: the paper's stance law throughout, or the flight foot-placement law (takeoff_stance_effort: with the take-off law in each rebound; takeoff_spring_damping: in the first only, then the spring-damping stance law until the command)"),
     (double, landing_wn, 25.0, "rad/s", positive, "flight law: bandwidth of the foot-placement loop"),
     (double, landing_zeta, 1.0, "-", positive, "flight law: damping ratio of the foot-placement loop"),
     (double, takeoff_rate, 50.0, "1/s", positive,
      "take-off law (takeoff_stance_effort): decay rate of the spin about the CoM in the rebound"),
+    (double, spring_zeta, 0.7071067811865476, "-", positive,
+     "spring-damping law (takeoff_spring_damping): damping ratio placed on the spring's bounce (1/sqrt 2)"),
     (double, stop_at, 0.0, "s", non_negative, "end the springy runs here (0: at the end of the command)"),
     (HosmSurvivalParams, survival, {}, "", any, "the neighbourhood of the survival fractions"),
     (robots::SpringyDipParams<double>, robot, robots::presets::hosm(), "", any,
@@ -259,7 +265,7 @@ struct HosmLandingMapParams {
     (double, speed_min, 3.0, "m/s", positive, "lowest touchdown speed"),
     (double, speed_max, 6.0, "m/s", positive, "highest touchdown speed"),
     (int, speed_steps, 7, "-", positive, "speeds in the grid"),
-    (HosmLandingLaw, landing_law, HosmLandingLaw::takeoff_stance_effort, "", any,
+    (HosmLandingLaw, landing_law, HosmLandingLaw::takeoff_spring_damping, "", any,
      "the landing law mapped beside the paper's (base.landing_law is not used)"),
     (double, horizon, 2.0, "s", positive, "a cell survives if the robot is up at this time"),
     (HosmSpringFailureParams, base, {}, "", any, "everything else, as in hosm-spring-failure"))
@@ -289,7 +295,8 @@ struct HosmMapLawCells {
     (HosmMapCells, flight_zero_momentum, {}, "", any, "landing_law = flight_zero_momentum"),
     (HosmMapCells, flight_com_over_foot, {}, "", any, "landing_law = flight_com_over_foot"),
     (HosmMapCells, flight_stance_effort, {}, "", any, "landing_law = flight_stance_effort"),
-    (HosmMapCells, takeoff_stance_effort, {}, "", any, "landing_law = takeoff_stance_effort"))
+    (HosmMapCells, takeoff_stance_effort, {}, "", any, "landing_law = takeoff_stance_effort"),
+    (HosmMapCells, takeoff_spring_damping, {}, "", any, "landing_law = takeoff_spring_damping"))
 };
 // Whether a law's surviving hosm cells contain every cell the paper's law survives: 1 yes,
 // 0 no, null not mapped (superset_of_paper.<law>).
@@ -299,7 +306,8 @@ struct HosmMapSuperset {
     (opt, flight_zero_momentum, {}, "-", any, "1: keeps every hosm cell of the paper's law, 0: not, null: not mapped"),
     (opt, flight_com_over_foot, {}, "-", any, "as above"),
     (opt, flight_stance_effort, {}, "-", any, "as above"),
-    (opt, takeoff_stance_effort, {}, "-", any, "as above"))
+    (opt, takeoff_stance_effort, {}, "-", any, "as above"),
+    (opt, takeoff_spring_damping, {}, "-", any, "as above"))
 };
 
 struct HosmLandingMapSummary {

@@ -42,6 +42,8 @@
 #include <monopod/laws/hosm/observer.hpp>
 #include <monopod/laws/balance/flight_foot_placement.hpp>
 #include <monopod/laws/balance/takeoff_spin_null.hpp>
+#include <monopod/laws/balance/first_flight_latch.hpp>
+#include <monopod/laws/balance/spring_mode_balance.hpp>
 #include <monopod/laws/balance.hpp>
 #include <monopod/laws/hosm.hpp>
 #include <monopod/laws/hosm/measured_spring.hpp>
@@ -285,7 +287,8 @@ laws::FlightFootPlacement<Src> flight_law(const HosmSpringFailureParams& o, cons
   laws::FlightFootPlacementParams fp;
   fp.target = o.landing_law == HosmLandingLaw::flight_com_over_foot ? Target::com_over_foot
               : (o.landing_law == HosmLandingLaw::flight_stance_effort ||
-                 o.landing_law == HosmLandingLaw::takeoff_stance_effort)
+                 o.landing_law == HosmLandingLaw::takeoff_stance_effort ||
+                 o.landing_law == HosmLandingLaw::takeoff_spring_damping)
                   ? Target::stance_effort
                   : Target::zero_momentum;
   fp.wn = o.landing_wn;
@@ -327,9 +330,31 @@ auto torque_stage(const HosmSpringFailureParams& o, const Robot& robot) {
     return switch_on<sig::airborne>(laws::TorqueMap<double, Robot, Src>{robot}, flight_law<Src>(o, robot));
   }
 }
-// The plant with its contact phase; the rebound phase (spring q2) only for the take-off law.
+// landing_law = takeoff_spring_damping: FirstFlightLatch, then, until the command starts
+// (t_track: a time event of the loop) a Switch on sig::airborne between the stance branch and
+// the flight law, from then on the paper's TorqueMap; the stance branch is a Switch on
+// sig::after_first_flight between the first landing's (TorqueMap, TakeoffSpinNull in its
+// rebound) and SpringModeBalance (every later stance, the gains scheduled on the stiffness
+// the variant assumes: Ks).
+template <laws::SpringSource Src, laws::StiffnessSource Ks>
+auto damping_stage(const HosmSpringFailureParams& o, const Robot& robot) {
+  laws::TakeoffSpinNullParams tp;
+  tp.rate = o.takeoff_rate;
+  tp.mu = o.ground.mu;
+  laws::SpringModeBalanceParams dp;
+  dp.pole = o.pole;
+  dp.spring_zeta = o.spring_zeta;
+  const auto first = switch_on<sig::rebound>(laws::TorqueMap<double, Robot, Src>{robot}, laws::TakeoffSpinNull{robot, tp});
+  const auto landing = switch_on<sig::airborne>(
+      switch_on<sig::after_first_flight>(first, laws::SpringModeBalance<Src, Ks>{robot, dp}), flight_law<Src>(o, robot));
+  // the command is the paper's: from its start (the time event track_start) the paper's torque map
+  return laws::FirstFlightLatch{} | switch_at(o.t_track, landing, laws::TorqueMap<double, Robot, Src>{robot});
+}
+// The plant with its contact phase; the rebound phase (spring q2) only for the take-off laws.
 inline PhasePlant phase_plant(const HosmSpringFailureParams& o, const Plant& plant) {
-  return PhasePlant{plant, o.landing_law == HosmLandingLaw::takeoff_stance_effort ? Robot::i2 : -1};
+  const bool rebound = o.landing_law == HosmLandingLaw::takeoff_stance_effort ||
+                       o.landing_law == HosmLandingLaw::takeoff_spring_damping;
+  return PhasePlant{plant, rebound ? Robot::i2 : -1};
 }
 
 // The HOSM variant's controller: Command | PreviewFilter | ZeroInsertion |
@@ -377,6 +402,11 @@ HosmVariantRun run_hosm(const HosmSpringFailureParams& o, const Plant& plant, co
   if (o.landing_law == HosmLandingLaw::paper)
     return run_variant<SpringVariant::hosm>(o, plant, hosm_controller<St, Rm>(o, plant.model(), plan), t_end,
                                             stop_when_settled);
+  if (o.landing_law == HosmLandingLaw::takeoff_spring_damping) {
+    const auto stage = damping_stage<laws::SpringSource::signal, laws::StiffnessSource::estimate>(o, plant.model());
+    return run_variant<SpringVariant::hosm>(o, phase_plant(o, plant), hosm_controller<St, Rm>(o, plant.model(), plan, stage),
+                                            t_end, stop_when_settled);
+  }
   if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
     const auto stage = torque_stage<laws::SpringSource::signal, true>(o, plant.model());
     return run_variant<SpringVariant::hosm>(o, phase_plant(o, plant), hosm_controller<St, Rm>(o, plant.model(), plan, stage),
@@ -404,6 +434,13 @@ HosmVariantRun run_other(const HosmSpringFailureParams& o, const Plant& plant, c
   if (o.landing_law == HosmLandingLaw::paper) {
     if constexpr (V == SpringVariant::unbroken) return go(plant, base | torque_stage<SpringSource::model>(robot));
     else return go(plant, base | laws::MeasuredSpringForce{robot} | torque_stage<SpringSource::signal>(robot));
+  } else if (o.landing_law == HosmLandingLaw::takeoff_spring_damping) {
+    using laws::StiffnessSource;
+    const PhasePlant pp = phase_plant(o, plant);
+    if constexpr (V == SpringVariant::unbroken)
+      return go(pp, base | damping_stage<SpringSource::model, StiffnessSource::model>(o, robot));
+    else
+      return go(pp, base | laws::MeasuredSpringForce{robot} | damping_stage<SpringSource::signal, StiffnessSource::scaled>(o, robot));
   } else if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
     const PhasePlant pp = phase_plant(o, plant);
     if constexpr (V == SpringVariant::unbroken) return go(pp, base | torque_stage<SpringSource::model, true>(o, robot));

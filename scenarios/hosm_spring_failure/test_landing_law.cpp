@@ -10,6 +10,9 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <complex>
+
+#include <Eigen/Eigenvalues>
 
 #include <scenarios/hosm_spring_failure/simulation.hpp>
 
@@ -57,4 +60,109 @@ TEST_CASE("hosm-landing-map cell (2 mm, 3.5 m/s): the paper's law falls, the fli
   // the law switched in and out: a hop, located, ended by a touchdown
   REQUIRE(sf.variants.hosm.hop_touchdown_s);
   REQUIRE(sf.variants.hosm.second_touchdown_cx_m);
+}
+
+// ---- landing_law = takeoff_spring_damping (laws/balance/spring_mode_balance.hpp) ----------
+
+TEST_CASE("SpringModeBalance: the design places the six eigenvalues; the paper's gains leave the spring ringing") {
+  using Law = laws::SpringModeBalance<laws::SpringSource::signal, laws::StiffnessSource::estimate>;
+  const robots::SpringyDip<double> robot{robots::presets::hosm()};
+  laws::SpringModeBalanceParams p;
+  const Law law{robot, p};
+  for (const double qa : {0.0, 0.8, -0.6}) {
+    const auto d = law.design(qa, 1000.0);  // the failed spring: K 1000, D 8
+    REQUIRE(d.ok);
+    // the requested roots: pole (three times), -1/Tc, and the spring pair at -zeta w_s +- i w_s sqrt(1 - zeta^2)
+    const Eigen::EigenSolver<Eigen::Matrix<double, 6, 6>> es(d.A + d.B * d.k);
+    const auto ev = es.eigenvalues();
+    int pair = 0, real_poles = 0, tc_pole = 0;
+    for (int i = 0; i < 6; ++i) {
+      const std::complex<double> l = ev(i);
+      if (std::abs(l.imag()) > 1.0) {
+        ++pair;
+        CHECK(l.real() == doctest::Approx(-p.spring_zeta * d.w_s).epsilon(1e-4));
+        CHECK(std::abs(l) == doctest::Approx(d.w_s).epsilon(1e-4));
+      } else if (std::abs(l.real() - p.pole) < 0.05) {
+        ++real_poles;  // a triple root: computed to about cbrt(rounding) apart
+      } else {
+        CHECK(l.real() == doctest::Approx(-1.0 / d.Tc).epsilon(1e-4));
+        ++tc_pole;
+      }
+    }
+    CHECK(pair == 2);
+    CHECK(real_poles == 3);
+    CHECK(tc_pole == 1);
+    // the paper's law (eq. 16: no spring gains) on the same linear model: its slowest
+    // oscillatory pair is the spring's, decaying at less than 2 /s (0.69 s measured in the scenario)
+    const auto bp = robots::balance_point(
+        robots::SpringyDip<double>{[&] {
+          auto rp = robots::presets::hosm();
+          rp.K = 1000.0;
+          rp.D = 8.0;
+          return rp;
+        }()},
+        qa, robots::Angle::absolute);
+    const auto g = laws::balance_gains(laws::characteristic_coefficients(p.pole, p.pole, p.pole, -1.0 / bp.Tc), bp.Y1, bp.Y2);
+    Eigen::Matrix<double, 1, 6> kp;
+    kp << g.kL, g.kd, g.kdd, g.kq, 0.0, 0.0;
+    const Eigen::EigenSolver<Eigen::Matrix<double, 6, 6>> ep(d.A + d.B * kp);
+    double slowest_oscillation = -1e9;
+    for (int i = 0; i < 6; ++i)
+      if (std::abs(ep.eigenvalues()(i).imag()) > 10.0)
+        slowest_oscillation = std::max(slowest_oscillation, ep.eigenvalues()(i).real());
+    MESSAGE("qa " << qa << ": paper's spring pair decays at " << -slowest_oscillation << " /s, the law's at "
+                  << p.spring_zeta * d.w_s << " /s");
+    CHECK(slowest_oscillation < 0.0);
+    CHECK(slowest_oscillation > -2.0);
+  }
+  // the schedule: at a grid point the interpolated gains are the design's
+  const auto d = law.design(0.0, 1000.0);
+  CHECK((law.gains(0.0, 1000.0) - d.k).norm() < 1e-9 * d.k.norm());
+}
+
+TEST_CASE("takeoff_spring_damping at the paper's touchdown: at rest within 1.5 s of the second landing, tracks as the paper's law") {
+  scenarios::HosmSpringFailureParams o;
+  o.survival.enabled = false;
+  const auto paper = scenarios::simulate_hosm_spring_failure(o);
+  const auto sp = scenarios::summarize(paper, o);
+  o.landing_law = scenarios::HosmLandingLaw::takeoff_spring_damping;
+  const auto damped = scenarios::simulate_hosm_spring_failure(o);
+  const auto sd = scenarios::summarize(damped, o);
+  const auto& h = sd.variants.hosm;
+  MESSAGE("paper: settled " << sp.settled_after_second_landing_s.value_or(NAN) << " s after the second landing, RMS "
+                            << sp.tracking_rms_vs_command_rad.value_or(NAN) << "; takeoff_spring_damping: settled "
+                            << sd.settled_after_second_landing_s.value_or(NAN) << " s, flights after the second landing "
+                            << h.flights_after_second_landing << ", RMS " << sd.tracking_rms_vs_command_rad.value_or(NAN));
+  CHECK(sd.faults == 0u);
+  CHECK_FALSE(sd.fell);
+  REQUIRE(sd.settled_after_second_landing_s);
+  CHECK(sd.tracking_start_settled);
+  CHECK(*sd.settled_after_second_landing_s <= 1.5);
+  // not the target (none): the first rebound of the second landing still lifts off (a 14 cm
+  // flight); docs/modeling.md gives the measured reason. Asserted so that a change shows.
+  CHECK(h.flights_after_second_landing <= 1);
+  REQUIRE(sp.tracking_rms_vs_command_rad);
+  REQUIRE(sd.tracking_rms_vs_command_rad);
+  CHECK(*sd.tracking_rms_vs_command_rad <= 1.2 * *sp.tracking_rms_vs_command_rad);
+  // the rigid comparison runs through the whole command
+  REQUIRE_FALSE(damped.rigid.empty());
+  CHECK(damped.rigid_faults == Fault::none);
+  CHECK(damped.rigid.back().t >= damped.t_end - o.tick);
+  REQUIRE(sd.tracking_rms_springy_vs_rigid_rad);
+}
+
+TEST_CASE("hosm-landing-map cell (-2 mm, 5 m/s): the paper's law falls, takeoff_spring_damping is up at 4 s") {
+  scenarios::HosmSpringFailureParams o;
+  o.touchdown_cx = -0.002;
+  o.touchdown_speed = 5.0;
+  o.stop_at = 4.0;
+  o.rigid = false;
+  o.survival.enabled = false;
+  const auto paper = scenarios::simulate_hosm_spring_failure(o);
+  o.landing_law = scenarios::HosmLandingLaw::takeoff_spring_damping;
+  const auto damped = scenarios::simulate_hosm_spring_failure(o);
+  CHECK(paper.hosm.fell_time_s);
+  CHECK_FALSE(damped.hosm.fell_time_s);
+  CHECK(damped.hosm.faults == Fault::none);
+  CHECK(damped.hosm.simulated_s >= 4.0 - 1e-9);
 }
