@@ -76,3 +76,25 @@ TEST_CASE("a closed-loop tick with the take-off law and the flight law switched 
   CHECK(hd::PhasePlant::in_flight(loop.state().mode));
   CHECK_FALSE(hd::PhasePlant::in_rebound(loop.state().mode));
 }
+
+TEST_CASE("a closed-loop tick with the spring-damping landing law (takeoff_spring_damping) allocates nothing") {
+  namespace hd = scenarios::hosm_detail;
+  scenarios::HosmSpringFailureParams o;
+  o.landing_law = scenarios::HosmLandingLaw::takeoff_spring_damping;
+  const hd::PhasePlant plant = hd::phase_plant(o, hd::hosm_plant(o));
+  const auto plan = scenarios::hosm_tracking(o);
+  const auto stage = hd::damping_stage<laws::SpringSource::signal, laws::StiffnessSource::estimate>(o, plant.model());
+  const auto ctrl =
+      hd::hosm_controller<laws::HosmStep::implicit, laws::RegressorModel::pinned>(o, plant.model(), plan, stage);
+  integrators::AdaptiveOptions io;
+  io.rtol = o.rtol;
+  io.atol = o.atol;
+  sim::ClosedLoop loop{plant, ctrl, integrators::ImplicitTrapezoidal<hd::PhasePlant::state_size>{io},
+                       {o.tick, sim::ControllerEvaluation::continuous, 1}};
+  loop.reset(0.0, scenarios::hosm_touchdown(plant.model(), o));
+  // 0.9 s: the first landing with its rebound, the hop's flight, and the second touchdown (about
+  // 0.85 s): SpringModeBalance drives the stance from there
+  CHECK_NO_ALLOC(for (int k = 0; k < 900; ++k) CHECK(loop.step() == Fault::none));
+  CHECK(get<sig::after_first_flight>(loop.bus()) == 1.0);
+  CHECK_FALSE(hd::PhasePlant::in_flight(loop.state().mode));
+}
