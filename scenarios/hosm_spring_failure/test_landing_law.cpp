@@ -115,6 +115,11 @@ TEST_CASE("SpringModeBalance: the design places the six eigenvalues; the paper's
     CHECK(slowest_oscillation < 0.0);
     CHECK(slowest_oscillation > -2.0);
   }
+  // every grid point of the schedule has its balance point and a controllable (A, B)
+  int designed = 0;
+  for (int j = 0; j < Law::K_points; ++j)
+    for (int i = 0; i < Law::qa_points; ++i) designed += law.design(Law::qa_lo + Law::qa_step * i, law.stiffness_at(j)).ok;
+  CHECK(designed == Law::K_points * Law::qa_points);
   // the schedule: at a grid point the interpolated gains are the design's
   const auto d = law.design(0.0, 1000.0);
   CHECK((law.gains(0.0, 1000.0) - d.k).norm() < 1e-9 * d.k.norm());
