@@ -118,11 +118,11 @@ class ClosedLoop {
   using wiring = LoopWiring<P, chain_type, Integrator>;
   static constexpr bool wiring_ok = wiring::ok;
   using scalar = typename P::scalar;
-  static constexpr int plant_size = P::state_size;
+  static constexpr int plant_size = wiring::plant_size;
   static constexpr int continuous_size = chain_type::continuous_size;
   static constexpr int size = plant_size + continuous_size;
   using vector = Vec<scalar, size>;          // what the integrator advances: (x_plant, z)
-  using plant_vector_type = plant_vector<P>;
+  using plant_vector_type = Vec<scalar, plant_size>;  // plant_vector<P> once the plant's check passes
   using event_type = Event<plant_vector_type>;
   static constexpr int max_time_events = 8;
   using guard_set_type = GuardSet<P, size, max_time_events>;

@@ -128,6 +128,17 @@ template <class P>
 struct plant_declares_state_size { static constexpr bool value = false; };
 }  // namespace check
 
+// P::state_size, or 0 for a type that does not declare it: what loops size themselves with,
+// so that a plant failing check_plant<P>() gives that one error and not one per use.
+template <class P>
+inline constexpr int plant_state_size = [] {
+  if constexpr (requires { { P::state_size } -> std::convertible_to<int>; }) {
+    return static_cast<int>(P::state_size);
+  } else {
+    return 0;
+  }
+}();
+
 template <class P>
 constexpr bool check_plant() {
   if constexpr (!requires { typename P::scalar; }) {

@@ -68,7 +68,7 @@ class GuardSet {
  public:
   using guards_type = decltype(detail::guards_of(std::declval<const P&>()));
   using scalar = typename P::scalar;
-  static constexpr int plant_size = P::state_size;
+  static constexpr int plant_size = plant_state_size<P>;  // concepts.hpp
   static constexpr int plant_guard_count = static_cast<int>(std::tuple_size_v<guards_type>);
   static constexpr int max_guards = plant_guard_count + MaxTimeEvents;
   using vector = Eigen::Matrix<scalar, N, 1>;

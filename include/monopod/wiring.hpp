@@ -68,13 +68,10 @@ template <class P, class Chain, class Integrator>
 struct LoopWiring {
   static constexpr bool plant_ok = check_plant<P>();
 
-  static constexpr int size = [] {
-    if constexpr (plant_ok) {
-      return P::state_size + Chain::continuous_size;
-    } else {
-      return 0;
-    }
-  }();
+  // The plant's state size, 0 for a plant that fails its check (which then reports the one
+  // error, not every use of P::state_size after it).
+  static constexpr int plant_size = plant_ok ? plant_state_size<P> : 0;
+  static constexpr int size = plant_size + Chain::continuous_size;
 
   static constexpr bool signals_ok = [] {
     if constexpr (plant_ok && Chain::wiring_ok) {

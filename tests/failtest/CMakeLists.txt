@@ -51,3 +51,5 @@ monopod_failtest(block_name_lookup "static assertion failed: monopod: block look
                  "chain_holds_block_named_once<monopod::Chain<failtest::NamedLaw>")
 monopod_failtest(optional_input_loop "static assertion failed: monopod: algebraic loop: .*, close the loop through monopod::UnitDelay"
                  "no_algebraic_loop<failtest::ReadsIfThere, monopod::signal<failtest::shared, 1>, failtest::Publishes>")
+monopod_failtest(plant_state_size "static assertion failed: monopod: plant concept: a plant must declare `static constexpr int state_size`"
+                 "plant_declares_state_size<failtest::Sizeless>")
