@@ -6,8 +6,11 @@
 #      they run;
 #   2. BUILD_DIR-sanitize: the unit and fault tests (every block, plant, stepper and
 #      parser, the hot loops included) built with AddressSanitizer and
-#      UndefinedBehaviorSanitizer (MONOPOD_SANITIZE) at -O1 with assertions on (Eigen's
-#      included), then run;
+#      UndefinedBehaviorSanitizer (MONOPOD_SANITIZE) at -Og with assertions on (Eigen's
+#      included), then run. -Og rather than -O1: test_dual.cpp compiles in 30.9 CPU s
+#      instead of 42.7 s and the whole build in about four fifths of the time, while the
+#      tests take 71 s instead of 50 s on the same loaded machine (about 20 s instead of
+#      14 s on a quiet one); -O0 builds 15 % faster still but its tests take 187 s;
 #   3. BUILD_DIR-fuzz (clang 14): the libFuzzer targets, each run 10 s on its corpus.
 # Each phase prints its wall time ("test: ... took N s").
 # Installs what is missing with apt-get (scripts/install-deps.sh) first.
@@ -32,7 +35,7 @@ phase "Release tests"
 [ "${MONOPOD_QUICK:-0}" = 1 ] && exit 0
 
 echo "test: sanitizers (ASan + UBSan)"
-cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O1 -DMONOPOD_SANITIZE=ON -DMONOPOD_BUILD_APPS=OFF \
+cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-Og -DMONOPOD_SANITIZE=ON -DMONOPOD_BUILD_APPS=OFF \
       -DMONOPOD_BUILD_BENCHMARKS=OFF -DMONOPOD_BUILD_EXAMPLES=OFF -DMONOPOD_TEST_LABELS="unit;fault"
 cmake --build "$build-sanitize" -j"$jobs"
 phase "sanitizer build"

@@ -38,4 +38,12 @@ set(MONOPOD_SWEEP_MPI_OFF ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi_off.cpp PARENT_S
 # the build tree the CLI was built in (apps/monopod/report.hpp).
 set_property(SOURCE report.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              MONOPOD_SOURCE_PLOTS_DIR="${MONOPOD_PLOTS_DIR}")
+# The CLI's own code (arguments, config files, JSON, run folders, the sweep's bookkeeping)
+# runs outside every simulation loop: the simulations are the scenario libraries', compiled
+# at the build type's level. In optimised builds it is compiled at -O1 (after the build
+# type's -O3, so it wins): a third less compile time, no change a run can measure
+# (bench/README.md, "Compile time per translation unit").
+foreach(t monopod_cli_core monopod_cli)
+  target_compile_options(${t} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+endforeach()
 install(TARGETS monopod_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
