@@ -8,6 +8,11 @@ option(MONOPOD_BUILD_EXAMPLES "Build the example programs" ON)
 option(MONOPOD_BUILD_APPS "Build the monopod CLI" ON)
 option(MONOPOD_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MONOPOD_FUZZ "Build the libFuzzer targets (needs clang: -DCMAKE_CXX_COMPILER=clang++-14)" OFF)
+# Opt-in: compile everything built here for the build machine's CPU (-march=native: AVX2,
+# FMA, ... where present). The default stays portable (any x86-64). With FMA, GCC contracts
+# a * b + c into one rounding (-std=gnu++20: -ffp-contract=fast), so results differ from
+# the portable build by rounding; bench/README.md gives the speed both ways.
+option(MONOPOD_NATIVE "Build the programs here with -march=native (not portable to other CPUs)" OFF)
 # `monopod sweep --mpi` (sweeps across machines under mpirun): ON by default when an MPI
 # (OpenMPI: libopenmpi-dev) is found; OFF builds the CLI without MPI.
 if(MONOPOD_BUILD_APPS)
@@ -49,6 +54,10 @@ if(MONOPOD_SANITIZE)
   # Every target built here, and the tests' own runs: a report is an error, not a warning.
   add_compile_options(${MONOPOD_SANITIZER_FLAGS})
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(MONOPOD_NATIVE)
+  # Targets built here only: the INTERFACE library imposes no CPU on its users.
+  add_compile_options(-march=native)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 

@@ -276,7 +276,9 @@ class ClosedLoop {
     }
   }
 
-  Fault evaluate_on(bus_type& b, double t, const vector& x) const {
+  // reuse_time_only: b already holds the outputs of the chain's time-only blocks
+  // (Chain::time_only) at this t and this controller state; only the others are evaluated.
+  Fault evaluate_on(bus_type& b, double t, const vector& x, bool reuse_time_only = false) const {
     if constexpr (wiring_ok) {
       get<sig::t>(b) = t;
       if constexpr (continuous_size > 0) {
@@ -286,7 +288,11 @@ class ClosedLoop {
         controller_.evaluate(state_.controller, z, b, t);
       } else {
         plant_output(b, t, x);  // x is the plant state itself: no copy
-        controller_.evaluate(state_.controller, b, t);
+        if (reuse_time_only) {
+          controller_.evaluate_plant_dependent(state_.controller, b, t);
+        } else {
+          controller_.evaluate(state_.controller, b, t);
+        }
       }
       return sanitize_plant_inputs(b, typename P::inputs{});
     } else {
@@ -400,11 +406,22 @@ class ClosedLoop {
     if constexpr (!wiring_ok) {
       return Fault::integrator_failure;
     } else {
+      // Within one tick the controller state is fixed, so the chain's time-only blocks
+      // (the command, the preview filter, the zero insertion) give the same outputs at
+      // the same t: the scratch bus keeps them from one evaluation to the next at an equal
+      // t (RK4's second and third stages, both at t0 + h/2), and only the blocks that read
+      // the plant are evaluated again there. Exact: the same functions of the same values.
+      scratch_time_only_valid_ = false;
       auto rhs = [this, t0, &x_start](double t, const vector& x, vector& dx) {
         if (options_.evaluation == ControllerEvaluation::continuous) {
           // The first stage of a tick is the point the tick-start bus was computed at.
           const bool at_tick_start = t == t0 && x == x_start;
-          if (!at_tick_start) evaluate_on(scratch_, t, x);
+          if (!at_tick_start) {
+            const bool reuse = continuous_size == 0 && scratch_time_only_valid_ && t == scratch_t_;
+            evaluate_on(scratch_, t, x, reuse);
+            scratch_t_ = t;
+            scratch_time_only_valid_ = true;
+          }
           derivative_on(at_tick_start ? state_.bus : scratch_, t, x, dx);
         } else {
           derivative_on(state_.bus, t, x, dx);
@@ -476,5 +493,9 @@ class ClosedLoop {
   LoopOptions options_;
   State state_;
   mutable bus_type scratch_{};
+  // scratch_ holds the time-only blocks' outputs at scratch_t_ for this tick's controller
+  // state (reset at the start of every tick's integration).
+  double scratch_t_ = 0.0;
+  bool scratch_time_only_valid_ = false;
 };
 }  // namespace monopod::sim

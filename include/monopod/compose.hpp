@@ -147,12 +147,18 @@ struct dependency_table {
   static constexpr std::array<std::array<bool, sizeof...(Bs)>, sizeof...(Bs)> reads{row<Bs>()...};
   static constexpr std::array<bool, sizeof...(Bs)> external{
       reads_outside<typename Bs::inputs, all_outputs>::value...};
+  // The same counting the optional inputs too (a signal an enclosing loop may provide).
+  static constexpr std::array<bool, sizeof...(Bs)> external_readable{
+      reads_outside<readable_t<Bs>, all_outputs>::value...};
 
   // Blocks whose inputs come, through the chain, from sources alone (no plant signal):
   // a command generator and the filters behind it. A fixed point over the table.
-  static constexpr std::array<bool, sizeof...(Bs)> plant_independent() {
+  // With_optional: an optional input from outside the chain counts as a plant signal.
+  static constexpr std::array<bool, sizeof...(Bs)> plant_independent(bool with_optional = false) {
     std::array<bool, sizeof...(Bs)> dep{};  // dep[k]: k depends on something outside
-    for (int k = 0; k < n; ++k) dep[static_cast<std::size_t>(k)] = external[static_cast<std::size_t>(k)];
+    for (int k = 0; k < n; ++k)
+      dep[static_cast<std::size_t>(k)] =
+          with_optional ? external_readable[static_cast<std::size_t>(k)] : external[static_cast<std::size_t>(k)];
     for (int pass = 0; pass < n; ++pass)
       for (int k = 0; k < n; ++k)
         for (int j = 0; j < n; ++j)
@@ -356,6 +362,10 @@ class Chain {
   // Blocks fed by sources alone (see detail::dependency_table): prime() warms them up.
   static constexpr std::array<bool, sizeof...(Bs)> plant_independent =
       detail::dependency_table<Bs...>::plant_independent();
+  // Blocks that read nothing from outside the chain, optional inputs included, through any
+  // path: their outputs are functions of (state, t) alone (evaluate_plant_dependent).
+  static constexpr std::array<bool, sizeof...(Bs)> time_only =
+      detail::dependency_table<Bs...>::plant_independent(true);
   // The order evaluate() runs the blocks in: those without direct feedthrough, then the
   // others sorted by what they read (detail::evaluation_graph).
   static constexpr std::array<std::size_t, sizeof...(Bs)> evaluation_order =
@@ -399,6 +409,22 @@ class Chain {
   void evaluate(const state& s, const cvector& z, Bus& bus, double t) const {
     if constexpr (wiring_ok) {
       evaluate_in_order<false>(s, z, bus, t, std::index_sequence_for<Bs...>{});
+    }
+  }
+
+  // evaluate() of the blocks that depend on the plant only: the others (time_only, a
+  // command and the filters behind it) are skipped, their outputs on
+  // `bus` kept from an earlier evaluate() at the same t with the same state s (the caller
+  // knows; sim::ClosedLoop uses it for RK4's two stages at t + h/2). Those blocks are
+  // functions of (state, t) alone, so the bus ends as evaluate() would leave it. Only for
+  // chains without continuous state (a plant-independent block's output may depend on z).
+  template <class Bus>
+  void evaluate_plant_dependent(const state& s, Bus& bus, double t) const
+    requires(continuous_size == 0)
+  {
+    if constexpr (wiring_ok) {
+      const cvector z{};
+      evaluate_dependent_in_order(s, z, bus, t, std::index_sequence_for<Bs...>{});
     }
   }
 
@@ -506,6 +532,15 @@ class Chain {
   template <bool OnlyIndependent, class Bus, std::size_t... I>
   void evaluate_in_order(const state& s, const cvector& z, Bus& bus, double t, std::index_sequence<I...>) const {
     (evaluate_one<OnlyIndependent, evaluation_order[I]>(s, z, bus, t), ...);
+  }
+  template <class Bus, std::size_t... I>
+  void evaluate_dependent_in_order(const state& s, const cvector& z, Bus& bus, double t,
+                                   std::index_sequence<I...>) const {
+    (
+        [&] {
+          if constexpr (!time_only[evaluation_order[I]]) evaluate_one<false, evaluation_order[I]>(s, z, bus, t);
+        }(),
+        ...);
   }
   template <bool OnlyIndependent, std::size_t K, class Bus>
   void evaluate_one(const state& s, const cvector& z, Bus& bus, double t) const {

@@ -81,16 +81,21 @@ struct BalanceLawOptions {
 };
 
 // Plant coefficients of qa' = Y1 L + Y2 L'' from the eq. (7) matrix, with the safety test.
-// Besides Y1, Y2 and Tc, the quantities the law needs from them, computed with a short
-// chain of divisions: inv_Y1 = 1/Y1 (for kq = -a0/Y1 and a0 Y2/Y1 = a0 Y2 inv_Y1), and
-// lambda4 = -1/Tc = -sqrt(-Y1/Y2) (in parallel with Tc = sqrt(-Y2 inv_Y1), not after it).
+// Besides Y1, Y2 and Tc, the quantities the law needs from them: inv_Y1 = 1/Y1 (for
+// kq = -a0/Y1 and a0 Y2/Y1 = a0 Y2 inv_Y1) and lambda4 = -1/Tc. With Y1 = N1/D and
+// Y2 = N2/(g D) (eq. 14: N1 = H01, N2 = H11 for qa = q3; N1 = H01 - H03, N2 = H11 - H13 for
+// qa = q1 + q3) every one of them is a quotient of the H entries:
+//     inv_Y1 = D/N1,   Tc^2 = -Y2/Y1 = -N2/(g N1),   lambda4 = -sqrt(-g N1/N2),
+// so the divisions and the two square roots are independent of each other (no chain of
+// division after division); each differs from the quotient of the rounded Y1, Y2 by
+// rounding only. Gains = false (BalanceLaw::update) computes Y1, Y2 and Tc alone.
 template <class S>
 struct PlantYs {
   S Y1, Y2, Tc;
   bool safe;
   S inv_Y1 = S(0), lambda4 = S(0);
 };
-template <Angle A, class S>
+template <Angle A, class S, bool Gains = true>
 [[nodiscard]] PlantYs<S> plant_ys(const Eigen::Matrix<S, 4, 4>& H, const S& g,
                                   const BalanceLawOptions<S>& o) noexcept {
   using std::abs;
@@ -103,14 +108,17 @@ template <Angle A, class S>
   p.Y1 = y.Y1;
   p.Y2 = y.Y2;
   if (!(abs(p.Y1) > S(0)) || !detail::finite(p.Y1) || !detail::finite(p.Y2)) return p;  // Y1 -> 0: Tc -> infinity
-  const S inv_Y1 = S(1) / p.Y1;
-  const S tc2 = -p.Y2 * inv_Y1;
-  p.safe = detail::finite(tc2) && detail::finite(p.Y1) && tc2 >= o.tc_min * o.tc_min &&
-           tc2 <= o.tc_max * o.tc_max;
+  const S N1 = A == Angle::relative ? H(0, 1) : S(H(0, 1) - H(0, 3));
+  const S N2 = A == Angle::relative ? H(1, 1) : S(H(1, 1) - H(1, 3));
+  const S gN1 = g * N1;
+  const S tc2 = -N2 / gN1;
+  p.safe = detail::finite(tc2) && tc2 >= o.tc_min * o.tc_min && tc2 <= o.tc_max * o.tc_max;
   if (p.safe) {
     p.Tc = S(sqrt(tc2));
-    p.inv_Y1 = inv_Y1;
-    p.lambda4 = -S(sqrt(-p.Y1 / p.Y2));  // -1/Tc; Y2 != 0 since tc2 > 0
+    if constexpr (Gains) {
+      p.inv_Y1 = D / N1;
+      p.lambda4 = -S(sqrt(-gN1 / N2));  // N2 != 0 since tc2 > 0
+    }
   } else {
     p.Tc = S(0);
   }
@@ -171,13 +179,17 @@ struct BalanceLaw {
   // nullptr to evaluate it here.
   [[nodiscard]] Evaluation evaluate(const state& s, const Vec& q, const Vec& dq, const S& u,
                                     const robots::dip::FixedModel<S>* shared) const {
-    Evaluation e{};
+    // Every field is set on each path below (no value-initialisation of the whole struct:
+    // it compiled to a block fill on every evaluation).
+    Evaluation e;
     e.fault = Fault::none;
-    if (const Fault bad = detail::input_faults(q, dq, u); any(bad)) {
+    if (const Fault bad = detail::screen_inputs(q, dq, u); any(bad)) {
       e.L.setZero();
       e.qa = S(0);
       e.Tc = s.Tc;
       e.Lddd = S(0);
+      e.gains = BalanceGains<S>{S(0), S(0), S(0), S(0)};
+      e.ys = PlantYs<S>{S(0), S(0), S(0), false};
       e.fault = bad;
       return e;
     }
@@ -230,15 +242,16 @@ struct BalanceLaw {
   template <class In>
   void update(state& s, const In& in, double, double) const {
     const Vec& q = get<sig::q<n>>(in);
-    if (any(detail::input_faults(q))) return;
+    if (any(detail::screen_inputs(q))) return;
     // H does not depend on dq: the tick-start model on the bus serves, whatever its dq.
     const robots::dip::FixedModel<S>* shared = nullptr;
     if constexpr (provides_v<sig::dip_model, In>) {
       const auto& m = get<sig::dip_model>(in);
       if (robots::dip::evaluated_at(m, q)) shared = &m;
     }
-    const auto ys = plant_ys<A>(shared != nullptr ? shared->H : robots::dip::fixed_model<S>(robot_, q, Vec::Zero().eval()).H,
-                                robot_.params().g, opt_);
+    const auto ys = plant_ys<A, S, false>(
+        shared != nullptr ? shared->H : robots::dip::fixed_model<S>(robot_, q, Vec::Zero().eval()).H, robot_.params().g,
+        opt_);
     if (ys.safe) s = state{ys.Y1, ys.Y2, ys.Tc};
   }
 

@@ -64,7 +64,7 @@ struct FixedModelEvaluation {
     const auto& q = get<sig::q<n>>(in);
     const auto& dq = get<sig::dq<n>>(in);
     auto& m = get<sig::dip_model>(out);
-    if (any(detail::input_faults(q, dq))) {
+    if (any(detail::screen_inputs(q, dq))) {
       m = robots::dip::FixedModel<S>::Zero();
       return;
     }

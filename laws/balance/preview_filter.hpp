@@ -97,6 +97,7 @@ class TcTable {
                                   ", should be finite and > qa_min = " +
                                   detail::number(monopod::value_of(qa_min)));
     step_ = (qa_max_ - qa_min_) / S(M - 1);
+    inv_step_ = S(M - 1) / (qa_max_ - qa_min_);
     for (int i = 0; i < M; ++i) {
       const S qa = qa_min_ + S(i) * step_;
       values_[idx(i)] = S(tc_of_qa(qa));
@@ -127,8 +128,22 @@ class TcTable {
     if (!detail::finite(qa) || qa < qa_min_ || qa > qa_max_) return S(0);
     const Where w = locate(qa);
     const S u = w.frac, u2 = u * u;
-    return ((S(6) * u2 - S(6) * u) * (values_[w.i] - values_[w.i + 1])) / step_ +
+    return ((S(6) * u2 - S(6) * u) * (values_[w.i] - values_[w.i + 1])) * inv_step_ +
            (S(3) * u2 - S(4) * u + S(1)) * slopes_[w.i] + (S(3) * u2 - S(2) * u) * slopes_[w.i + 1];
+  }
+  // Tc and dTc/dqa from one cell lookup: the same numbers as operator() and slope().
+  struct ValueAndSlope {
+    S value, slope;
+  };
+  [[nodiscard]] ValueAndSlope value_and_slope(const S& qa) const noexcept {
+    const Where w = locate(qa);
+    const S u = w.frac, u2 = u * u, u3 = u2 * u;
+    const S v = (S(2) * u3 - S(3) * u2 + S(1)) * values_[w.i] + (u3 - S(2) * u2 + u) * step_ * slopes_[w.i] +
+                (S(3) * u2 - S(2) * u3) * values_[w.i + 1] + (u3 - u2) * step_ * slopes_[w.i + 1];
+    if (!detail::finite(qa) || qa < qa_min_ || qa > qa_max_) return {v, S(0)};
+    const S d = ((S(6) * u2 - S(6) * u) * (values_[w.i] - values_[w.i + 1])) * inv_step_ +
+                (S(3) * u2 - S(4) * u + S(1)) * slopes_[w.i] + (S(3) * u2 - S(2) * u) * slopes_[w.i + 1];
+    return {v, d};
   }
   [[nodiscard]] S qa_min() const noexcept { return qa_min_; }
   [[nodiscard]] S qa_max() const noexcept { return qa_max_; }
@@ -144,14 +159,14 @@ class TcTable {
     if (!detail::finite(qa)) return {idx((M - 1) / 2), S(0)};
     if (qa <= qa_min_) return {0, S(0)};
     if (qa >= qa_max_) return {idx(M - 2), S(1)};
-    const S x = (qa - qa_min_) / step_;
+    const S x = (qa - qa_min_) * inv_step_;  // the cell and the fraction in it, without a division
     int i = static_cast<int>(monopod::value_of(x));  // the cell index has no derivative
     if (i > M - 2) i = M - 2;
     if (i < 0) i = 0;
     return {idx(i), x - S(i)};
   }
 
-  S qa_min_, qa_max_, step_;
+  S qa_min_, qa_max_, step_, inv_step_;
   std::array<S, M> values_{};
   std::array<S, M> slopes_{};
 };
@@ -241,10 +256,13 @@ struct PreviewFilter {
       return;
     }
     const S y = value_at(s, t);
-    const S T = table_(qc);
-    const S dy = (y - qc) / T;
-    const S dT = table_.slope(qc) * rate;
-    const S ddy = (dy - rate) / T - dy * dT / T;
+    const auto tc = table_.value_and_slope(qc);
+    // One reciprocal for the three divisions by Tc (rounding differs from dividing by
+    // at most an ulp or two).
+    const S inv_T = S(1) / tc.value;
+    const S dy = (y - qc) * inv_T;
+    const S dT = tc.slope * rate;
+    const S ddy = (dy - rate - dy * dT) * inv_T;
     af << y, dy, ddy;
     if (!detail::all_finite(af)) {
       af << qc, S(0), S(0);
@@ -292,12 +310,16 @@ struct PreviewFilter {
     S e, drive;
   };
   [[nodiscard]] Interval interval(const S& x_near, const S& x_far, const S& d) const noexcept {
-    using std::exp;
     if (!(d > S(0))) return {S(1), S(0)};
     const S T = table_(S(0.5) * (x_near + x_far));
     const S r = d / T;
-    const S e = exp(-r);
+    // 1 - e from expm1 (accurate where e is near 1), and e = 1 - (1 - e): its relative
+    // error is half an ulp plus (1 - e)/e times that of expm1, under 2 ulp for r <= 1/2
+    // (e >= 0.6; a tick of h = Tc/100 gives r = 0.01). So one transcendental call serves
+    // both; a longer interval takes exp itself.
+    using std::exp;
     const S one_minus_e = -monopod::expm1_of(S(-r));
+    const S e = r <= S(0.5) ? S(S(1) - one_minus_e) : S(exp(-r));
     return {e, x_near - e * x_far - (x_near - x_far) * one_minus_e / r};
   }
   [[nodiscard]] S backward_step(const S& y_far, const S& x_near, const S& x_far, const S& d) const noexcept {

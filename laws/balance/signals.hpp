@@ -13,6 +13,9 @@
 // "duplicate output"), so blocks that sit in the same chain cannot all write sig::status.
 #pragma once
 
+#include <cmath>
+#include <type_traits>
+
 #include <monopod/input_faults.hpp>
 #include <monopod/robots/dip/signals.hpp>
 #include <monopod/scalar.hpp>
@@ -50,5 +53,27 @@ inline bool all_finite(const Eigen::MatrixBase<Derived>& m) noexcept {
 // The input checks of <monopod/input_faults.hpp>, reached from the laws by their short names.
 using monopod::input_fault;
 using monopod::input_faults;
+
+// Whether x (every coefficient) is finite and within +-sensor_limit: |x| <= sensor_limit by
+// a quiet comparison (false for NaN and +-Inf, and no floating-point exception for them).
+template <class S>
+inline bool usable(const S& x) noexcept
+  requires(!std::is_base_of_v<Eigen::EigenBase<S>, S>)
+{
+  return std::islessequal(std::fabs(monopod::value_of(x)), monopod::sensor_limit);
+}
+template <class Derived>
+inline bool usable(const Eigen::MatrixBase<Derived>& m) noexcept {
+  bool ok = true;
+  for (int i = 0; i < m.size(); ++i) ok &= usable(m.derived().coeff(i));
+  return ok;
+}
+// input_faults(v...) with the common case (every value usable) tested first, in one pass
+// without branches per value; the same result.
+template <class... V>
+inline Fault screen_inputs(const V&... v) noexcept {
+  if ((usable(v) & ...)) return Fault::none;
+  return input_faults(v...);
+}
 }  // namespace laws::detail
 }  // namespace monopod

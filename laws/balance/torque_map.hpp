@@ -79,7 +79,7 @@ struct TorqueMap {
   using Vec = Eigen::Matrix<S, n, 1>;
   struct state {};
 
-  explicit TorqueMap(const Robot& robot) : robot_(robot) {}
+  explicit TorqueMap(const Robot& robot) : robot_(robot), inv_g_(S(1) / robot.params().g) {}
 
   state initial_state() const { return {}; }
 
@@ -98,18 +98,20 @@ struct TorqueMap {
   [[nodiscard]] Solution solve(const Vec& q, const Vec& dq, const S& lddd, const S& tau_s_in,
                                const robots::dip::FixedModel<S>* shared) const {
     Solution r{S(0), Eigen::Matrix<S, 3, 1>::Zero(), S(0), Fault::none};
-    if (const Fault bad = detail::input_faults(q, dq, lddd, tau_s_in); any(bad)) {
+    if (const Fault bad = detail::screen_inputs(q, dq, lddd, tau_s_in); any(bad)) {
       r.fault = bad;
       return r;
     }
     robots::dip::FixedModel<S> own;
     if (shared == nullptr) own = robots::dip::fixed_model<S>(robot_, q, dq);
     const robots::dip::FixedModel<S>& m = shared != nullptr ? *shared : own;
-    const S g = robot_.params().g;
     S tau_s = S(0);
     if constexpr (n == 3) tau_s = Src == SpringSource::model ? robot_.spring_force(q(1), dq(1)) : tau_s_in;
     const Eigen::Matrix<S, 3, 3> A = m.H.template block<3, 3>(0, 1);
-    const Eigen::Matrix<S, 3, 1> b(-lddd / g - m.C(0), -m.C(1), tau_s - m.C(2));
+    // tau0 = -L'''/g: a product with the stored 1/g (L''' is the last input to arrive, so
+    // a division here would sit on the tick's critical path).
+    const S tau0 = -lddd * inv_g_;
+    const Eigen::Matrix<S, 3, 1> b(tau0 - m.C(0), -m.C(1), tau_s - m.C(2));
     // Cofactor inverse: with rows r0, r1, r2 of A, the columns of A^-1 are
     // (r1 x r2, r2 x r0, r0 x r1) / det, det = r0 . (r1 x r2).
     const Eigen::Matrix<S, 3, 1> r0 = A.row(0).transpose(), r1 = A.row(1).transpose(),
@@ -123,9 +125,10 @@ struct TorqueMap {
       r.fault = Fault::singular_configuration;
       return r;
     }
-    r.ddq = (c0 * b(0) + c1 * b(1) + c2 * b(2)) / det;
+    const S inv_det = S(1) / det;  // computed while L''' is still on its way
+    r.ddq = (c0 * b(0) + c1 * b(1) + c2 * b(2)) * inv_det;
     r.tau3 = m.H.row(3).template tail<3>().dot(r.ddq) + m.C(3);
-    r.tau0 = -lddd / g;
+    r.tau0 = tau0;
     if (!detail::finite(r.tau3) || !detail::all_finite(r.ddq)) {
       r = Solution{S(0), Eigen::Matrix<S, 3, 1>::Zero(), S(0), Fault::nonfinite_output};
     }
@@ -163,6 +166,7 @@ struct TorqueMap {
   }
 
   Robot robot_;
+  S inv_g_;  // 1/g [s^2/m]
 };
 
 }  // namespace monopod::laws

@@ -66,12 +66,16 @@ void fixed_model_into(const Robot& robot, const Q& q, const Q& dq, FixedModel<S>
   static_assert(DipFamily<Robot>,
                 "monopod: the balance laws need a DIP-family robot (SpringyDip or RigidDip)");
   if constexpr (Robot::fixed_dofs == 3) {
-    const auto fd = robot.fixed_dynamics(q, dq);
-    m.H = fd.H;
-    m.C = fd.C;
+    if constexpr (requires { robot.fixed_dynamics_into(q, dq, m.H, m.C, m.cx); }) {
+      robot.fixed_dynamics_into(q, dq, m.H, m.C, m.cx);  // straight into the bus slot
+    } else {
+      const auto fd = robot.fixed_dynamics(q, dq);
+      m.H = fd.H;
+      m.C = fd.C;
+      m.cx = fd.cx;
+    }
     m.q = q;
     m.dq = dq;
-    m.cx = fd.cx;
     m.q1 = q(0);
     m.q3 = q(2);
   } else {

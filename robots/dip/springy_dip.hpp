@@ -107,6 +107,36 @@ Eigen::Matrix<S, N + 2, 1> floating_solve(const Eigen::Matrix<S, N + 2, N + 2>& 
   return out;
 }
 
+// The floating-base solve of SpringyDip::forward_dynamics: the same Schur complement of the
+// foot block as floating_solve<S, 3>, with 1/m given (the robot keeps it), and the 3x3
+// joint system solved by cofactors, x = adj(S) r / det(S): one division, and the products
+// independent of each other, where LDL^T chains three divisions (d0, d1, d2). S is SPD
+// (det > 0); both are backward stable for it to a few ulp times its condition number.
+template <class S>
+Eigen::Matrix<S, 5, 1> floating_solve_cofactor(const Eigen::Matrix<S, 5, 5>& H, const Eigen::Matrix<S, 5, 1>& rhs,
+                                               const S& inv_m) {
+  const Eigen::Matrix<S, 2, 3> B = H.template block<2, 3>(0, 2);
+  S a[3][3];  // the Schur complement's upper triangle
+  S r[3];
+  for (int i = 0; i < 3; ++i) {
+    r[i] = rhs(2 + i) - (B(0, i) * rhs(0) + B(1, i) * rhs(1)) * inv_m;
+    for (int j = i; j < 3; ++j) a[i][j] = H(2 + i, 2 + j) - (B(0, i) * B(0, j) + B(1, i) * B(1, j)) * inv_m;
+  }
+  const S c00 = a[1][1] * a[2][2] - a[1][2] * a[1][2];
+  const S c01 = a[0][2] * a[1][2] - a[0][1] * a[2][2];
+  const S c02 = a[0][1] * a[1][2] - a[0][2] * a[1][1];
+  const S c11 = a[0][0] * a[2][2] - a[0][2] * a[0][2];
+  const S c12 = a[0][1] * a[0][2] - a[0][0] * a[1][2];
+  const S c22 = a[0][0] * a[1][1] - a[0][1] * a[0][1];
+  const S inv_det = S(1) / (a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02);
+  Eigen::Matrix<S, 5, 1> out;
+  out(2) = (c00 * r[0] + c01 * r[1] + c02 * r[2]) * inv_det;
+  out(3) = (c01 * r[0] + c11 * r[1] + c12 * r[2]) * inv_det;
+  out(4) = (c02 * r[0] + c12 * r[1] + c22 * r[2]) * inv_det;
+  for (int k = 0; k < 2; ++k) out(k) = (rhs(k) - (B(k, 0) * out(2) + B(k, 1) * out(3) + B(k, 2) * out(4))) * inv_m;
+  return out;
+}
+
 inline std::string format_number(double v) {
   std::ostringstream os;
   os << v;
@@ -167,7 +197,10 @@ class SpringyDip {
            // moves m c by m (-cy, cx) dq1), from the same trigonometry as H and C
   };
 
-  explicit SpringyDip(const Params& params) : p_(params) { p_.validate(); }
+  explicit SpringyDip(const Params& params) : p_(params) {
+    p_.validate();
+    inv_m_ = S(1) / total_mass();
+  }
 
   [[nodiscard]] const Params& params() const { return p_; }
   [[nodiscard]] S total_mass() const { return p_.m1 + p_.m2 + p_.m3; }
@@ -197,8 +230,9 @@ class SpringyDip {
   }
 
   // ddq from H ddq + C = (fx, fy, 0, tau_s, tau3), 5. tau3 [N m] is the hip torque,
-  // foot_force [N] the ground force on the foot point (zero in flight). Solved by a
-  // fixed-size LDL^T on the Schur complement of the foot block (detail::floating_solve):
+  // foot_force [N] the ground force on the foot point (zero in flight). Solved on the Schur
+  // complement of the foot block, by cofactors (detail::floating_solve_cofactor, one
+  // division; the LDL^T of detail::floating_solve chained four, 1/m included):
   // Eigen::LDLT<5x5> with pivoting took ~180 ns of a 200 ns call, this takes a few tens.
   // The trigonometry is evaluated once for H and C.
   [[nodiscard]] Vec5 forward_dynamics(const Vec5& q, const Vec5& dq, const S& tau3,
@@ -209,7 +243,7 @@ class SpringyDip {
     rhs(iy) += foot_force(1);
     rhs(i2) += spring_force(q(i2), dq(i2));
     rhs(i3) += tau3;
-    return detail::floating_solve<S, 3>(mass_matrix_of(t), rhs);
+    return detail::floating_solve_cofactor<S>(mass_matrix_of(t), rhs, inv_m_);
   }
 
   // The model concept's form of the same fast path: u = (tau3), F = the foot force.
@@ -304,19 +338,23 @@ class SpringyDip {
 
   // Eq. (7), ordered (0, 1, 2, 3).
   [[nodiscard]] FixedDynamics fixed_dynamics(const Vec3& q, const Vec3& dq) const {
-    const Trig t = trig(q(0), q(1), q(2));
     FixedDynamics out;
-    const S m23 = p_.m2 + p_.m3;
-    out.H(0, 0) = total_mass();
-    out.H(0, 1) = t.hx1;
-    out.H(0, 2) = -m23 * t.s1;
-    out.H(0, 3) = t.hx3;
-    fill_joint_block(t, out.H.template bottomRightCorner<3, 3>());
-    out.H.template triangularView<Eigen::StrictlyLower>() = out.H.transpose();
-    out.C(0) = weighted_bias_acceleration(t, dq(0), dq(1), dq(2))(0);
-    joint_bias(t, dq(0), dq(1), dq(2), out.C(1), out.C(2), out.C(3));
-    out.cx = t.hy1 / total_mass();
+    fixed_dynamics_into(q, dq, out.H, out.C, out.cx);
     return out;
+  }
+  // The same written in place (a caller's own H, C, cx: no copy of the result).
+  void fixed_dynamics_into(const Vec3& q, const Vec3& dq, Mat4& H, Vec4& C, S& cx) const {
+    const Trig t = trig(q(0), q(1), q(2));
+    const S m23 = p_.m2 + p_.m3;
+    H(0, 0) = total_mass();
+    H(0, 1) = t.hx1;
+    H(0, 2) = -m23 * t.s1;
+    H(0, 3) = t.hx3;
+    fill_joint_block(t, H.template bottomRightCorner<3, 3>());
+    H.template triangularView<Eigen::StrictlyLower>() = H.transpose();
+    C(0) = weighted_bias_acceleration(t, dq(0), dq(1), dq(2))(0);
+    joint_bias(t, dq(0), dq(1), dq(2), C(1), C(2), C(3));
+    cx = t.hy1 * inv_m_;
   }
 
   // CoM relative to the foot [m] and its velocity [m/s], fixed base.
@@ -459,6 +497,7 @@ class SpringyDip {
   }
 
   Params p_;
+  S inv_m_;  // 1 / total_mass()
 };
 
 }  // namespace monopod::robots
