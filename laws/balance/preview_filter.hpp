@@ -33,11 +33,14 @@
 // N - 2 interval maps: an AffineWindow (laws/balance/affine_window.hpp) keeps it with a worst-case
 // constant cost per tick (block-wise prefix and suffix compositions, the suffixes built in
 // the background, no O(N) flip on any tick) and without inverses, so rounding does not
-// accumulate over ticks. update() is one table lookup, one exp and one expm1, plus about 10
-// multiply-adds whatever N; output() one lookup pair and one exp, except at the window's
-// front t_{k+1} (a tick start), where y is the stored y(t_{k+1}) (the first interval's
-// coefficients were computed when its far sample was appended): one exp/expm1 pair per
-// tick for a sampled controller. State: 5 N scalars.
+// accumulate over ticks. An interval's map needs 1 - e = -expm1(-h/T) (accurate for the
+// small h/T of a tick) and e itself, taken as 1 - (1 - e) (within 2 ulp of exp(-h/T) for
+// h/T <= 1/2; exp beyond): one transcendental call. update() is one table lookup and one
+// expm1, plus about 10 multiply-adds whatever N; output() one cell lookup for Tc and
+// dTc/dqa and, inside the first interval, one more lookup and expm1; at the window's
+// front t_{k+1} (a tick start) y is the stored y(t_{k+1}) (the first interval's
+// coefficients were computed when its far sample was appended): one expm1 per tick for a
+// sampled controller. State: 5 N scalars.
 // The composition is the O(N) backward sweep's, reassociated: the outputs agree with the
 // sweep to rounding (tests/laws/test_preview_window.cpp keeps the sweep as the reference).
 //

@@ -265,3 +265,83 @@ TEST_CASE("BalanceLaw: its gains equal eq. (17)-(18) from characteristic_coeffic
     CHECK(e.gains.kq == doctest::Approx(k.kq).epsilon(ulps));
   }
 }
+
+// Chain::evaluate_plant_dependent (what sim::ClosedLoop runs at RK4's third stage, at the
+// second stage's time): after an evaluate() at time t, a second evaluation at the same t with
+// other joint states, the time-only blocks skipped, leaves the bus exactly as a full
+// evaluate() on a fresh bus does.
+TEST_CASE("Chain::evaluate_plant_dependent after evaluate at the same t equals a full evaluate, bit for bit") {
+  const auto& robot = icra_robot();
+  const double h = 1e-3;
+  const auto chain = laws::icra_balance<64>(robot, laws::icra2021_tracking<double>(0.2), h);
+  using Chain = std::remove_const_t<decltype(chain)>;
+  // The command, the preview filter and the zero insertion read nothing from outside.
+  CHECK(Chain::time_only[0]);
+  CHECK(Chain::time_only[1]);
+  CHECK(Chain::time_only[2]);
+  CHECK_FALSE(Chain::time_only[3]);
+  CHECK_FALSE(Chain::time_only[4]);
+  CHECK_FALSE(Chain::time_only[5]);
+  auto s = chain.initial_state();
+  bus_for<Chain> b{};
+  chain.prime(s, b, 0.0, h);
+  const auto js = states(robot, Angle::relative, 200);
+  int compared = 0;
+  for (std::size_t k = 0; k + 1 < js.size(); k += 2) {
+    const double t = 3.3 + 0.37e-3 * static_cast<double>(k);  // inside the ramps, between ticks
+    get<sig::q<3>>(b) = js[k].q;
+    get<sig::dq<3>>(b) = js[k].dq;
+    chain.evaluate(s, b, t);
+    get<sig::q<3>>(b) = js[k + 1].q;
+    get<sig::dq<3>>(b) = js[k + 1].dq;
+    chain.evaluate_plant_dependent(s, b, t);
+    bus_for<Chain> fresh{};
+    get<sig::q<3>>(fresh) = js[k + 1].q;
+    get<sig::dq<3>>(fresh) = js[k + 1].dq;
+    chain.evaluate(s, fresh, t);
+    const bool same = get<sig::qc>(b) == get<sig::qc>(fresh) && get<sig::af>(b) == get<sig::af>(fresh) &&
+                      get<sig::u>(b) == get<sig::u>(fresh) && get<sig::L>(b) == get<sig::L>(fresh) &&
+                      get<sig::tc>(b) == get<sig::tc>(fresh) && get<sig::Lddd>(b) == get<sig::Lddd>(fresh) &&
+                      get<sig::tau3>(b) == get<sig::tau3>(fresh) && get<sig::ddq<3>>(b) == get<sig::ddq<3>>(fresh) &&
+                      get<sig::law_status>(b) == get<sig::law_status>(fresh) &&
+                      get<sig::torque_status>(b) == get<sig::torque_status>(fresh);
+    if (!same) {
+      FAIL_CHECK("state " << k << ": the plant-dependent evaluation differs from a full one");
+      return;
+    }
+    ++compared;
+  }
+  CHECK(compared == 100);
+}
+
+// The laws screen their inputs with detail::screen_inputs (one branch-free pass for the common
+// case): the same faults as input_faults for usable, implausible and non-finite values.
+TEST_CASE("laws::detail::screen_inputs gives input_faults' result") {
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  const double values[] = {0.0, -1.5, 3e5, sensor_limit, -sensor_limit, 1.0000001 * sensor_limit, -2e7, inf, -inf, nan};
+  for (const double a : values)
+    for (const double b : values) {
+      const Eigen::Vector3d v(0.1, a, -0.2);
+      CHECK(laws::detail::screen_inputs(v, b) == input_faults(v, b));
+      CHECK(laws::detail::screen_inputs(a) == input_faults(a));
+    }
+}
+
+// TcTable::value_and_slope (the preview filter's one cell lookup per output) returns what
+// operator() and slope() return, bit for bit, inside, at and outside the table's range.
+TEST_CASE("TcTable::value_and_slope equals operator() and slope()") {
+  const auto table = laws::balanced_tc_table<129>(icra_robot(), Angle::relative, -1.3, 1.3);
+  int n = 0;
+  for (double qa = -1.6; qa <= 1.6; qa += 0.00137) {
+    const auto vs = table.value_and_slope(qa);
+    CHECK(vs.value == table(qa));
+    CHECK(vs.slope == table.slope(qa));
+    ++n;
+  }
+  for (const double qa : {-1.3, 1.3, std::numeric_limits<double>::quiet_NaN()}) {
+    const auto vs = table.value_and_slope(qa);
+    CHECK(((vs.value == table(qa)) || (std::isnan(vs.value) && std::isnan(table(qa)))));
+    CHECK(vs.slope == table.slope(qa));
+  }
+  CHECK(n > 2000);
+}

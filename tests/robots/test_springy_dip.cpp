@@ -237,3 +237,24 @@ TEST_CASE("mass_matrix_and_bias equals mass_matrix and bias exactly (one trigono
     CHECK(hc.C == robot.bias(s.q, s.dq));
   });
 }
+
+// forward_dynamics solves the Schur complement of the foot block by cofactors (one
+// division); floating_solve<S, 3> by LDL^T: the two agree to rounding, and H ddq = rhs
+// holds to rounding of the right-hand side's scale.
+TEST_CASE("forward_dynamics: the cofactor solve equals the LDL^T solve and satisfies H ddq + C = tau") {
+  for_random_cases(200, [](const SpringyDip<double>& robot, const State& s) {
+    const Vec2 f(3.0, 40.0);
+    const double tau3 = 1.7;
+    const Vec5 ddq = robot.forward_dynamics(s.q, s.dq, tau3, f);
+    const auto hc = robot.mass_matrix_and_bias(s.q, s.dq);
+    Vec5 rhs = -hc.C;
+    rhs(0) += f(0);
+    rhs(1) += f(1);
+    rhs(3) += robot.spring_force(s.q(3), s.dq(3));
+    rhs(4) += tau3;
+    const Vec5 ldlt = monopod::robots::detail::floating_solve<double, 3>(hc.H, rhs);
+    const double scale = rhs.cwiseAbs().maxCoeff() + (hc.H.cwiseAbs() * ddq.cwiseAbs()).maxCoeff();
+    CHECK((hc.H * ddq - rhs).cwiseAbs().maxCoeff() <= 1e-13 * scale);
+    CHECK((ddq - ldlt).cwiseAbs().maxCoeff() <= 1e-12 * (ldlt.cwiseAbs().maxCoeff() + 1.0));
+  });
+}
