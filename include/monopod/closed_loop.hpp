@@ -16,7 +16,10 @@
 //        continuous:      the controller is re-evaluated at every right-hand-side
 //                         evaluation on a scratch bus, with its discrete state held
 //                         (the papers' continuous controller; discrete parts such as
-//                         a preview ring buffer still advance once per tick).
+//                         a preview ring buffer still advance once per tick). The
+//                         first stage reuses the tick-start bus, and a stage at the same
+//                         t as the one before it (RK4's t + h/2) re-evaluates only the
+//                         blocks that read the plant (Chain::time_only: exact).
 //      After every accepted step each guard (the plant's guards(), the loop's time events;
 //      see hybrid.hpp) is tested across the step and every crossing located on the step's
 //      interpolant. In time order: a witness (no reset) is reported and the step stands;
