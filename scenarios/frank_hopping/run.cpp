@@ -90,6 +90,16 @@ scenarios::Outcome<scenarios::FrankHoppingSummary> scenarios::FrankHopping::run(
     failure = Failure{"the robot fell or stopped after " + std::to_string(s.forward.hops) + " hops", NAN, "forward"};
   if (files)
     std::printf("  simulated %.3f s in %.3f s wall: %.2fx real time\n", simulated, wall, simulated / wall);
+  if (files) {
+    long acc = 0, rej = 0, rhs = 0;
+    for (const auto* run : {&r.in_place, &r.forward, &r.constant_angle}) {
+      acc += run->steps.accepted;
+      rej += run->steps.rejected;
+      rhs += run->steps.rhs_evals;
+    }
+    std::printf("  integrator: %ld steps accepted, %ld rejected, %ld right-hand sides (%.0f per simulated s)\n", acc,
+                rej, rhs, static_cast<double>(rhs) / simulated);
+  }
   return outcome(s, std::move(failure), std::move(rows));
 }
 

@@ -18,6 +18,7 @@
 
 #include <monopod/closed_loop.hpp>
 #include <monopod/logger.hpp>
+#include <monopod/switch.hpp>
 #include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/laws/frank/currents.hpp>
 #include <monopod/laws/frank/flight_law.hpp>
@@ -36,11 +37,59 @@ using X = Plant::vector;
 using F = robots::Frank<double>;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-// The hopping controller: every law evaluates every time; FrankCurrents picks by mode.
+// The stance laws' outputs in flight: no hip current, no HOPFL current, no fault, nothing
+// computed. FrankCurrents reads the flight law's currents in flight, so these values are
+// never used; they stand in so that the hip PFL and HOPFL (whose dual-number jets are most
+// of a controller evaluation) run in stance only (stance_laws below).
+//   in   nothing;  out sig::hip_input 4, sig::hip_status, sig::hopfl_current 1 [A],
+//        sig::leg_state 4, sig::v_leg 1 [m/s^4], sig::hopfl_status: all zero.
+//   direct feedthrough: no. No state.
+struct StanceLawsIdle {
+  using scalar = double;
+  using inputs = signals<>;
+  using outputs = signals<sig::hip_input, sig::hip_status, sig::hopfl_current, sig::leg_state, sig::v_leg,
+                          sig::hopfl_status>;
+  static constexpr bool direct_feedthrough = false;
+  static constexpr std::string_view name = "stance_laws_idle";
+  struct state {};
+  state initial_state() const { return {}; }
+  template <class In, class Out>
+  void output(const state&, const In&, Out& out, double) const {
+    get<sig::hip_input>(out).setZero();
+    get<sig::hip_status>(out) = Fault::none;
+    get<sig::hopfl_current>(out) = 0.0;
+    get<sig::leg_state>(out).setZero();
+    get<sig::v_leg>(out) = 0.0;
+    get<sig::hopfl_status>(out) = Fault::none;
+  }
+};
+
+// The hip PFL (eq. 19) and HOPFL (eq. 9) while the foot is down (sig::stance), idle in flight.
+// The stance signal changes only at the located touchdown and take-off, so no integrator
+// step straddles the switch (switch.hpp).
+inline auto stance_laws(const robots::FrankParams& robot, const laws::HipPflParams& hip, const laws::HopflParams& hopfl) {
+  return switch_on<sig::stance>(StanceLawsIdle{}, laws::PlannedHip{robot, hip} | laws::Hopfl{robot, hopfl});
+}
+
+// Integrator options of FRANK's runs. h_max is left well above the tick: a step never
+// crosses a tick's end anyway (the runner integrates tick by tick), and with h_max equal to
+// the tick a full-tick step can land one rounding error short of the tick's end, leaving a
+// sliver step of ~1e-16 s after which the step size regrows from h_min by the controller's
+// factor of 10 per step (about 10 extra steps every other flight tick; docs/modeling.md
+// "FRANK: simulation cost").
+inline integrators::AdaptiveOptions integrator_options(double rtol, double atol, double tick) {
+  integrators::AdaptiveOptions io;
+  io.rtol = rtol;
+  io.atol = atol;
+  io.h_max = 10.0 * tick;
+  return io;
+}
+
+// The hopping controller; FrankCurrents picks by mode.
 inline auto controller(const FrankHoppingParams& o, const laws::RaibertParams& raibert) {
-  return laws::LegLengthReference{o.robot, o.reference} | laws::BodyTrim{o.hip} | laws::PlannedHip{o.robot, o.hip} |
-         laws::Hopfl{o.robot, o.hopfl} | laws::RaibertTouchdown{o.robot, raibert} |
-         laws::FrankFlightLaw{o.robot, o.flight} | laws::FrankCurrents{o.robot.umax};
+  return laws::LegLengthReference{o.robot, o.reference} | laws::BodyTrim{o.hip} | stance_laws(o.robot, o.hip, o.hopfl) |
+         laws::RaibertTouchdown{o.robot, raibert} | laws::FrankFlightLaw{o.robot, o.flight} |
+         laws::FrankCurrents{o.robot.umax};
 }
 
 // One logged tick.
@@ -100,6 +149,7 @@ struct RunResult {
   double t_end = 0, simulated_s = 0;
   bool fell = false;
   Fault faults = Fault::none;
+  integrators::StepStats steps{};  // the integrator's counts over the run
 };
 
 struct FrankHoppingResult {
@@ -114,10 +164,7 @@ RunResult run(const FrankHoppingParams& o, const laws::RaibertParams& raibert, i
               int mode0, int touchdowns_wanted, Stop&& stop_early, const EventRow* seed = nullptr) {
   const F robot{o.robot};
   const Plant plant{robot};
-  integrators::AdaptiveOptions io;
-  io.rtol = o.rtol;
-  io.atol = o.atol;
-  io.h_max = o.tick;
+  const integrators::AdaptiveOptions io = integrator_options(o.rtol, o.atol, o.tick);
   sim::ClosedLoop loop{plant, controller(o, raibert), integrators::DormandPrince54<Plant::state_size>{io},
                        {o.tick, sim::ControllerEvaluation::continuous, 1}};
   loop.reset(t0, x0, mode0);
@@ -183,6 +230,7 @@ RunResult run(const FrankHoppingParams& o, const laws::RaibertParams& raibert, i
     }
     if (stop_early(r)) break;
   }
+  r.steps = loop.integrator().stats();
   r.x_end = loop.state().x;
   r.mode_end = loop.state().mode;
   r.t_end = loop.state().t;

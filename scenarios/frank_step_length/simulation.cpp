@@ -8,10 +8,7 @@ namespace frank_step_detail {
 RunResult run_planned(const FrankStepLengthParams& o) {
   const F robot{o.robot};
   const Plant plant{robot};
-  integrators::AdaptiveOptions io;
-  io.rtol = o.rtol;
-  io.atol = o.atol;
-  io.h_max = o.tick;
+  const integrators::AdaptiveOptions io = frank_hopping_detail::integrator_options(o.rtol, o.atol, o.tick);
   sim::ClosedLoop loop{plant, controller(o), integrators::DormandPrince54<Plant::state_size>{io},
                        {o.tick, sim::ControllerEvaluation::continuous, 1}};
   using Loop = decltype(loop);

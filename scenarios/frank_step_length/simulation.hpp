@@ -46,8 +46,8 @@ inline laws::FrankStepPredictor predictor(const FrankStepLengthParams& o) {
   return laws::FrankStepPredictor{o.robot, o.profile, o.planner, o.hip};
 }
 inline auto controller(const FrankStepLengthParams& o) {
-  return laws::StepPlannerBlock{predictor(o), sequence(o)} | laws::PlannedHip{o.robot, o.hip} |
-         laws::Hopfl{o.robot, o.hopfl} | laws::FrankFlightLaw{o.robot, o.flight} | laws::FrankCurrents{o.robot.umax};
+  return laws::StepPlannerBlock{predictor(o), sequence(o)} | frank_hopping_detail::stance_laws(o.robot, o.hip, o.hopfl) |
+         laws::FrankFlightLaw{o.robot, o.flight} | laws::FrankCurrents{o.robot.umax};
 }
 
 struct Row {
