@@ -32,12 +32,25 @@
 // Modes (robots/frank/plant.hpp): stance pins the foot (x, y locked, the paper's state X of eq. 3 is
 // (theta, phi, L, La) and rates), flight holds the leg on its stop (L = l0 locked).
 //
+// The mode accelerations solve only the coupled free rows (stance_acceleration,
+// flight_acceleration): the SEA's row is decoupled (H(La, k) = 0 for k != La, H(La, La) = me,
+// C_La = 0), so La'' = tau_La / me [m/s^2], and the rest is a 3 x 3 (stance: theta, phi, L) or
+// 4 x 4 (flight: x, y, theta, phi) SPD solve. For a dual-number scalar (HOPFL's and the hip
+// PFL's jets, laws/frank/stance_jets.hpp) that solve is done in Taylor form, factoring only the
+// value part: with H = H0 + H1 e and r = r0 + r1 e (e^2 = 0),
+//     H0 a0 = r0,   H0 a1 = r1 - H1 a0                                     (jet_solve)
+// applied recursively for nested duals; exact (the same a as an LDL^T in the dual algebra, to
+// round-off) at a fraction of its cost (docs/modeling.md "FRANK: simulation cost").
+//
 // Templated on the scalar (dual numbers for HOPFL's jounce); parameters are doubles,
 // converted where used. No allocation.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <type_traits>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -48,6 +61,133 @@
 #include <monopod/scalar.hpp>
 
 namespace monopod::robots {
+
+namespace frank_detail {
+// A forward-mode dual number with a fixed-size derivative vector (Eigen::AutoDiffScalar<
+// Eigen::Matrix<V, N, 1>>, possibly nested): value() of type V, derivatives() of N entries.
+template <class S>
+concept fixed_dual = requires(const S& s) {
+  s.value();
+  s.derivatives();
+  requires std::remove_cvref_t<decltype(s.derivatives())>::RowsAtCompileTime > 0;
+};
+
+// sin x and cos x together; for a dual x = x0 + x1 e, (sin x0 + cos x0 x1 e, cos x0 - sin x0 x1 e),
+// recursively: one sin/cos pair of doubles for any nesting depth.
+template <class S>
+void sincos_of(const S& x, S& s, S& c) {
+  if constexpr (fixed_dual<S>) {
+    using V = std::remove_cvref_t<decltype(x.value())>;
+    using D = std::remove_cvref_t<decltype(x.derivatives())>;
+    V sv, cv;
+    sincos_of<V>(x.value(), sv, cv);
+    const D ds = x.derivatives() * cv;
+    const D dc = x.derivatives() * (-sv);
+    s = S(sv, ds);
+    c = S(cv, dc);
+  } else {
+    using std::cos;
+    using std::sin;
+    s = sin(x);
+    c = cos(x);
+  }
+}
+
+// The LDL^T of a small SPD matrix of doubles, factored once and applied to several right-hand
+// sides (robots/model.hpp's ldlt_solve, split in two).
+template <int n>
+struct SmallLdlt {
+  Eigen::Matrix<double, n, n> L = Eigen::Matrix<double, n, n>::Identity();
+  Eigen::Matrix<double, n, 1> d = Eigen::Matrix<double, n, 1>::Zero();
+  void factor(const Eigen::Matrix<double, n, n>& A) {
+    for (int j = 0; j < n; ++j) {
+      double dj = A(j, j);
+      for (int k = 0; k < j; ++k) dj -= L(j, k) * L(j, k) * d(k);
+      d(j) = dj;
+      for (int i = j + 1; i < n; ++i) {
+        double lij = A(i, j);
+        for (int k = 0; k < j; ++k) lij -= L(i, k) * L(j, k) * d(k);
+        L(i, j) = lij / dj;
+      }
+    }
+  }
+  Eigen::Matrix<double, n, 1> solve(Eigen::Matrix<double, n, 1> x) const {
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k < i; ++k) x(i) -= L(i, k) * x(k);
+    for (int i = 0; i < n; ++i) x(i) /= d(i);
+    for (int i = n - 1; i >= 0; --i)
+      for (int k = i + 1; k < n; ++k) x(i) -= L(k, i) * x(k);
+    return x;
+  }
+};
+
+// A0 x = b for the dual matrix A whose double part A0 is factored in F (see jet_solve).
+template <class S, int n>
+Eigen::Matrix<S, n, 1> jet_solve_with(const SmallLdlt<n>& F, const Eigen::Matrix<S, n, n>& A,
+                                      const Eigen::Matrix<S, n, 1>& b) {
+  if constexpr (std::is_same_v<S, double>) {
+    return F.solve(b);
+  } else {
+    using V = std::remove_cvref_t<decltype(std::declval<const S&>().value())>;
+    using D = std::remove_cvref_t<decltype(std::declval<const S&>().derivatives())>;
+    constexpr int nd = D::RowsAtCompileTime;
+    Eigen::Matrix<V, n, n> A0;
+    Eigen::Matrix<V, n, 1> b0;
+    for (int i = 0; i < n; ++i) {
+      b0(i) = b(i).value();
+      for (int j = 0; j < n; ++j) A0(i, j) = A(i, j).value();
+    }
+    const Eigen::Matrix<V, n, 1> x0 = jet_solve_with<V, n>(F, A0, b0);
+    std::array<Eigen::Matrix<V, n, 1>, nd> xd;
+    for (int k = 0; k < nd; ++k) {
+      Eigen::Matrix<V, n, 1> r;
+      for (int i = 0; i < n; ++i) {
+        V ri = b(i).derivatives()(k);
+        for (int j = 0; j < n; ++j) ri -= A(i, j).derivatives()(k) * x0(j);
+        r(i) = ri;
+      }
+      xd[static_cast<std::size_t>(k)] = jet_solve_with<V, n>(F, A0, r);
+    }
+    Eigen::Matrix<S, n, 1> x;
+    for (int i = 0; i < n; ++i) {
+      D dx;
+      for (int k = 0; k < nd; ++k) dx(k) = xd[static_cast<std::size_t>(k)](i);
+      x(i) = S(x0(i), dx);
+    }
+    return x;
+  }
+}
+
+// Duals over double, nested to any depth.
+template <class S>
+constexpr bool dual_over_double() {
+  if constexpr (std::is_same_v<S, double>) {
+    return true;
+  } else if constexpr (fixed_dual<S>) {
+    return dual_over_double<std::remove_cvref_t<decltype(std::declval<const S&>().value())>>();
+  } else {
+    return false;
+  }
+}
+
+// x = A^-1 b for a small SPD A (n x n). A dual A = A0 + sum_k A_k e_k (e_j e_k = 0):
+// A0 x0 = b0, A0 x_k = b_k - A_k x0, exact in the dual algebra, recursively for nested duals,
+// with the double part of A factored once for all of them. Other scalars: the LDL^T of
+// robots/model.hpp in that scalar.
+template <class S, int n>
+Eigen::Matrix<S, n, 1> jet_solve(const Eigen::Matrix<S, n, n>& A, const Eigen::Matrix<S, n, 1>& b) {
+  if constexpr (fixed_dual<S> && dual_over_double<S>()) {
+    Eigen::Matrix<double, n, n> A0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) A0(i, j) = value_of(A(i, j));
+    SmallLdlt<n> F;
+    F.factor(A0);
+    return jet_solve_with<S, n>(F, A, b);
+  } else {
+    return detail::ldlt_solve<S, n>(A, b);
+  }
+}
+}  // namespace frank_detail
 
 template <class S = double>
 class Frank {
@@ -69,53 +209,10 @@ class Frank {
   const FrankParams& params() const noexcept { return p_; }
 
   // ------------------------------------------------------------------ the model concept
-  [[nodiscard]] Mat6 mass_matrix(const Vec6& q) const {
-    using std::cos;
-    using std::sin;
-    const S th = q(itheta), ph = q(iphi), L = q(iL);
-    const S mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1);
-    const S m = mB + ml;
-    const S a = ml * d + mB * L;  // first moment about the foot along the leg
-    const S st = sin(th), ct = cos(th), sp = sin(ph), cp = cos(ph);
-    Mat6 H = Mat6::Zero();
-    H(ix, ix) = m;
-    H(iy, iy) = m;
-    H(ix, itheta) = a * ct;
-    H(iy, itheta) = -a * st;
-    H(ix, iphi) = mB * l1 * cp;
-    H(iy, iphi) = -mB * l1 * sp;
-    H(ix, iL) = mB * st;
-    H(iy, iL) = mB * ct;
-    H(itheta, itheta) = ml * d * d + S(p_.Jl) + mB * L * L;
-    H(itheta, iphi) = mB * L * l1 * cos(th - ph);
-    H(iphi, iphi) = mB * l1 * l1 + S(p_.JB);
-    H(iphi, iL) = mB * l1 * sin(th - ph);
-    H(iL, iL) = mB;
-    H(iLa, iLa) = S(p_.me);
-    for (int i = 0; i < 6; ++i)
-      for (int j = 0; j < i; ++j) H(i, j) = H(j, i);
-    return H;
-  }
+  [[nodiscard]] Mat6 mass_matrix(const Vec6& q) const { return mass_matrix(q, trig(q)); }
 
   // C(q, v): velocity products and gravity (H v' + C = tau).
-  [[nodiscard]] Vec6 bias(const Vec6& q, const Vec6& v) const {
-    using std::cos;
-    using std::sin;
-    const S th = q(itheta), ph = q(iphi), L = q(iL);
-    const S dth = v(itheta), dph = v(iphi), dL = v(iL);
-    const S mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1), g(p_.g);
-    const S st = sin(th), ct = cos(th), sp = sin(ph), cp = cos(ph);
-    const S s_tp = sin(th - ph), c_tp = cos(th - ph);
-    const S dth2 = dth * dth, dph2 = dph * dph;
-    Vec6 C;
-    C(ix) = -ml * d * dth2 * st + mB * (S(2) * dL * dth * ct - L * dth2 * st - l1 * dph2 * sp);
-    C(iy) = -ml * d * dth2 * ct + mB * (-S(2) * dL * dth * st - L * dth2 * ct - l1 * dph2 * cp) + (mB + ml) * g;
-    C(itheta) = S(2) * mB * L * dL * dth + mB * L * l1 * dph2 * s_tp - g * (ml * d + mB * L) * st;
-    C(iphi) = mB * l1 * (S(2) * dL * dth * c_tp - L * dth2 * s_tp) - g * mB * l1 * sp;
-    C(iL) = -mB * (L * dth2 + l1 * dph2 * c_tp) + g * mB * ct;
-    C(iLa) = S(0);
-    return C;
-  }
+  [[nodiscard]] Vec6 bias(const Vec6& q, const Vec6& v) const { return bias(q, v, trig(q)); }
 
   // Spring forces (conservative part of tau_p): -dV_springs/dq.
   [[nodiscard]] Vec6 spring_forces(const Vec6& q) const {
@@ -212,16 +309,20 @@ class Frank {
   static constexpr LockSet<6> flight_locks{false, false, false, false, true, false};
   static constexpr LockSet<6> pinned_on_stop_locks{true, true, false, false, true, false};
 
-  // v' in stance (foot pinned: x'' = y'' = 0), friction width w (plant: v_friction).
+  // v' in stance (foot pinned: x'' = y'' = 0), friction width w (plant: v_friction): the
+  // free rows (theta, phi, L) solved together, La'' = tau_La / me (see the header).
   [[nodiscard]] Vec6 stance_acceleration(const Vec6& q, const Vec6& v, const Input& u, double width) const {
-    return locked_solve<S, 6>(mass_matrix(q), applied_forces(q, v, u, width) - bias(q, v), stance_locks);
+    const Trig tr = trig(q);
+    return free_rows_solve<3>(mass_matrix(q, tr), applied_forces(q, v, u, width) - bias(q, v, tr), {itheta, iphi, iL});
   }
   [[nodiscard]] Vec6 stance_acceleration(const Vec6& q, const Vec6& v, const Input& u) const {
     return stance_acceleration(q, v, u, p_.v_friction);
   }
   // v' in flight (leg on its stop: L'' = 0).
   [[nodiscard]] Vec6 flight_acceleration(const Vec6& q, const Vec6& v, const Input& u) const {
-    return locked_solve<S, 6>(mass_matrix(q), applied_forces(q, v, u, p_.v_friction) - bias(q, v), flight_locks);
+    const Trig tr = trig(q);
+    return free_rows_solve<4>(mass_matrix(q, tr), applied_forces(q, v, u, p_.v_friction) - bias(q, v, tr),
+                              {ix, iy, itheta, iphi});
   }
   // Constraint forces of the locks at acceleration a: lambda = H a + C - tau on every row
   // (non-zero on the locked rows only, up to round-off). Stance: rows x, y are the ground
@@ -254,6 +355,80 @@ class Frank {
   }
 
  private:
+  // sin and cos of theta, phi and theta - phi, shared by H and C (one sin/cos pair per angle,
+  // for dual numbers too: frank_detail::sincos_of).
+  struct Trig {
+    S st, ct, sp, cp, s_tp, c_tp;
+  };
+  static Trig trig(const Vec6& q) {
+    Trig t;
+    frank_detail::sincos_of(q(itheta), t.st, t.ct);
+    frank_detail::sincos_of(q(iphi), t.sp, t.cp);
+    t.s_tp = t.st * t.cp - t.ct * t.sp;
+    t.c_tp = t.ct * t.cp + t.st * t.sp;
+    return t;
+  }
+  Mat6 mass_matrix(const Vec6& q, const Trig& tr) const {
+    const S L = q(iL);
+    const S mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1);
+    const S m = mB + ml;
+    const S a = ml * d + mB * L;  // first moment about the foot along the leg
+    const S &st = tr.st, &ct = tr.ct, &sp = tr.sp, &cp = tr.cp;
+    Mat6 H = Mat6::Zero();
+    H(ix, ix) = m;
+    H(iy, iy) = m;
+    H(ix, itheta) = a * ct;
+    H(iy, itheta) = -a * st;
+    H(ix, iphi) = mB * l1 * cp;
+    H(iy, iphi) = -mB * l1 * sp;
+    H(ix, iL) = mB * st;
+    H(iy, iL) = mB * ct;
+    H(itheta, itheta) = ml * d * d + S(p_.Jl) + mB * L * L;
+    H(itheta, iphi) = mB * L * l1 * tr.c_tp;
+    H(iphi, iphi) = mB * l1 * l1 + S(p_.JB);
+    H(iphi, iL) = mB * l1 * tr.s_tp;
+    H(iL, iL) = mB;
+    H(iLa, iLa) = S(p_.me);
+    for (int i = 0; i < 6; ++i)
+      for (int j = 0; j < i; ++j) H(i, j) = H(j, i);
+    return H;
+  }
+
+  Vec6 bias(const Vec6& q, const Vec6& v, const Trig& tr) const {
+    const S L = q(iL);
+    const S dth = v(itheta), dph = v(iphi), dL = v(iL);
+    const S mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1), g(p_.g);
+    const S &st = tr.st, &ct = tr.ct, &sp = tr.sp, &cp = tr.cp, &s_tp = tr.s_tp, &c_tp = tr.c_tp;
+    const S dth2 = dth * dth, dph2 = dph * dph;
+    Vec6 C;
+    C(ix) = -ml * d * dth2 * st + mB * (S(2) * dL * dth * ct - L * dth2 * st - l1 * dph2 * sp);
+    C(iy) = -ml * d * dth2 * ct + mB * (-S(2) * dL * dth * st - L * dth2 * ct - l1 * dph2 * cp) + (mB + ml) * g;
+    C(itheta) = S(2) * mB * L * dL * dth + mB * L * l1 * dph2 * s_tp - g * (ml * d + mB * L) * st;
+    C(iphi) = mB * l1 * (S(2) * dL * dth * c_tp - L * dth2 * s_tp) - g * mB * l1 * sp;
+    C(iL) = -mB * (L * dth2 + l1 * dph2 * c_tp) + g * mB * ct;
+    C(iLa) = S(0);
+    return C;
+  }
+
+  // a with H_ff a_f = r_f on the n coupled free rows f, a_La = r_La / me, zero elsewhere (the
+  // locked rows): locked_solve's result for a lock set that leaves La free, by the structure
+  // of H (see the header).
+  template <int n>
+  Vec6 free_rows_solve(const Mat6& H, const Vec6& r, const std::array<int, n>& free) const {
+    Eigen::Matrix<S, n, n> A;
+    Eigen::Matrix<S, n, 1> b;
+    for (int i = 0; i < n; ++i) {
+      const int fi = free[static_cast<std::size_t>(i)];
+      b(i) = r(fi);
+      for (int j = 0; j < n; ++j) A(i, j) = H(fi, free[static_cast<std::size_t>(j)]);
+    }
+    const Eigen::Matrix<S, n, 1> af = frank_detail::jet_solve<S, n>(A, b);
+    Vec6 a = Vec6::Zero();
+    for (int i = 0; i < n; ++i) a(free[static_cast<std::size_t>(i)]) = af(i);
+    a(iLa) = r(iLa) / S(p_.me);
+    return a;
+  }
+
   static Vec2 e_of(const S& a) {
     using std::cos;
     using std::sin;

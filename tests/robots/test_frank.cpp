@@ -183,3 +183,68 @@ TEST_CASE("Frank: the stance constraint force is the ground force and the locks 
   CHECK(std::abs(f(0)) < 1e-12);
   CHECK(std::abs(f(Frank<double>::itheta)) < 1e-10);
 }
+
+// The mode accelerations solve only the coupled free rows, with the SEA's row apart and, for a
+// dual scalar, the derivative parts from the value part's factorisation (frank.hpp's header):
+// they must equal locked_solve's LDL^T of the whole system in the same scalar, to round-off.
+TEST_CASE("Frank: stance and flight accelerations equal the generic locked solve (double, duals, nested duals)") {
+  using D1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+  using D2 = Eigen::AutoDiffScalar<Eigen::Matrix<D1, 1, 1>>;
+  const robots::FrankParams p{};
+  const Frank<double> r0{p};
+  const Frank<dual_test::Dual<12>> r12{p};
+  const Frank<D2> r2{p};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> uu(-10.0, 10.0);
+  double worst = 0.0;
+  const auto generic = [](const auto& robot, const auto& q, const auto& v, const auto& u, bool stance) {
+    using R = std::remove_cvref_t<decltype(robot)>;
+    return robots::locked_solve(robot.mass_matrix(q), (robot.applied_forces(q, v, u, robot.params().v_friction) - robot.bias(q, v)).eval(),
+                                stance ? R::stance_locks : R::flight_locks);
+  };
+  for (int k = 0; k < 200; ++k) {
+    const State s = random_state(rng, p);
+    const Input u{uu(rng), uu(rng)};
+    for (const bool stance : {true, false}) {
+      const Vec6 a = stance ? r0.stance_acceleration(s.q, s.v, u) : r0.flight_acceleration(s.q, s.v, u);
+      const Vec6 ag = generic(r0, s.q, s.v, u, stance);
+      const double d0 = rel_diff(a, ag);
+      CHECK(d0 <= 1e-12);
+      // 12 directions: d/dq and d/dv
+      Eigen::Matrix<dual_test::Dual<12>, 6, 1> qd, vd;
+      for (int i = 0; i < 6; ++i) {
+        qd(i) = dual_test::Dual<12>(s.q(i), 12, i);
+        vd(i) = dual_test::Dual<12>(s.v(i), 12, 6 + i);
+      }
+      const Eigen::Matrix<dual_test::Dual<12>, 2, 1> ud = dual_test::constant<12>(u);
+      const auto b = stance ? r12.stance_acceleration(qd, vd, ud) : r12.flight_acceleration(qd, vd, ud);
+      const auto bg = generic(r12, qd, vd, ud, stance);
+      Eigen::Matrix<double, 6, 12> J, Jg;
+      for (int i = 0; i < 6; ++i) {
+        J.row(i) = b(i).derivatives().transpose();
+        Jg.row(i) = bg(i).derivatives().transpose();
+      }
+      const double d12 = rel_diff(J, Jg);
+      CHECK(d12 <= 1e-11);
+      // nested: the second derivative along a random jet
+      Eigen::Matrix<D2, 6, 1> q2, v2;
+      for (int i = 0; i < 6; ++i) {
+        const double q1 = uu(rng) * 0.1, qq = uu(rng) * 0.1, w1 = uu(rng) * 0.1, ww = uu(rng) * 0.1;
+        q2(i) = D2(D1(s.q(i), Eigen::Matrix<double, 1, 1>(q1)), Eigen::Matrix<D1, 1, 1>(D1(q1, Eigen::Matrix<double, 1, 1>(qq))));
+        v2(i) = D2(D1(s.v(i), Eigen::Matrix<double, 1, 1>(w1)), Eigen::Matrix<D1, 1, 1>(D1(w1, Eigen::Matrix<double, 1, 1>(ww))));
+      }
+      const Eigen::Matrix<D2, 2, 1> u2{D2(D1(u(0))), D2(D1(u(1)))};
+      const auto c = stance ? r2.stance_acceleration(q2, v2, u2) : r2.flight_acceleration(q2, v2, u2);
+      const auto cg = generic(r2, q2, v2, u2, stance);
+      Vec6 c2, cg2;
+      for (int i = 0; i < 6; ++i) {
+        c2(i) = c(i).derivatives()(0).derivatives()(0);
+        cg2(i) = cg(i).derivatives()(0).derivatives()(0);
+      }
+      const double dd = rel_diff(c2, cg2);
+      CHECK(dd <= 1e-11);
+      worst = std::max({worst, d0, d12, dd});
+    }
+  }
+  MESSAGE("worst relative difference: " << worst);
+}
