@@ -6,7 +6,7 @@ include(MonopodMujoco)
 
 add_executable(monopod_bench
   bench_main.cpp bench_dynamics.cpp bench_closed_loop.cpp bench_balance_tick.cpp bench_preview.cpp bench_scenario.cpp
-  bench_hosm_scenario.cpp bench_frank_planner.cpp)
+  bench_hosm_scenario.cpp bench_frank_planner.cpp bench_frank_hop.cpp)
 target_link_libraries(monopod_bench PRIVATE monopod::monopod monopod_support monopod_warnings benchmark::benchmark
                       mujoco::mujoco)
 target_include_directories(monopod_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
