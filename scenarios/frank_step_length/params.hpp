@@ -153,7 +153,8 @@ struct FrankStepLengthSummary {
      "under the same planner on the paper's stance approximations (eqs. 12, 20, 21; paper_planner_variant)"),
     (StepRunSummary, raibert, {}, "", any, "under Raibert's touchdown law alone"),
     (unsigned, faults, 0u, "-", any, "monopod::Fault bits raised"),
-    (opt, wall_time_s, {}, "s", any, "wall time of the runs"))
+    (opt, wall_time_s, {}, "s", any, "wall time of the runs"),
+    (opt, real_time_factor, {}, "-", any, "simulated time of the runs / their wall time"))
 };
 
 struct FrankStepLength {

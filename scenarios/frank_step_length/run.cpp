@@ -144,6 +144,11 @@ void write_approx(const RunResult& r, const scenarios::FrankStepLengthParams& o,
           << fb.phi_at(w.t - b->t, w.q(F::itheta), q0(F::itheta), v0(F::itheta), q0(F::iphi), v0(F::iphi)) << '\n';
   });
 }
+// Simulated time of the runs that ran [s] (the planner run, its paper-approximation
+// variant, Raibert's law alone).
+double simulated_s(const scenarios::frank_step_detail::FrankStepLengthResult& r) {
+  return r.planned.t_end + (r.paper_ran ? r.paper_planned.t_end : 0.0) + (r.raibert_ran ? r.raibert.simulated_s : 0.0);
+}
 }  // namespace
 
 scenarios::Outcome<scenarios::FrankStepLengthSummary> scenarios::FrankStepLength::run(const FrankStepLengthParams& o,
@@ -164,6 +169,7 @@ scenarios::Outcome<scenarios::FrankStepLengthSummary> scenarios::FrankStepLength
   if (files) {
     // measured, not computed: left out of sweeps' rows and of the determinism comparison
     s.wall_time_s = wall;
+    s.real_time_factor = simulated_s(r) / wall;
     const auto [med, mx] = scenarios::planner_times_us(r.planned);
     if (std::isfinite(mx)) {
       s.planner_time_median_us = med;
@@ -214,7 +220,18 @@ scenarios::Outcome<scenarios::FrankStepLengthSummary> scenarios::FrankStepLength
   else if (s.planned.fell || s.planned.hops < o.hops)
     failure = Failure{"the robot fell or stopped after " + std::to_string(s.planned.hops) + " hops", r.planned.t_end,
                       "step-length planner"};
-  if (files) std::printf("  %.3f s wall\n", wall);
+  if (files) {
+    const double simulated = simulated_s(r);
+    std::printf("  simulated %.3f s in %.3f s wall: %.2fx real time\n", simulated, wall, simulated / wall);
+    long acc = 0, rej = 0, rhs = 0;
+    for (const auto* st : {&r.planned.steps, &r.paper_planned.steps, &r.raibert.steps}) {
+      acc += st->accepted;
+      rej += st->rejected;
+      rhs += st->rhs_evals;
+    }
+    std::printf("  integrator: %ld steps accepted, %ld rejected, %ld right-hand sides (%.0f per simulated s)\n", acc,
+                rej, rhs, static_cast<double>(rhs) / simulated);
+  }
   return outcome(s, std::move(failure), std::move(rows));
 }
 

@@ -71,6 +71,7 @@ RunResult run_planned(const FrankStepLengthParams& o) {
     progress().at(loop.state().t);
   }
   r.t_end = loop.state().t;
+  r.steps = loop.integrator().stats();
   return r;
 }
 

@@ -75,7 +75,8 @@ struct RunResult {
   std::vector<PlanRow> plans;
   bool fell = false;
   Fault faults = Fault::none;
-  double t_end = 0;
+  double t_end = 0;                // the run starts at t = 0
+  integrators::StepStats steps{};  // the integrator's counts over the run
 };
 
 inline X drop_state(const FrankStepLengthParams& o) {
