@@ -40,7 +40,8 @@
 // value part: with H = H0 + H1 e and r = r0 + r1 e (e^2 = 0),
 //     H0 a0 = r0,   H0 a1 = r1 - H1 a0                                     (jet_solve)
 // applied recursively for nested duals; exact (the same a as an LDL^T in the dual algebra, to
-// round-off) at a fraction of its cost (docs/modeling.md "FRANK: simulation cost").
+// round-off) at a fraction of its cost. Stance does not form the x and y rows of H and C (they
+// are locked; constraint_forces uses the full H and C) (docs/modeling.md "FRANK: simulation cost").
 //
 // Templated on the scalar (dual numbers for HOPFL's jounce); parameters are doubles,
 // converted where used. No allocation.
@@ -313,7 +314,8 @@ class Frank {
   // free rows (theta, phi, L) solved together, La'' = tau_La / me (see the header).
   [[nodiscard]] Vec6 stance_acceleration(const Vec6& q, const Vec6& v, const Input& u, double width) const {
     const Trig tr = trig(q);
-    return free_rows_solve<3>(mass_matrix(q, tr), applied_forces(q, v, u, width) - bias(q, v, tr), {itheta, iphi, iL});
+    return free_rows_solve<3>(mass_matrix(q, tr, false), applied_forces(q, v, u, width) - bias(q, v, tr, false),
+                              {itheta, iphi, iL});
   }
   [[nodiscard]] Vec6 stance_acceleration(const Vec6& q, const Vec6& v, const Input& u) const {
     return stance_acceleration(q, v, u, p_.v_friction);
@@ -368,21 +370,24 @@ class Frank {
     t.c_tp = t.ct * t.cp + t.st * t.sp;
     return t;
   }
-  Mat6 mass_matrix(const Vec6& q, const Trig& tr) const {
+  // with_base = false leaves the x and y rows and columns zero (stance locks them).
+  Mat6 mass_matrix(const Vec6& q, const Trig& tr, bool with_base = true) const {
     const S L = q(iL);
     const S mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1);
-    const S m = mB + ml;
-    const S a = ml * d + mB * L;  // first moment about the foot along the leg
-    const S &st = tr.st, &ct = tr.ct, &sp = tr.sp, &cp = tr.cp;
     Mat6 H = Mat6::Zero();
-    H(ix, ix) = m;
-    H(iy, iy) = m;
-    H(ix, itheta) = a * ct;
-    H(iy, itheta) = -a * st;
-    H(ix, iphi) = mB * l1 * cp;
-    H(iy, iphi) = -mB * l1 * sp;
-    H(ix, iL) = mB * st;
-    H(iy, iL) = mB * ct;
+    if (with_base) {
+      const S m = mB + ml;
+      const S a = ml * d + mB * L;  // first moment about the foot along the leg
+      const S &st = tr.st, &ct = tr.ct, &sp = tr.sp, &cp = tr.cp;
+      H(ix, ix) = m;
+      H(iy, iy) = m;
+      H(ix, itheta) = a * ct;
+      H(iy, itheta) = -a * st;
+      H(ix, iphi) = mB * l1 * cp;
+      H(iy, iphi) = -mB * l1 * sp;
+      H(ix, iL) = mB * st;
+      H(iy, iL) = mB * ct;
+    }
     H(itheta, itheta) = ml * d * d + S(p_.Jl) + mB * L * L;
     H(itheta, iphi) = mB * L * l1 * tr.c_tp;
     H(iphi, iphi) = mB * l1 * l1 + S(p_.JB);
@@ -394,15 +399,21 @@ class Frank {
     return H;
   }
 
-  Vec6 bias(const Vec6& q, const Vec6& v, const Trig& tr) const {
+  // with_base = false skips the x and y rows (zero): stance locks them, and they are its
+  // costliest rows.
+  Vec6 bias(const Vec6& q, const Vec6& v, const Trig& tr, bool with_base = true) const {
     const S L = q(iL);
     const S dth = v(itheta), dph = v(iphi), dL = v(iL);
     const S mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1), g(p_.g);
     const S &st = tr.st, &ct = tr.ct, &sp = tr.sp, &cp = tr.cp, &s_tp = tr.s_tp, &c_tp = tr.c_tp;
     const S dth2 = dth * dth, dph2 = dph * dph;
     Vec6 C;
-    C(ix) = -ml * d * dth2 * st + mB * (S(2) * dL * dth * ct - L * dth2 * st - l1 * dph2 * sp);
-    C(iy) = -ml * d * dth2 * ct + mB * (-S(2) * dL * dth * st - L * dth2 * ct - l1 * dph2 * cp) + (mB + ml) * g;
+    if (with_base) {
+      C(ix) = -ml * d * dth2 * st + mB * (S(2) * dL * dth * ct - L * dth2 * st - l1 * dph2 * sp);
+      C(iy) = -ml * d * dth2 * ct + mB * (-S(2) * dL * dth * st - L * dth2 * ct - l1 * dph2 * cp) + (mB + ml) * g;
+    } else {
+      C(ix) = C(iy) = S(0);
+    }
     C(itheta) = S(2) * mB * L * dL * dth + mB * L * l1 * dph2 * s_tp - g * (ml * d + mB * L) * st;
     C(iphi) = mB * l1 * (S(2) * dL * dth * c_tp - L * dth2 * s_tp) - g * mB * l1 * sp;
     C(iL) = -mB * (L * dth2 + l1 * dph2 * c_tp) + g * mB * ct;
