@@ -35,7 +35,6 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
          "measured_fell [s],law_hosm_up [-],law_unbroken_up [-],law_measured_up [-],law_hosm_fell [s],"
          "law_unbroken_fell [s],law_measured_fell [s]\n";
   csv.precision(8);
-  const auto at = [](double lo, double hi, int n, int i) { return n == 1 ? lo : lo + (hi - lo) * i / (n - 1); };
   const double dcx = p.cx_steps > 1 ? (p.cx_max - p.cx_min) / (p.cx_steps - 1) : 0.0;
   const double dv = p.speed_steps > 1 ? (p.speed_max - p.speed_min) / (p.speed_steps - 1) : 0.0;
   s.cell_area_mm_m_per_s = 1000.0 * dcx * dv;
@@ -45,20 +44,15 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
   for (int j = 0; j < p.speed_steps; ++j) {
     if (files) std::fprintf(stderr, "hosm-landing-map: speed %d of %d\n", j + 1, p.speed_steps);
     for (int i = 0; i < p.cx_steps; ++i) {
-      HosmSpringFailureParams o = p.base;
-      o.touchdown_cx = at(p.cx_min, p.cx_max, p.cx_steps, i);
-      o.touchdown_speed = at(p.speed_min, p.speed_max, p.speed_steps, j);
-      o.stop_at = p.horizon;
-      o.rigid = false;
-      csv << o.touchdown_cx << ',' << o.touchdown_speed;
       bool paper_up = false;
       for (int law = 0; law < 2; ++law) {
-        o.landing_law = law == 0 ? HosmLandingLaw::paper : p.landing_law;
+        const HosmSpringFailureParams o = hosm_map_cell(p, i, j, law == 0 ? HosmLandingLaw::paper : p.landing_law);
+        if (law == 0) csv << o.touchdown_cx << ',' << o.touchdown_speed;
         const auto r = simulate_hosm_spring_failure(o);
         const HosmVariantRun* runs[3] = {&r.hosm, &r.unbroken, &r.measured};
         bool up[3];
         for (int k = 0; k < 3; ++k) {
-          up[k] = !runs[k]->fell_time_s && !any(runs[k]->faults) && runs[k]->simulated_s >= p.horizon - 1e-9;
+          up[k] = hosm_map_up(*runs[k], p.horizon);
           acc[law][k]->cells += 1;
           acc[law][k]->survived += up[k] ? 1 : 0;
           s.simulated_s += runs[k]->simulated_s;

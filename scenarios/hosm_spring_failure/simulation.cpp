@@ -4,7 +4,7 @@
 
 namespace monopod::scenarios {
 
-HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailureParams& o) {
+HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailureParams& o, const HosmRunOptions& ro) {
   using namespace hosm_detail;
   const Robot robot{o.robot};
   const contact::Compliant ground{o.ground};
@@ -20,17 +20,20 @@ HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailurePara
   using laws::RegressorModel;
   const bool imp = o.observer_step == HosmObserverStep::implicit;
   const bool flo = o.regressor == HosmRegressor::floating;
-  res.hosm = with_track_start(o, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, bool stop) {
-    return imp ? (flo ? run_hosm<HosmStep::implicit, RegressorModel::floating>(p, plant, plan, t_end, stop)
-                      : run_hosm<HosmStep::implicit, RegressorModel::pinned>(p, plant, plan, t_end, stop))
-               : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(p, plant, plan, t_end, stop)
-                      : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(p, plant, plan, t_end, stop));
+  res.hosm = with_track_start(o, ro, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, const SettlingRun& stop,
+                                    RunRecord* rec) {
+    return imp ? (flo ? run_hosm<HosmStep::implicit, RegressorModel::floating>(p, plant, plan, t_end, stop, rec)
+                      : run_hosm<HosmStep::implicit, RegressorModel::pinned>(p, plant, plan, t_end, stop, rec))
+               : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(p, plant, plan, t_end, stop, rec)
+                      : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(p, plant, plan, t_end, stop, rec));
   });
-  res.unbroken = with_track_start(o, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, bool stop) {
-    return run_other<SpringVariant::unbroken>(p, plant, plan, t_end, stop);
+  res.unbroken = with_track_start(o, ro, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, const SettlingRun& stop,
+                                    RunRecord* rec) {
+    return run_other<SpringVariant::unbroken>(p, plant, plan, t_end, stop, rec);
   });
-  res.measured = with_track_start(o, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, bool stop) {
-    return run_other<SpringVariant::measured>(p, plant, plan, t_end, stop);
+  res.measured = with_track_start(o, ro, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, const SettlingRun& stop,
+                                    RunRecord* rec) {
+    return run_other<SpringVariant::measured>(p, plant, plan, t_end, stop, rec);
   });
   res.t_end = res.hosm.t_end;
   // the rigid run tracks the hosm run's command, from its start

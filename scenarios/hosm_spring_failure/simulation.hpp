@@ -104,6 +104,20 @@ struct HosmVariantRun {
   double t_track = 0.0;        // s: the command's start in this run (track_start)
   double t_end = 0.0;          // s: the run's planned end
   bool track_settled = false;  // the command started because the robot had settled
+  // track_start = settled: the first run's (settling) integrator statistics and simulated
+  // time (zero with track_start = fixed), and whether that run is this one (no second run).
+  integrators::StepStats settle_steps{};
+  double settle_simulated_s = 0.0;
+  bool reused_settling_run = false;
+};
+
+// How simulate_hosm_spring_failure() runs (not what it simulates: the result is the same).
+// reuse_unsettled: with track_start = settled, a second run that would repeat the first over
+// its whole span (the robot not settled by the cap, so the command stays beyond the
+// preview's reach until the second run's end) is not run: the first run's record at that
+// end is taken instead. false: the second run is run (the same figures, for comparison).
+struct HosmRunOptions {
+  bool reuse_unsettled = true;
 };
 
 struct HosmSpringFailureResult {
@@ -209,9 +223,28 @@ inline bool fallen(const Robot& robot, const X& x) {
   return robot.com(q)(1) < fall_com_height || std::abs(q(2) + q(4)) > fall_qa;
 }
 
+// The first run of track_start = settled (active): it stops once the robot is at rest; with
+// record_at > 0 it also notes the run as it stands at the tick at which a run with
+// t_end = record_at would have ended (HosmRunOptions::reuse_unsettled).
+struct SettlingRun {
+  bool active = false;
+  double record_at = 0.0;
+};
+// The run as it stood at SettlingRun::record_at (taken: it got there).
+struct RunRecord {
+  bool taken = false;
+  std::size_t rows = 0, events = 0;
+  integrators::StepStats steps{};
+  Fault faults = Fault::none;
+  std::optional<double> fell_time_s;
+  double simulated_s = 0.0;
+};
+
 template <SpringVariant V, class P, class Chain>
 HosmVariantRun run_variant(const HosmSpringFailureParams& o, const P& plant, const Chain& chain, double t_end,
-                           bool stop_when_settled = false) {
+                           const SettlingRun& settling = {}, RunRecord* record = nullptr) {
+  const bool stop_when_settled = settling.active;
+  const double record_at = record != nullptr ? settling.record_at : 0.0;
   using Integrator = integrators::ImplicitTrapezoidal<sim::state_size<P, Chain>>;
   static_assert(sim::state_size<P, Chain> == Plant::state_size, "the springy chains hold no continuous state");
   integrators::AdaptiveOptions io;
@@ -249,7 +282,11 @@ HosmVariantRun run_variant(const HosmSpringFailureParams& o, const P& plant, con
   constexpr double chunk = 0.05;  // s: how often a fall stops the run
   Fault faults = Fault::none;
   while (loop.state().t < t_end - 0.5 * o.tick && !observer.fell && !any(faults)) {
-    const double t_next = std::min(t_end, loop.state().t + chunk);
+    double t_next = std::min(t_end, loop.state().t + chunk);
+    // a chunk ends at record_at too (run_until stops on whole ticks: the same ticks as a run
+    // to record_at; a chunk's end only decides where a fall or the settling is looked at)
+    const bool recording = record_at > 0.0 && !record->taken;
+    if (recording && loop.state().t < record_at - 0.5 * o.tick) t_next = std::min(t_next, record_at);
     if (!run.reached_track && t_next >= o.t_track - 0.5 * o.tick) {
       faults |= loop.run_until(o.t_track, observer);
       run.x_at_track = loop.state().x;
@@ -257,6 +294,15 @@ HosmVariantRun run_variant(const HosmSpringFailureParams& o, const P& plant, con
       continue;
     }
     faults |= loop.run_until(t_next, observer);
+    if (recording && loop.state().t >= record_at - 0.5 * o.tick) {
+      record->taken = true;
+      record->rows = run.rows.size();
+      record->events = run.events.size();
+      record->steps = loop.integrator().stats();
+      record->faults = faults;
+      if (observer.fell) record->fell_time_s = observer.fell_t;
+      record->simulated_s = loop.state().t;
+    }
     if (stop_when_settled) {  // the first run of track_start = settled: stop once at rest
       const double t0 = loop.state().t - o.settle_window - 2 * chunk;
       std::size_t from = run.rows.size();
@@ -398,29 +444,29 @@ inline Plant hosm_plant(const HosmSpringFailureParams& o) {
 
 template <laws::HosmStep St, laws::RegressorModel Rm>
 HosmVariantRun run_hosm(const HosmSpringFailureParams& o, const Plant& plant, const laws::Schedule<double, 24>& plan,
-                        double t_end, bool stop_when_settled) {
+                        double t_end, const SettlingRun& settling, RunRecord* record) {
   if (o.landing_law == HosmLandingLaw::paper)
     return run_variant<SpringVariant::hosm>(o, plant, hosm_controller<St, Rm>(o, plant.model(), plan), t_end,
-                                            stop_when_settled);
+                                            settling, record);
   if (o.landing_law == HosmLandingLaw::takeoff_spring_damping) {
     const auto stage = damping_stage<laws::SpringSource::signal, laws::StiffnessSource::estimate>(o, plant.model());
     return run_variant<SpringVariant::hosm>(o, phase_plant(o, plant), hosm_controller<St, Rm>(o, plant.model(), plan, stage),
-                                            t_end, stop_when_settled);
+                                            t_end, settling, record);
   }
   if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
     const auto stage = torque_stage<laws::SpringSource::signal, true>(o, plant.model());
     return run_variant<SpringVariant::hosm>(o, phase_plant(o, plant), hosm_controller<St, Rm>(o, plant.model(), plan, stage),
-                                            t_end, stop_when_settled);
+                                            t_end, settling, record);
   }
   const auto stage = torque_stage<laws::SpringSource::signal>(o, plant.model());
   return run_variant<SpringVariant::hosm>(o, PhasePlant{plant}, hosm_controller<St, Rm>(o, plant.model(), plan, stage),
-                                          t_end, stop_when_settled);
+                                          t_end, settling, record);
 }
 
 // The unbroken and measured variants, with the paper's torque map or the flight law.
 template <SpringVariant V>
 HosmVariantRun run_other(const HosmSpringFailureParams& o, const Plant& plant, const laws::Schedule<double, 24>& plan,
-                         double t_end, bool stop_when_settled) {
+                         double t_end, const SettlingRun& settling, RunRecord* record) {
   static_assert(V != SpringVariant::hosm);
   const Robot& robot = plant.model();
   const laws::IcraBalanceOptions lo = law_options(o);
@@ -429,7 +475,7 @@ HosmVariantRun run_other(const HosmSpringFailureParams& o, const Plant& plant, c
                     laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles};
   using laws::SpringSource;
   const auto go = [&](const auto& p, const auto& chain) {
-    return run_variant<V>(o, p, chain, t_end, stop_when_settled);
+    return run_variant<V>(o, p, chain, t_end, settling, record);
   };
   if (o.landing_law == HosmLandingLaw::paper) {
     if constexpr (V == SpringVariant::unbroken) return go(plant, base | torque_stage<SpringSource::model>(robot));
@@ -459,42 +505,92 @@ HosmVariantRun run_other(const HosmSpringFailureParams& o, const Plant& plant, c
 // before the start is not the second's). A first run that ended (fell) before the preview
 // could see the command at the cap, and before the second run's end, is the second run already.
 template <class RunOne>
-HosmVariantRun with_track_start(const HosmSpringFailureParams& o, RunOne&& run_one) {
+HosmVariantRun with_track_start(const HosmSpringFailureParams& o, const HosmRunOptions& ro, RunOne&& run_one) {
   const auto end_of = [&](const HosmSpringFailureParams& p, const laws::Schedule<double, 24>& plan) {
     return p.stop_at > 0.0 ? std::min(p.stop_at, plan.t_end()) : plan.t_end();
   };
   if (o.track_start == HosmTrackStart::fixed) {
     const auto plan = hosm_tracking(o);
-    return run_one(o, plan, end_of(o, plan), false);
+    return run_one(o, plan, end_of(o, plan), SettlingRun{}, nullptr);
   }
   const double reach = window * o.tick;  // the preview sees the command this far ahead
   auto first = o;
   first.t_track = o.t_track_max + reach + 1.0;
   const auto plan1 = hosm_tracking(first);
   const double t_cap = o.stop_at > 0.0 ? std::min(o.stop_at + reach, o.t_track_max) : o.t_track_max;
-  HosmVariantRun r1 = run_one(first, plan1, t_cap, true);
+  // The second run when the robot does not settle: the command at t_track_max; it repeats
+  // the first run up to its end if the preview does not reach the command before then.
+  auto unsettled = o;
+  unsettled.t_track = o.t_track_max;
+  const double t_end_unsettled = end_of(unsettled, hosm_tracking(unsettled));
+  SettlingRun settling{true, 0.0};
+  if (ro.reuse_unsettled && t_end_unsettled + reach < unsettled.t_track && t_end_unsettled < t_cap)
+    settling.record_at = t_end_unsettled;
+  RunRecord record;
+  HosmVariantRun r1 = run_one(first, plan1, t_cap, settling, &record);
   const auto t_settled = settled_time(r1.rows, o);
   auto second = o;
   second.t_track = t_settled ? *t_settled : o.t_track_max;
   const auto plan = hosm_tracking(second);
   const double t_end = end_of(second, plan);
+  const integrators::StepStats settle_steps = r1.steps;
+  const double settle_simulated_s = r1.simulated_s;
   // reused only when it ended (fell, or a fault) within the second run's span: a first run
   // that fell after stop_at would report a fall the second run does not reach
   if (!t_settled && r1.simulated_s < second.t_track - reach && r1.simulated_s <= t_end + 1e-9 &&
       (r1.fell_time_s || any(r1.faults))) {
     r1.t_track = second.t_track;
     r1.t_end = t_end;
+    r1.settle_steps = settle_steps;
+    r1.settle_simulated_s = settle_simulated_s;
+    r1.reused_settling_run = true;
     return r1;
   }
-  HosmVariantRun r = run_one(second, plan, t_end, false);
+  // not settled, and the first run got to the second's end: the second run would be the
+  // first up to there (the same ticks, the command beyond the preview's reach throughout)
+  if (!t_settled && record.taken && t_end == t_end_unsettled) {
+    r1.rows.resize(record.rows);
+    r1.events.resize(record.events);
+    r1.steps = record.steps;
+    r1.faults = record.faults;
+    r1.fell_time_s = record.fell_time_s;
+    r1.simulated_s = record.simulated_s;
+    r1.t_track = second.t_track;
+    r1.t_end = t_end;
+    r1.settle_steps = settle_steps;
+    r1.settle_simulated_s = settle_simulated_s;
+    r1.reused_settling_run = true;
+    return r1;
+  }
+  HosmVariantRun r = run_one(second, plan, t_end, SettlingRun{}, nullptr);
   r.track_settled = t_settled.has_value();
+  r.settle_steps = settle_steps;
+  r.settle_simulated_s = settle_simulated_s;
   return r;
 }
 
 }  // namespace hosm_detail
 
 // Defined in simulation.cpp (compiled once, in the scenario's library).
-HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailureParams& o);
+HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailureParams& o, const HosmRunOptions& ro = {});
+
+// One cell of hosm-landing-map: the base parameters with the touchdown of grid point (i, j)
+// (offset i of cx_steps from cx_min to cx_max, speed j of speed_steps), the springy runs
+// ended at the horizon, no rigid run, the landing law `law`.
+inline HosmSpringFailureParams hosm_map_cell(const HosmLandingMapParams& p, int i, int j, HosmLandingLaw law) {
+  const auto at = [](double lo, double hi, int n, int k) { return n == 1 ? lo : lo + (hi - lo) * k / (n - 1); };
+  HosmSpringFailureParams o = p.base;
+  o.touchdown_cx = at(p.cx_min, p.cx_max, p.cx_steps, i);
+  o.touchdown_speed = at(p.speed_min, p.speed_max, p.speed_steps, j);
+  o.stop_at = p.horizon;
+  o.rigid = false;
+  o.landing_law = law;
+  return o;
+}
+// A variant of a map cell is up: it did not fall, had no fault and got to the horizon.
+inline bool hosm_map_up(const HosmVariantRun& v, double horizon) {
+  return !v.fell_time_s && !any(v.faults) && v.simulated_s >= horizon - 1e-9;
+}
 
 // ---- analysis -----------------------------------------------------------------------
 

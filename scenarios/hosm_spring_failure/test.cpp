@@ -31,6 +31,7 @@
 #include <fstream>
 #include <sstream>
 #include <string_view>
+#include <utility>
 
 #include <scenarios/hosm_spring_failure/simulation.hpp>
 
@@ -142,6 +143,49 @@ TEST_CASE("track_start = settled: the first time the rates have stayed below the
   CHECK(*t3 == doctest::Approx(0.970).epsilon(1e-12));  // quiet again from 0.720 s
   o.settle_rate = 0.005;                                 // |q1'| = 0.01 never below
   CHECK_FALSE(scenarios::hosm_detail::settled_time(rows, o));
+}
+
+TEST_CASE("hosm-landing-map cell: a settling run that does not settle is the second run, exactly") {
+  // Cell (0.5 mm, 3 m/s), the paper's law: the measured variant is up at the horizon and
+  // not at rest by the cap (4.048 s), so its second run (the command at t_track_max, beyond
+  // the preview's reach up to the horizon) repeats the first; the reuse takes the first
+  // run's record at the horizon instead of running it.
+  const scenarios::HosmLandingMapParams p;
+  const auto o = scenarios::hosm_map_cell(p, 11, 0, scenarios::HosmLandingLaw::paper);
+  scenarios::HosmRunOptions run_both;
+  run_both.reuse_unsettled = false;
+  const auto a = scenarios::simulate_hosm_spring_failure(o, run_both);
+  const auto b = scenarios::simulate_hosm_spring_failure(o);
+  CHECK_FALSE(a.measured.reused_settling_run);
+  REQUIRE(b.measured.reused_settling_run);
+  CHECK(scenarios::hosm_map_up(b.measured, p.horizon));
+  CHECK(b.measured.settle_simulated_s > p.horizon + 2.0);  // the settling run went on to the cap
+  const std::pair<const scenarios::HosmVariantRun*, const scenarios::HosmVariantRun*> pairs[3] = {
+      {&a.hosm, &b.hosm}, {&a.unbroken, &b.unbroken}, {&a.measured, &b.measured}};
+  for (const auto& [pa, pb] : pairs) {
+    const scenarios::HosmVariantRun &x = *pa, &y = *pb;
+    CHECK(x.simulated_s == y.simulated_s);
+    CHECK(x.fell_time_s == y.fell_time_s);
+    CHECK(x.faults == y.faults);
+    CHECK(x.t_track == y.t_track);
+    CHECK(x.t_end == y.t_end);
+    CHECK(x.track_settled == y.track_settled);
+    CHECK(x.steps.accepted == y.steps.accepted);
+    CHECK(x.steps.rejected == y.steps.rejected);
+    CHECK(x.steps.rhs_evals == y.steps.rhs_evals);
+    REQUIRE(x.rows.size() == y.rows.size());
+    REQUIRE(x.events.size() == y.events.size());
+    bool rows_equal = true;
+    for (std::size_t i = 0; i < x.rows.size(); ++i)
+      rows_equal = rows_equal && x.rows[i].t == y.rows[i].t && x.rows[i].q1 == y.rows[i].q1 &&
+                   x.rows[i].q2 == y.rows[i].q2 && x.rows[i].q3 == y.rows[i].q3 && x.rows[i].dq2 == y.rows[i].dq2 &&
+                   x.rows[i].tau3 == y.rows[i].tau3 && x.rows[i].fy == y.rows[i].fy;
+    CHECK(rows_equal);
+    bool events_equal = true;
+    for (std::size_t i = 0; i < x.events.size(); ++i)
+      events_equal = events_equal && x.events[i].t == y.events[i].t && x.events[i].x_after == y.events[i].x_after;
+    CHECK(events_equal);
+  }
 }
 
 TEST_CASE("track_start = fixed starts the command at t_track") {
