@@ -60,11 +60,15 @@ BENCHMARK(BM_ScenarioHosmSpringFailure)->Unit(benchmark::kMillisecond)->Iteratio
 // whose settling run is the run the map reads; rhs_evals_run: right-hand sides evaluated per
 // cell (settling runs, and second runs where run). path 0: every second run
 // of track_start = settled is run (HosmRunOptions::reuse_unsettled = false, the old path);
-// path 1: a second run that repeats the first is not run (the default).
+// path 1: a second run that repeats the first is not run (the default); path 2: as 1, and the
+// spring-damping law's gain table built once for all cells (HosmRunOptions::spring_mode_gains,
+// as hosm-landing-map runs them; its build is outside the timed loop, once per map).
 static void BM_HosmLandingMapCells(benchmark::State& state) {
   const scenarios::HosmLandingMapParams p{};
   scenarios::HosmRunOptions ro;
   ro.reuse_unsettled = state.range(0) != 0;
+  const laws::SpringModeGainTable gains = scenarios::hosm_spring_mode_gains(p.base);
+  if (state.range(0) == 2) ro.spring_mode_gains = &gains;
   std::vector<scenarios::HosmSpringFailureParams> cells;
   for (int j = 0; j < p.speed_steps; ++j)
     for (int i : {0, p.cx_steps / 2, p.cx_steps - 1})
@@ -111,6 +115,6 @@ static void BM_HosmLandingMapCells(benchmark::State& state) {
   state.counters["reused"] = reused / n;
   state.counters["rhs_evals_run"] = rhs_run / n;
 }
-BENCHMARK(BM_HosmLandingMapCells)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_HosmLandingMapCells)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace monopod::bench

@@ -49,7 +49,8 @@
 //     Ks::estimate   sig::spring_hat(0), the HOSM observer's K_hat;
 //     Ks::scaled     sig::passive_scale x the robot's K (the true spring after a failure).
 // qa and K outside the grid are clamped to it; a grid point with no balance point takes the
-// gains of its neighbour toward qa = 0.
+// gains of its neighbour toward qa = 0. The table (SpringModeGainTable) can be built once
+// and given to the laws of many runs of the same robot and params.
 // Spring force for the torque map: Src as TorqueMap (model: the robot's, signal: sig::tau_s).
 //
 // Ports (outputs as TorqueMap's, so that a monopod::Switch can swap the two)
@@ -67,6 +68,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <complex>
 #include <stdexcept>
 #include <string>
@@ -80,6 +82,7 @@
 #include <monopod/laws/balance/signals.hpp>
 #include <monopod/laws/balance/torque_map.hpp>
 #include <monopod/laws/hosm/observer.hpp>  // sig::spring_hat
+#include <monopod/params.hpp>
 #include <monopod/robots/dip/passive_failure.hpp>  // sig::passive_scale
 #include <monopod/robots/dip/springy_dip.hpp>
 #include <monopod/robots/dip/static_balance.hpp>
@@ -103,6 +106,40 @@ struct SpringModeBalanceParams {
     if (!(spring_zeta > 0.0 && spring_zeta < 1.0)) bad("spring_zeta", spring_zeta, "in (0, 1)");
     if (!(K_min > 0.0) || !std::isfinite(K_min)) bad("K_min", K_min, "finite and > 0 (N/m)");
     if (!(K_max > K_min) || !std::isfinite(K_max)) bad("K_max", K_max, "finite and > K_min (N/m)");
+  }
+};
+
+// The gain schedule of SpringModeBalance (the grid of designs of "Gain schedule" above) for
+// one robot and one SpringModeBalanceParams; it does not depend on the law's spring-force or
+// stiffness source. Built once (SpringModeBalance<...>::gain_table()), it can be given
+// read-only to every law of the same robot and params (the cells of a map), whose
+// constructor then copies it instead of making the 225 designs again.
+struct SpringModeGainTable {
+  static constexpr int qa_points = 25;  // -1.2 .. 1.2 rad
+  static constexpr int K_points = 9;
+  robots::SpringyDipParams<double> robot{};  // what it was built for
+  SpringModeBalanceParams params{};
+  std::array<Eigen::Matrix<double, 1, 6>, qa_points * K_points> gains{};
+  std::array<bool, qa_points * K_points> ok{};
+
+  // Built for this robot and these params: every field equal.
+  [[nodiscard]] bool built_for(const robots::SpringyDipParams<double>& r, const SpringModeBalanceParams& p) const {
+    if (p.pole != params.pole || p.spring_zeta != params.spring_zeta || p.K_min != params.K_min ||
+        p.K_max != params.K_max)
+      return false;
+    std::array<double, 32> mine{};  // SpringyDipParams has 15 fields
+    std::size_t n = 0;
+    monopod::params::for_each_field(robot, [&](std::string_view, const auto& v, const auto&) {
+      if (n < mine.size()) mine[n] = v;
+      ++n;
+    });
+    bool same = n <= mine.size();
+    n = 0;
+    monopod::params::for_each_field(r, [&](std::string_view, const auto& v, const auto&) {
+      same = same && n < mine.size() && v == mine[n];
+      ++n;
+    });
+    return same;
   }
 };
 
@@ -143,9 +180,9 @@ struct SpringModeBalance {
   using Gains = Eigen::Matrix<double, 1, 6>;
   struct state {};
 
-  static constexpr int qa_points = 25;  // -1.2 .. 1.2 rad
+  static constexpr int qa_points = SpringModeGainTable::qa_points;
   static constexpr double qa_lo = -1.2, qa_step = 0.1;
-  static constexpr int K_points = 9;
+  static constexpr int K_points = SpringModeGainTable::K_points;
 
   // The linear model (A, B) of x = (L, L', L'', qa, e_s, q2') at one balance point, and what
   // the design made of it: for tests and the documentation's numbers.
@@ -159,23 +196,40 @@ struct SpringModeBalance {
 
   SpringModeBalance(const Robot& robot, const Params& p) : map_(robot), p_(p) {
     p_.validate();
+    auto& table_gains = table_.gains;
+    auto& table_ok = table_.ok;
+    table_.robot = robot.params();
+    table_.params = p_;
     for (int j = 0; j < K_points; ++j) {
       for (int i = 0; i < qa_points; ++i) {
         const Design d = design(qa_lo + qa_step * i, stiffness_at(j));
-        ok_[index(i, j)] = d.ok;
-        gains_[index(i, j)] = d.k;
+        table_ok[index(i, j)] = d.ok;
+        table_gains[index(i, j)] = d.k;
       }
       // grid points with no balance point: the gains of the neighbour toward qa = 0
       const int mid = qa_points / 2;
-      if (!ok_[index(mid, j)])
+      if (!table_ok[index(mid, j)])
         throw std::invalid_argument("SpringModeBalance: no balance point at qa = 0 for K = " +
                                     std::to_string(stiffness_at(j)) + " N/m (K_min too small?)");
       for (int i = mid + 1; i < qa_points; ++i)
-        if (!ok_[index(i, j)]) gains_[index(i, j)] = gains_[index(i - 1, j)];
+        if (!table_ok[index(i, j)]) table_gains[index(i, j)] = table_gains[index(i - 1, j)];
       for (int i = mid - 1; i >= 0; --i)
-        if (!ok_[index(i, j)]) gains_[index(i, j)] = gains_[index(i + 1, j)];
+        if (!table_ok[index(i, j)]) table_gains[index(i, j)] = table_gains[index(i + 1, j)];
     }
   }
+  // The same law with the gain table `table` (built for this robot and p: else
+  // std::invalid_argument) instead of its own designs.
+  SpringModeBalance(const Robot& robot, const Params& p, const SpringModeGainTable& table)
+      : map_(robot), p_(p), table_(table) {
+    p_.validate();
+    if (!table_.built_for(robot.params(), p_))
+      throw std::invalid_argument("SpringModeBalance: the gain table was built for another robot or other params");
+  }
+  // The gain table of (robot, p), for the constructor above.
+  [[nodiscard]] static SpringModeGainTable gain_table(const Robot& robot, const Params& p) {
+    return SpringModeBalance{robot, p}.table_;
+  }
+  [[nodiscard]] const SpringModeGainTable& table() const noexcept { return table_; }
   state initial_state() const { return {}; }
 
   [[nodiscard]] double stiffness_at(int j) const {
@@ -270,8 +324,9 @@ struct SpringModeBalance {
     const double fj = std::clamp(lk * (K_points - 1), 0.0, double(K_points - 1));
     const int i = std::min(static_cast<int>(fi), qa_points - 2), j = std::min(static_cast<int>(fj), K_points - 2);
     const double a = fi - i, b = fj - j;
-    return (1 - a) * (1 - b) * gains_[index(i, j)] + a * (1 - b) * gains_[index(i + 1, j)] +
-           (1 - a) * b * gains_[index(i, j + 1)] + a * b * gains_[index(i + 1, j + 1)];
+    const auto& g = table_.gains;
+    return (1 - a) * (1 - b) * g[index(i, j)] + a * (1 - b) * g[index(i + 1, j)] + (1 - a) * b * g[index(i, j + 1)] +
+           a * b * g[index(i + 1, j + 1)];
   }
 
   struct Solution {
@@ -325,8 +380,7 @@ struct SpringModeBalance {
   static constexpr int index(int i, int j) { return j * qa_points + i; }
   TorqueMap<double, Robot, Src> map_;
   Params p_;
-  std::array<Gains, qa_points * K_points> gains_{};
-  std::array<bool, qa_points * K_points> ok_{};
+  SpringModeGainTable table_{};
 };
 
 }  // namespace monopod::laws

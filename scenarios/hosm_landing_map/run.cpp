@@ -40,6 +40,10 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
   s.cell_area_mm_m_per_s = 1000.0 * dcx * dv;
   HosmMapVariant* const acc[2][3] = {{&s.hosm, &s.unbroken, &s.measured},
                                      {&s.law_hosm, &s.law_unbroken, &s.law_measured}};
+  // the spring-damping law's gain table: the same for every cell (built once, read-only)
+  const laws::SpringModeGainTable gains = hosm_spring_mode_gains(p.base);
+  HosmRunOptions ro;
+  ro.spring_mode_gains = &gains;
   bool superset = true;  // every hosm cell the paper's law keeps, landing_law keeps too
   for (int j = 0; j < p.speed_steps; ++j) {
     if (files) std::fprintf(stderr, "hosm-landing-map: speed %d of %d\n", j + 1, p.speed_steps);
@@ -48,7 +52,7 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
       for (int law = 0; law < 2; ++law) {
         const HosmSpringFailureParams o = hosm_map_cell(p, i, j, law == 0 ? HosmLandingLaw::paper : p.landing_law);
         if (law == 0) csv << o.touchdown_cx << ',' << o.touchdown_speed;
-        const auto r = simulate_hosm_spring_failure(o);
+        const auto r = simulate_hosm_spring_failure(o, ro);
         const HosmVariantRun* runs[3] = {&r.hosm, &r.unbroken, &r.measured};
         bool up[3];
         for (int k = 0; k < 3; ++k) {

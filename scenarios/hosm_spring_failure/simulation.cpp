@@ -22,18 +22,18 @@ HosmSpringFailureResult simulate_hosm_spring_failure(const HosmSpringFailurePara
   const bool flo = o.regressor == HosmRegressor::floating;
   res.hosm = with_track_start(o, ro, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, const SettlingRun& stop,
                                     RunRecord* rec) {
-    return imp ? (flo ? run_hosm<HosmStep::implicit, RegressorModel::floating>(p, plant, plan, t_end, stop, rec)
-                      : run_hosm<HosmStep::implicit, RegressorModel::pinned>(p, plant, plan, t_end, stop, rec))
-               : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(p, plant, plan, t_end, stop, rec)
-                      : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(p, plant, plan, t_end, stop, rec));
+    return imp ? (flo ? run_hosm<HosmStep::implicit, RegressorModel::floating>(p, plant, plan, t_end, stop, rec, ro.spring_mode_gains)
+                      : run_hosm<HosmStep::implicit, RegressorModel::pinned>(p, plant, plan, t_end, stop, rec, ro.spring_mode_gains))
+               : (flo ? run_hosm<HosmStep::explicit_euler, RegressorModel::floating>(p, plant, plan, t_end, stop, rec, ro.spring_mode_gains)
+                      : run_hosm<HosmStep::explicit_euler, RegressorModel::pinned>(p, plant, plan, t_end, stop, rec, ro.spring_mode_gains));
   });
   res.unbroken = with_track_start(o, ro, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, const SettlingRun& stop,
                                     RunRecord* rec) {
-    return run_other<SpringVariant::unbroken>(p, plant, plan, t_end, stop, rec);
+    return run_other<SpringVariant::unbroken>(p, plant, plan, t_end, stop, rec, ro.spring_mode_gains);
   });
   res.measured = with_track_start(o, ro, [&](const HosmSpringFailureParams& p, const auto& plan, double t_end, const SettlingRun& stop,
                                     RunRecord* rec) {
-    return run_other<SpringVariant::measured>(p, plant, plan, t_end, stop, rec);
+    return run_other<SpringVariant::measured>(p, plant, plan, t_end, stop, rec, ro.spring_mode_gains);
   });
   res.t_end = res.hosm.t_end;
   // the rigid run tracks the hosm run's command, from its start

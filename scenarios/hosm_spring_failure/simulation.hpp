@@ -116,8 +116,11 @@ struct HosmVariantRun {
 // its whole span (the robot not settled by the cap, so the command stays beyond the
 // preview's reach until the second run's end) is not run: the first run's record at that
 // end is taken instead. false: the second run is run (the same figures, for comparison).
+// spring_mode_gains: the gain table of the spring-damping law (takeoff_spring_damping) built
+// once (hosm_spring_mode_gains() of the same parameters), or null: each law builds its own.
 struct HosmRunOptions {
   bool reuse_unsettled = true;
+  const laws::SpringModeGainTable* spring_mode_gains = nullptr;
 };
 
 struct HosmSpringFailureResult {
@@ -382,17 +385,24 @@ auto torque_stage(const HosmSpringFailureParams& o, const Robot& robot) {
 // sig::after_first_flight between the first landing's (TorqueMap, TakeoffSpinNull in its
 // rebound) and SpringModeBalance (every later stance, the gains scheduled on the stiffness
 // the variant assumes: Ks).
-template <laws::SpringSource Src, laws::StiffnessSource Ks>
-auto damping_stage(const HosmSpringFailureParams& o, const Robot& robot) {
-  laws::TakeoffSpinNullParams tp;
-  tp.rate = o.takeoff_rate;
-  tp.mu = o.ground.mu;
+inline laws::SpringModeBalanceParams spring_mode_params(const HosmSpringFailureParams& o) {
   laws::SpringModeBalanceParams dp;
   dp.pole = o.pole;
   dp.spring_zeta = o.spring_zeta;
+  return dp;
+}
+template <laws::SpringSource Src, laws::StiffnessSource Ks>
+auto damping_stage(const HosmSpringFailureParams& o, const Robot& robot,
+                   const laws::SpringModeGainTable* gains = nullptr) {
+  laws::TakeoffSpinNullParams tp;
+  tp.rate = o.takeoff_rate;
+  tp.mu = o.ground.mu;
+  const laws::SpringModeBalanceParams dp = spring_mode_params(o);
+  using Law = laws::SpringModeBalance<Src, Ks>;
+  const Law spring_mode = gains != nullptr ? Law{robot, dp, *gains} : Law{robot, dp};
   const auto first = switch_on<sig::rebound>(laws::TorqueMap<double, Robot, Src>{robot}, laws::TakeoffSpinNull{robot, tp});
   const auto landing = switch_on<sig::airborne>(
-      switch_on<sig::after_first_flight>(first, laws::SpringModeBalance<Src, Ks>{robot, dp}), flight_law<Src>(o, robot));
+      switch_on<sig::after_first_flight>(first, spring_mode), flight_law<Src>(o, robot));
   // the command is the paper's: from its start (the time event track_start) the paper's torque map
   return laws::FirstFlightLatch{} | switch_at(o.t_track, landing, laws::TorqueMap<double, Robot, Src>{robot});
 }
@@ -444,12 +454,13 @@ inline Plant hosm_plant(const HosmSpringFailureParams& o) {
 
 template <laws::HosmStep St, laws::RegressorModel Rm>
 HosmVariantRun run_hosm(const HosmSpringFailureParams& o, const Plant& plant, const laws::Schedule<double, 24>& plan,
-                        double t_end, const SettlingRun& settling, RunRecord* record) {
+                        double t_end, const SettlingRun& settling, RunRecord* record,
+                        const laws::SpringModeGainTable* gains) {
   if (o.landing_law == HosmLandingLaw::paper)
     return run_variant<SpringVariant::hosm>(o, plant, hosm_controller<St, Rm>(o, plant.model(), plan), t_end,
                                             settling, record);
   if (o.landing_law == HosmLandingLaw::takeoff_spring_damping) {
-    const auto stage = damping_stage<laws::SpringSource::signal, laws::StiffnessSource::estimate>(o, plant.model());
+    const auto stage = damping_stage<laws::SpringSource::signal, laws::StiffnessSource::estimate>(o, plant.model(), gains);
     return run_variant<SpringVariant::hosm>(o, phase_plant(o, plant), hosm_controller<St, Rm>(o, plant.model(), plan, stage),
                                             t_end, settling, record);
   }
@@ -466,7 +477,8 @@ HosmVariantRun run_hosm(const HosmSpringFailureParams& o, const Plant& plant, co
 // The unbroken and measured variants, with the paper's torque map or the flight law.
 template <SpringVariant V>
 HosmVariantRun run_other(const HosmSpringFailureParams& o, const Plant& plant, const laws::Schedule<double, 24>& plan,
-                         double t_end, const SettlingRun& settling, RunRecord* record) {
+                         double t_end, const SettlingRun& settling, RunRecord* record,
+                         const laws::SpringModeGainTable* gains) {
   static_assert(V != SpringVariant::hosm);
   const Robot& robot = plant.model();
   const laws::IcraBalanceOptions lo = law_options(o);
@@ -484,9 +496,9 @@ HosmVariantRun run_other(const HosmSpringFailureParams& o, const Plant& plant, c
     using laws::StiffnessSource;
     const PhasePlant pp = phase_plant(o, plant);
     if constexpr (V == SpringVariant::unbroken)
-      return go(pp, base | damping_stage<SpringSource::model, StiffnessSource::model>(o, robot));
+      return go(pp, base | damping_stage<SpringSource::model, StiffnessSource::model>(o, robot, gains));
     else
-      return go(pp, base | laws::MeasuredSpringForce{robot} | damping_stage<SpringSource::signal, StiffnessSource::scaled>(o, robot));
+      return go(pp, base | laws::MeasuredSpringForce{robot} | damping_stage<SpringSource::signal, StiffnessSource::scaled>(o, robot, gains));
   } else if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
     const PhasePlant pp = phase_plant(o, plant);
     if constexpr (V == SpringVariant::unbroken) return go(pp, base | torque_stage<SpringSource::model, true>(o, robot));
@@ -586,6 +598,11 @@ inline HosmSpringFailureParams hosm_map_cell(const HosmLandingMapParams& p, int 
   o.rigid = false;
   o.landing_law = law;
   return o;
+}
+// The spring-damping law's gain table for the parameters o (HosmRunOptions::spring_mode_gains).
+inline laws::SpringModeGainTable hosm_spring_mode_gains(const HosmSpringFailureParams& o) {
+  return laws::SpringModeBalance<laws::SpringSource::model, laws::StiffnessSource::model>::gain_table(
+      hosm_detail::Robot{o.robot}, hosm_detail::spring_mode_params(o));
 }
 // A variant of a map cell is up: it did not fall, had no fault and got to the horizon.
 inline bool hosm_map_up(const HosmVariantRun& v, double horizon) {

@@ -11,6 +11,8 @@
 
 #include <cmath>
 #include <complex>
+#include <cstddef>
+#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
@@ -123,6 +125,29 @@ TEST_CASE("SpringModeBalance: the design places the six eigenvalues; the paper's
   // the schedule: at a grid point the interpolated gains are the design's
   const auto d = law.design(0.0, 1000.0);
   CHECK((law.gains(0.0, 1000.0) - d.k).norm() < 1e-9 * d.k.norm());
+}
+
+TEST_CASE("SpringModeBalance: a gain table built once gives the law its own designs; one built for another robot is refused") {
+  using Law = laws::SpringModeBalance<laws::SpringSource::signal, laws::StiffnessSource::estimate>;
+  using Other = laws::SpringModeBalance<laws::SpringSource::model, laws::StiffnessSource::model>;
+  const robots::SpringyDip<double> robot{robots::presets::hosm()};
+  const laws::SpringModeBalanceParams p;
+  const laws::SpringModeGainTable table = Other::gain_table(robot, p);  // any sources: the same designs
+  const Law own{robot, p}, shared{robot, p, table};
+  bool same = true;
+  for (std::size_t i = 0; i < table.gains.size(); ++i)
+    same = same && own.table().gains[i] == shared.table().gains[i] && own.table().ok[i] == shared.table().ok[i];
+  CHECK(same);
+  const Eigen::Vector3d q(0.3, -0.02, -0.25), dq(0.1, 0.05, -0.2);
+  const auto a = own.solve(q, dq, 0.01, 15.0, 1000.0), b = shared.solve(q, dq, 0.01, 15.0, 1000.0);
+  CHECK(a.tau3 == b.tau3);
+  CHECK(a.tau3 != 0.0);
+  auto stiffer = robots::presets::hosm();
+  stiffer.K *= 2.0;
+  CHECK_THROWS_AS(Law(robots::SpringyDip<double>{stiffer}, p, table), std::invalid_argument);
+  laws::SpringModeBalanceParams q2 = p;
+  q2.spring_zeta = 0.5;
+  CHECK_THROWS_AS(Law(robot, q2, table), std::invalid_argument);
 }
 
 TEST_CASE("takeoff_spring_damping at the paper's touchdown: at rest within 1.5 s of the second landing, tracks as the paper's law") {
