@@ -111,7 +111,7 @@ struct SpringModeBalanceParams {
 
 // The gain schedule of SpringModeBalance (the grid of designs of "Gain schedule" above) for
 // one robot and one SpringModeBalanceParams; it does not depend on the law's spring-force or
-// stiffness source. Built once (SpringModeBalance<...>::gain_table()), it can be given
+// stiffness source. Built once (the law's static gain_table(robot, params)), it can be given
 // read-only to every law of the same robot and params (the cells of a map), whose
 // constructor then copies it instead of making the 225 designs again.
 struct SpringModeGainTable {
