@@ -8,9 +8,8 @@
 #      parser, the hot loops included) built with AddressSanitizer and
 #      UndefinedBehaviorSanitizer (MONOPOD_SANITIZE) at -Og with assertions on (Eigen's
 #      included), then run. -Og rather than -O1: test_dual.cpp compiles in 30.9 CPU s
-#      instead of 42.7 s and the whole build in about four fifths of the time, while the
-#      tests take 71 s instead of 50 s on the same loaded machine (about 20 s instead of
-#      14 s on a quiet one); -O0 builds 15 % faster still but its tests take 187 s;
+#      instead of 42.7 s, and on a fresh clone the build took 250 s instead of 348 s and
+#      its tests 17 s instead of 14 s; -O0 builds faster still but its tests take 187 s;
 #   3. BUILD_DIR-fuzz (clang 14): the libFuzzer targets, each run 10 s on its corpus.
 # Each phase prints its wall time ("test: ... took N s").
 # Installs what is missing with apt-get (scripts/install-deps.sh) first.
