@@ -6,6 +6,7 @@ set -euo pipefail
 # What the CLI needs (MONOPOD_DEPS=cli: the quick start's `monopod run all` and `import monopod`)...
 packages=(
   build-essential cmake          # compiler and build system
+  ninja-build                    # the build's scheduler (scripts/build.sh)
   libeigen3-dev                  # fixed-size linear algebra
   libboost-dev                   # Boost (Hana, header-only)
   libcli11-dev                   # CLI argument parsing
