@@ -549,13 +549,17 @@ HosmVariantRun with_track_start(const HosmSpringFailureParams& o, const HosmRunO
   const double settle_simulated_s = r1.simulated_s;
   // reused only when it ended (fell, or a fault) within the second run's span: a first run
   // that fell after stop_at would report a fall the second run does not reach
+  // the settling run standing in for the second run: its span and counts as the second's
+  const auto reuse = [&](HosmVariantRun& r) {
+    r.t_track = second.t_track;
+    r.t_end = t_end;
+    r.settle_steps = settle_steps;
+    r.settle_simulated_s = settle_simulated_s;
+    r.reused_settling_run = true;
+  };
   if (!t_settled && r1.simulated_s < second.t_track - reach && r1.simulated_s <= t_end + 1e-9 &&
       (r1.fell_time_s || any(r1.faults))) {
-    r1.t_track = second.t_track;
-    r1.t_end = t_end;
-    r1.settle_steps = settle_steps;
-    r1.settle_simulated_s = settle_simulated_s;
-    r1.reused_settling_run = true;
+    reuse(r1);
     return r1;
   }
   // not settled, and the first run got to the second's end: the second run would be the
@@ -567,11 +571,7 @@ HosmVariantRun with_track_start(const HosmSpringFailureParams& o, const HosmRunO
     r1.faults = record.faults;
     r1.fell_time_s = record.fell_time_s;
     r1.simulated_s = record.simulated_s;
-    r1.t_track = second.t_track;
-    r1.t_end = t_end;
-    r1.settle_steps = settle_steps;
-    r1.settle_simulated_s = settle_simulated_s;
-    r1.reused_settling_run = true;
+    reuse(r1);
     return r1;
   }
   HosmVariantRun r = run_one(second, plan, t_end, SettlingRun{}, nullptr);
