@@ -21,6 +21,8 @@ build=${1:-build}
 jobs=$(nproc)
 start=$SECONDS
 phase() { echo "test: $1 took $((SECONDS - start)) s"; start=$SECONDS; }
+# Ninja for a new build directory (as scripts/build.sh); one configured before keeps its own.
+generator() { if [ ! -f "$1/CMakeCache.txt" ] && command -v ninja >/dev/null; then echo "-GNinja"; fi; }
 MONOPOD_WITH_FUZZ=$([ "${MONOPOD_QUICK:-0}" = 1 ] && echo 0 || echo 1) bash scripts/install-deps.sh
 phase "installs"
 if [ "${MONOPOD_QUICK:-0}" = 1 ]; then
@@ -34,7 +36,7 @@ phase "Release tests"
 [ "${MONOPOD_QUICK:-0}" = 1 ] && exit 0
 
 echo "test: sanitizers (ASan + UBSan)"
-cmake -S . -B "$build-sanitize" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-Og -DMONOPOD_SANITIZE=ON -DMONOPOD_BUILD_APPS=OFF \
+cmake -S . -B "$build-sanitize" $(generator "$build-sanitize") -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-Og -DMONOPOD_SANITIZE=ON -DMONOPOD_BUILD_APPS=OFF \
       -DMONOPOD_BUILD_BENCHMARKS=OFF -DMONOPOD_BUILD_EXAMPLES=OFF -DMONOPOD_TEST_LABELS="unit;fault"
 cmake --build "$build-sanitize" -j"$jobs"
 phase "sanitizer build"
@@ -42,7 +44,7 @@ ctest --test-dir "$build-sanitize" --output-on-failure -j"$jobs" -L "unit|fault"
 phase "sanitizer tests"
 
 echo "test: fuzz smoke (10 s per target)"
-cmake -S . -B "$build-fuzz" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
+cmake -S . -B "$build-fuzz" $(generator "$build-fuzz") -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only" \
       -DCMAKE_CXX_COMPILER=clang++-14 -DMONOPOD_FUZZ=ON \
       -DMONOPOD_BUILD_TESTS=OFF -DMONOPOD_BUILD_BENCHMARKS=OFF -DMONOPOD_BUILD_EXAMPLES=OFF -DMONOPOD_BUILD_APPS=OFF
 cmake --build "$build-fuzz" -j"$jobs"
