@@ -157,3 +157,6 @@ if(MONOPOD_FUZZ)
 endif()
 # The API reference (doxygen): the docs target, and the test docs:no_warnings.
 include(MonopodDocs)
+# One precompiled header for every target defined above (cmake/MonopodPch.cmake).
+include(MonopodPch)
+monopod_apply_pch()

@@ -4,8 +4,12 @@
 // allocation inside the checked code as well as counting global operator new.
 #pragma once
 
-#ifdef EIGEN_WORLD_VERSION
+// The tree's precompiled header for these tests (cmake/MonopodPch.cmake) is built with
+// -UNDEBUG -DEIGEN_RUNTIME_NO_MALLOC, so Eigen may already be in with the check armed.
+#if defined(EIGEN_WORLD_VERSION) && !defined(EIGEN_RUNTIME_NO_MALLOC)
 #error "include support/eigen_no_malloc.hpp before any Eigen header"
 #endif
 #undef NDEBUG
+#ifndef EIGEN_RUNTIME_NO_MALLOC
 #define EIGEN_RUNTIME_NO_MALLOC
+#endif
