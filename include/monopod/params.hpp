@@ -24,9 +24,10 @@
 //
 // Field types: floating point or any scalar S convertible from double (dual numbers:
 // read through value()/real()), integers, bool, std::optional<number> (summaries: absent
-// figures), enums declared with MONOPOD_CHOICES (typed choices with names), short lists of
-// numbers (NumberList: "0.3,0.7,0.45", each entry within the field's bound), and nested
-// reflected structs. Reflection runs only in set-up code (parsing, validation, output),
+// figures; std::optional<integer> for counts, written and read as an integer or null), enums
+// declared with MONOPOD_CHOICES (typed choices with names), short lists of numbers
+// (NumberList: "0.3,0.7,0.45", each entry within the field's bound), and nested reflected
+// structs. Reflection runs only in set-up code (parsing, validation, output),
 // never in the hot loop. Field tuple: (type, name, default, unit, bound, description);
 // bound is one of the functions in monopod::params::bounds (written without namespace).
 #pragma once
@@ -155,6 +156,11 @@ template <class T>
 struct is_optional : std::false_type {};
 template <class T>
 struct is_optional<std::optional<T>> : std::true_type {};
+// std::optional of an integer: a count (written and read as an integer or null).
+template <class T>
+struct is_optional_integer : std::false_type {};
+template <class T>
+struct is_optional_integer<std::optional<T>> : std::is_integral<T> {};
 // A short list of numbers, fixed capacity (no allocation: usable in the hot loop): text
 // "0.3,0.7,0.45" (brackets and spaces allowed: "[0.3, 0.7]"), a JSON or TOML array, each
 // entry checked against the field's bound by validate. 1 to capacity entries.
@@ -289,8 +295,10 @@ std::string value_text(const V& v) {
   if constexpr (k == Kind::boolean) return v ? "true" : "false";
   else if constexpr (k == Kind::choice) return std::string(choice_name(v));
   else if constexpr (k == Kind::integer) return std::to_string(v);
-  else if constexpr (k == Kind::optional_number) return v ? format_number(monopod::value_of(*v)) : "null";
-  else if constexpr (k == Kind::number) return format_number(monopod::value_of(v));
+  else if constexpr (k == Kind::optional_number) {
+    if constexpr (std::is_integral_v<typename V::value_type>) return v ? std::to_string(*v) : "null";
+    else return v ? format_number(monopod::value_of(*v)) : "null";
+  } else if constexpr (k == Kind::number) return format_number(monopod::value_of(v));
   else if constexpr (k == Kind::list) return "[" + std::to_string(v.size()) + " entries]";
   else if constexpr (k == Kind::numbers) {
     std::string t;
@@ -309,6 +317,7 @@ std::string accepted_values() {
   if constexpr (k == Kind::boolean) return "true or false";
   else if constexpr (k == Kind::choice) return "one of " + choice_list<V>();
   else if constexpr (k == Kind::integer) return "an integer";
+  else if constexpr (is_optional_integer<V>::value) return "an integer";
   else if constexpr (k == Kind::list) return "nothing (a list of results, not settable)";
   else if constexpr (k == Kind::numbers)
     return "a comma-separated list of 1 to " + std::to_string(NumberList::capacity) + " finite numbers";
@@ -325,6 +334,9 @@ std::optional<V> parse_value(std::string_view text) {
     return std::nullopt;
   } else if constexpr (k == Kind::choice) {
     return choice_from<V>(text);
+  } else if constexpr (is_optional_integer<V>::value) {
+    const auto i = parse_value<typename V::value_type>(text);
+    return i ? std::optional<V>(V{*i}) : std::nullopt;
   } else if constexpr (k == Kind::integer) {
     V v{};
     const auto r = std::from_chars(text.data(), text.data() + text.size(), v);

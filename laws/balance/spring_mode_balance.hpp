@@ -32,7 +32,8 @@
 // with k placing the 6 closed-loop eigenvalues of A + B k at the paper's four,
 // pole, pole, pole, -1/Tc (Tc of the balance point), and the spring pair at the same natural
 // frequency as it has without the law, w_s = sqrt(-A(q2', e_s)), with damping ratio zeta_s:
-//     -zeta_s w_s +- i w_s sqrt(1 - zeta_s^2).                                       (2)
+//     -zeta_s w_s +- i w_s sqrt(1 - zeta_s^2)   (zeta_s < 1),                         (2)
+//     -w_s (zeta_s -+ sqrt(zeta_s^2 - 1))       (zeta_s >= 1: two real roots, product w_s^2).
 // k by Ackermann's formula, k = -e6^T C^-1 P(A), C = [B, AB, .., A^5 B] (single input; the
 // pair (A, B) is controllable at every grid point, tested), P the desired characteristic
 // polynomial. The spring pair keeps its frequency: the law damps the bounce, it does not
@@ -94,7 +95,7 @@ enum class StiffnessSource { model, estimate, scaled };
 
 struct SpringModeBalanceParams {
   double pole = -20.0;        // rad/s, the three balance poles (the fourth is -1/Tc), as BalanceLaw's
-  double spring_zeta = 0.7071067811865476;  // -, damping ratio of the spring pair (2): 1/sqrt 2
+  double spring_zeta = 0.7071067811865476;  // -, damping ratio of the spring pair (2): 1/sqrt 2; >= 1: real roots
   double K_min = 250.0;       // N/m, stiffness range of the gain table
   double K_max = 4000.0;      // N/m
 
@@ -103,7 +104,7 @@ struct SpringModeBalanceParams {
       throw std::invalid_argument(std::string(n) + " = " + std::to_string(v) + ", should be " + should);
     };
     if (!(pole < 0.0) || !std::isfinite(pole)) bad("pole", pole, "finite and < 0 (rad/s)");
-    if (!(spring_zeta > 0.0 && spring_zeta < 1.0)) bad("spring_zeta", spring_zeta, "in (0, 1)");
+    if (!(spring_zeta > 0.0) || !std::isfinite(spring_zeta)) bad("spring_zeta", spring_zeta, "finite and > 0");
     if (!(K_min > 0.0) || !std::isfinite(K_min)) bad("K_min", K_min, "finite and > 0 (N/m)");
     if (!(K_max > K_min) || !std::isfinite(K_max)) bad("K_max", K_max, "finite and > K_min (N/m)");
   }
@@ -279,8 +280,12 @@ struct SpringModeBalance {
     d.Tc = bp.Tc;
     d.w_s = std::sqrt(std::max(-d.A(5, 4), 1e-12));
     // desired characteristic polynomial, lowest power first
-    const std::complex<double> sp(-p_.spring_zeta * d.w_s, d.w_s * std::sqrt(1.0 - p_.spring_zeta * p_.spring_zeta));
-    const std::complex<double> roots[6] = {p_.pole, p_.pole, p_.pole, -1.0 / bp.Tc, sp, std::conj(sp)};
+    // (2): a complex pair for zeta_s < 1, two real roots -w_s (zeta_s -+ sqrt(zeta_s^2 - 1)) from 1 on
+    const double z = p_.spring_zeta;
+    const std::complex<double> sp = z < 1.0 ? std::complex<double>(-z * d.w_s, d.w_s * std::sqrt(1.0 - z * z))
+                                            : std::complex<double>(-d.w_s * (z - std::sqrt(z * z - 1.0)), 0.0);
+    const std::complex<double> sq = z < 1.0 ? std::conj(sp) : std::complex<double>(-d.w_s * (z + std::sqrt(z * z - 1.0)), 0.0);
+    const std::complex<double> roots[6] = {p_.pole, p_.pole, p_.pole, -1.0 / bp.Tc, sp, sq};
     std::complex<double> c[7] = {1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
     for (int r = 0; r < 6; ++r) {
       for (int j = r + 1; j >= 1; --j) c[j] = c[j - 1] - roots[r] * c[j];

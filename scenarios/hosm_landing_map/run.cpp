@@ -5,8 +5,10 @@
 // cell: cx, speed, and per variant and law whether it is up at the horizon and when it fell;
 // the landing_law columns are prefixed law_) and prints the surviving area of each. Without a
 // folder (a sweep) it only computes: no file, no printing, no wall time.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -19,9 +21,11 @@ namespace monopod {
 scenarios::RunLength scenarios::HosmLandingMap::run_length(const HosmLandingMapParams& p) {
   const double t_end = hosm_tracking(p.base).t_end();
   RunLength r{std::min(p.horizon, t_end), p.base.tick, {{"horizon", p.horizon, "s"}}, "base.tick"};
-  r.simulations = 6.0 * p.cx_steps * p.speed_steps;  // in double: no int product wraps
+  // the base touchdown's two whole experiments log the whole command
+  r.seconds = std::max(r.seconds, HosmSpringFailure::run_length(p.base).seconds);
+  r.simulations = 6.0 * p.cx_steps * p.speed_steps + 8.0;  // in double: no int product wraps
   r.simulations_from = {{"cx_steps", double(p.cx_steps), ""}, {"speed_steps", double(p.speed_steps), ""}};
-  r.simulations_per = "6 per cell";
+  r.simulations_per = "6 per cell, 8 at the base touchdown";
   return r;
 }
 
@@ -83,12 +87,12 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
   // The figures by law name: cells_up.<law>.<variant>, superset_of_paper.<law>, best_law (of
   // the two laws mapped).
   const auto cells = [&](HosmMapCells& c, int law) {
-    c.hosm = static_cast<double>(acc[law][0]->survived);
-    c.unbroken = static_cast<double>(acc[law][1]->survived);
-    c.measured = static_cast<double>(acc[law][2]->survived);
+    c.hosm = acc[law][0]->survived;
+    c.unbroken = acc[law][1]->survived;
+    c.measured = acc[law][2]->survived;
   };
   cells(s.cells_up.paper, 0);
-  std::optional<double>* sup = nullptr;
+  std::optional<long>* sup = nullptr;
   switch (p.landing_law) {
     case HosmLandingLaw::paper: break;
     case HosmLandingLaw::flight_zero_momentum:
@@ -107,8 +111,14 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
       cells(s.cells_up.takeoff_spring_damping, 1), sup = &s.superset_of_paper.takeoff_spring_damping;
       break;
   }
-  if (sup) *sup = superset ? 1.0 : 0.0;
+  if (sup) *sup = superset ? 1 : 0;
   s.best_law = sup && superset && s.law_hosm.survived > s.hosm.survived ? p.landing_law : HosmLandingLaw::paper;
+  // The paper's touchdown (the base parameters): hosm-spring-failure's whole experiment with
+  // the rigid comparison, once per law, for how each comes to rest and tracks (the map's cells
+  // end at the horizon, before the command).
+  if (files) std::fprintf(stderr, "hosm-landing-map: the base touchdown, whole command, both laws\n");
+  s.at_paper_touchdown.paper = hosm_map_touchdown_run(p.base, HosmLandingLaw::paper, ro, &s.simulated_s);
+  s.at_paper_touchdown.landing_law = hosm_map_touchdown_run(p.base, p.landing_law, ro, &s.simulated_s);
   // Integrator faults in single cells are map entries (the cell counts as down), not a failed map.
   if (!files) return {s, Status::ok, std::nullopt, {}};
   sim::write_whole_file(out / "landing_map.csv", [&](std::ostream& f) { f << csv.str(); });
@@ -125,6 +135,31 @@ scenarios::Outcome<scenarios::HosmLandingMapSummary> scenarios::HosmLandingMap::
     std::printf("  %-9s %4ld  %-10.3g   %4ld  %.3g\n", name, acc[0][k]->survived, acc[0][k]->area_mm_m_per_s,
                 acc[1][k]->survived, acc[1][k]->area_mm_m_per_s);
   print_rest();
+  const auto& tp = s.at_paper_touchdown.paper;
+  const auto& tl = s.at_paper_touchdown.landing_law;
+  const auto num = [](std::optional<double> v, const char* fmt) {
+    if (!v) return std::string("null");
+    char b[32];
+    std::snprintf(b, sizeof b, fmt, *v);
+    return std::string(b);
+  };
+  std::printf("  at the base touchdown (cx %.3g mm, %.3g m/s), whole command: paper's law | landing_law\n",
+              1000 * p.base.touchdown_cx, p.base.touchdown_speed);
+  std::printf("    fell                                   %-8s %s\n", tp.fell ? "yes" : "no", tl.fell ? "yes" : "no");
+  std::printf("    flights after the second landing       %-8ld %ld\n", tp.flights_after_second_landing,
+              tl.flights_after_second_landing);
+  std::printf("    settled after the second landing [s]   %-8s %s\n",
+              num(tp.settled_after_second_landing_s, "%.3f").c_str(),
+              num(tl.settled_after_second_landing_s, "%.3f").c_str());
+  const std::optional<double> ratio =
+      tp.tracking_rms_vs_command_rad && tl.tracking_rms_vs_command_rad
+          ? std::optional<double>(*tl.tracking_rms_vs_command_rad / *tp.tracking_rms_vs_command_rad)
+          : std::nullopt;
+  std::printf("    tracking RMS qa - qc [rad]             %-8s %s (%s x the paper's law)\n",
+              num(tp.tracking_rms_vs_command_rad, "%.4f").c_str(), num(tl.tracking_rms_vs_command_rad, "%.4f").c_str(),
+              num(ratio, "%.3g").c_str());
+  std::printf("    rigid comparison complete              %-8s %s\n", tp.rigid_complete ? "yes" : "no",
+              tl.rigid_complete ? "yes" : "no");
   return {s, Status::ok, std::nullopt, {}};
 }
 

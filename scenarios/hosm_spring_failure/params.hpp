@@ -106,6 +106,8 @@ struct HosmSpringFailureParams {
      "take-off law (takeoff_stance_effort): decay rate of the spin about the CoM in the rebound"),
     (double, spring_zeta, 0.7071067811865476, "-", positive,
      "spring-damping law (takeoff_spring_damping): damping ratio placed on the spring's bounce (1/sqrt 2)"),
+    (double, first_landing_pole, -20, "rad/s", negative,
+     "spring-damping law (takeoff_spring_damping): poles 1, 2, 3 of the paper's law in the first landing up to its rebound"),
     (double, stop_at, 0.0, "s", non_negative, "end the springy runs here (0: at the end of the command)"),
     (HosmSurvivalParams, survival, {}, "", any, "the neighbourhood of the survival fractions"),
     (robots::SpringyDipParams<double>, robot, robots::presets::hosm(), "", any,
@@ -282,7 +284,7 @@ struct HosmMapVariant {
 
 // Cells up at the horizon per variant for one landing law (null: the law was not mapped).
 struct HosmMapCells {
-  using opt = std::optional<double>;
+  using opt = std::optional<long>;  // a count: an integer in summary.json
   MONOPOD_PARAMS(HosmMapCells,
     (opt, hosm, {}, "-", any, "cells up, torque map fed the HOSM estimate"),
     (opt, unbroken, {}, "-", any, "cells up, the intact spring assumed"),
@@ -301,7 +303,7 @@ struct HosmMapLawCells {
 // Whether a law's surviving hosm cells contain every cell the paper's law survives: 1 yes,
 // 0 no, null not mapped (superset_of_paper.<law>).
 struct HosmMapSuperset {
-  using opt = std::optional<double>;
+  using opt = std::optional<long>;  // 1 or 0: an integer in summary.json
   MONOPOD_PARAMS(HosmMapSuperset,
     (opt, flight_zero_momentum, {}, "-", any, "1: keeps every hosm cell of the paper's law, 0: not, null: not mapped"),
     (opt, flight_com_over_foot, {}, "-", any, "as above"),
@@ -310,10 +312,31 @@ struct HosmMapSuperset {
     (opt, takeoff_spring_damping, {}, "-", any, "as above"))
 };
 
+// hosm-spring-failure's experiment at the map's base parameters (by default the paper's
+// touchdown: CoM over the foot, 5 m/s), the whole command and the rigid comparison, for one
+// law: how it comes to rest after the second landing and how it tracks (hosm variant).
+struct HosmMapTouchdownRun {
+  using opt = std::optional<double>;
+  MONOPOD_PARAMS(HosmMapTouchdownRun,
+    (bool, fell, false, "", any, "the hosm variant fell"),
+    (long, flights_after_second_landing, 0, "-", any, "flights between the touchdown ending the hop and the command"),
+    (opt, settled_after_second_landing_s, {}, "s", any,
+     "from the touchdown ending the hop to settled (track_start's criterion; null: not settled before the cap)"),
+    (opt, tracking_rms_vs_command_rad, {}, "rad", any, "RMS qa - qc over the command (null: fell before its end)"),
+    (bool, rigid_complete, false, "", any, "the rigid-leg comparison ran through the whole command without a fault"))
+};
+struct HosmMapAtTouchdown {
+  MONOPOD_PARAMS(HosmMapAtTouchdown,
+    (HosmMapTouchdownRun, paper, {}, "", any, "the paper's law"),
+    (HosmMapTouchdownRun, landing_law, {}, "", any, "the map's landing_law"))
+};
+
 struct HosmLandingMapSummary {
   using opt = std::optional<double>;
   MONOPOD_PARAMS(HosmLandingMapSummary,
     (HosmMapLawCells, cells_up, {}, "", any, "cells up at the horizon, per law and variant"),
+    (HosmMapAtTouchdown, at_paper_touchdown, {}, "", any,
+     "hosm-spring-failure at the base parameters (the paper's touchdown), whole command and rigid run, per law"),
     (HosmMapSuperset, superset_of_paper, {}, "", any, "hosm cells of the paper's law all kept, per law"),
     (HosmLandingLaw, best_law, HosmLandingLaw::paper, "", any,
      "of the laws mapped, the one with the most hosm cells among those keeping every cell of the paper's law"),

@@ -379,8 +379,8 @@ auto torque_stage(const HosmSpringFailureParams& o, const Robot& robot) {
     return switch_on<sig::airborne>(laws::TorqueMap<double, Robot, Src>{robot}, flight_law<Src>(o, robot));
   }
 }
-// landing_law = takeoff_spring_damping: FirstFlightLatch, then, until the command starts
-// (t_track: a time event of the loop) a Switch on sig::airborne between the stance branch and
+// landing_law = takeoff_spring_damping (after damping_balance, which holds FirstFlightLatch):
+// until the command starts (t_track: a time event of the loop) a Switch on sig::airborne between the stance branch and
 // the flight law, from then on the paper's TorqueMap; the stance branch is a Switch on
 // sig::after_first_flight between the first landing's (TorqueMap, TakeoffSpinNull in its
 // rebound) and SpringModeBalance (every later stance, the gains scheduled on the stiffness
@@ -404,7 +404,17 @@ auto damping_stage(const HosmSpringFailureParams& o, const Robot& robot,
   const auto landing = switch_on<sig::airborne>(
       switch_on<sig::after_first_flight>(first, spring_mode), flight_law<Src>(o, robot));
   // the command is the paper's: from its start (the time event track_start) the paper's torque map
-  return laws::FirstFlightLatch{} | switch_at(o.t_track, landing, laws::TorqueMap<double, Robot, Src>{robot});
+  return switch_at(o.t_track, landing, laws::TorqueMap<double, Robot, Src>{robot});
+}
+// The balance law of landing_law = takeoff_spring_damping (before SpringForceEstimate and
+// damping_stage): FirstFlightLatch, then a Switch on sig::after_first_flight between the
+// paper's law with the three poles at first_landing_pole (the first landing, up to its
+// rebound: what the TorqueMap branch of the first stance realises) and the paper's law with
+// `pole` (every later use: after the command's start).
+inline auto damping_balance(const HosmSpringFailureParams& o, const Robot& robot) {
+  using Law = laws::BalanceLaw<double, robots::Angle::absolute, Robot>;
+  const laws::BalancePoles<double> first{o.first_landing_pole, o.first_landing_pole, o.first_landing_pole};
+  return laws::FirstFlightLatch{} | switch_on<sig::after_first_flight>(Law{robot, first}, Law{robot, law_options(o).poles});
 }
 // The plant with its contact phase; the rebound phase (spring q2) only for the take-off laws.
 inline PhasePlant phase_plant(const HosmSpringFailureParams& o, const Plant& plant) {
@@ -417,18 +427,24 @@ inline PhasePlant phase_plant(const HosmSpringFailureParams& o, const Plant& pla
 // FixedModelEvaluation | BalanceLaw (qa = q1 + q3) | SpringForceEstimate | TorqueMap (spring
 // force from the estimate) | HosmObserver;
 // `stage` replaces the TorqueMap (torque_stage).
-template <laws::HosmStep St, laws::RegressorModel Rm, class Stage>
+template <laws::HosmStep St, laws::RegressorModel Rm, class Balance, class Stage>
 auto hosm_controller(const HosmSpringFailureParams& o, const Robot& robot, const laws::Schedule<double, 24>& plan,
-                     const Stage& stage) {
+                     const Balance& balance, const Stage& stage) {
   const auto lo = law_options(o);
   laws::HosmGains gains;
   gains.k1 = o.k1;
   gains.k2 = o.k2;
   gains.k3 = o.k3;
   return laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
-         laws::ZeroInsertion<double>{lo.zero2, lo.zero3} | laws::FixedModelEvaluation<double, Robot>{robot} |
-         laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, lo.poles} | laws::SpringForceEstimate{} |
-         stage | laws::HosmObserver<St, Rm>{robot, gains};
+         laws::ZeroInsertion<double>{lo.zero2, lo.zero3} | laws::FixedModelEvaluation<double, Robot>{robot} | balance |
+         laws::SpringForceEstimate{} | stage | laws::HosmObserver<St, Rm>{robot, gains};
+}
+template <laws::HosmStep St, laws::RegressorModel Rm, class Stage>
+auto hosm_controller(const HosmSpringFailureParams& o, const Robot& robot, const laws::Schedule<double, 24>& plan,
+                     const Stage& stage) {
+  return hosm_controller<St, Rm>(o, robot, plan,
+                                 laws::BalanceLaw<double, robots::Angle::absolute, Robot>{robot, law_options(o).poles},
+                                 stage);
 }
 template <laws::HosmStep St, laws::RegressorModel Rm>
 auto hosm_controller(const HosmSpringFailureParams& o, const Robot& robot, const laws::Schedule<double, 24>& plan) {
@@ -461,8 +477,9 @@ HosmVariantRun run_hosm(const HosmSpringFailureParams& o, const Plant& plant, co
                                             settling, record);
   if (o.landing_law == HosmLandingLaw::takeoff_spring_damping) {
     const auto stage = damping_stage<laws::SpringSource::signal, laws::StiffnessSource::estimate>(o, plant.model(), gains);
-    return run_variant<SpringVariant::hosm>(o, phase_plant(o, plant), hosm_controller<St, Rm>(o, plant.model(), plan, stage),
-                                            t_end, settling, record);
+    return run_variant<SpringVariant::hosm>(
+        o, phase_plant(o, plant), hosm_controller<St, Rm>(o, plant.model(), plan, damping_balance(o, plant.model()), stage),
+        t_end, settling, record);
   }
   if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
     const auto stage = torque_stage<laws::SpringSource::signal, true>(o, plant.model());
@@ -495,10 +512,13 @@ HosmVariantRun run_other(const HosmSpringFailureParams& o, const Plant& plant, c
   } else if (o.landing_law == HosmLandingLaw::takeoff_spring_damping) {
     using laws::StiffnessSource;
     const PhasePlant pp = phase_plant(o, plant);
+    const auto front = laws::detail::command_and_preview<window, robots::Angle::absolute>(robot, plan, o.tick, lo) |
+                       laws::ZeroInsertion<double>{lo.zero2, lo.zero3} |
+                       laws::FixedModelEvaluation<double, Robot>{robot} | damping_balance(o, robot);
     if constexpr (V == SpringVariant::unbroken)
-      return go(pp, base | damping_stage<SpringSource::model, StiffnessSource::model>(o, robot, gains));
+      return go(pp, front | damping_stage<SpringSource::model, StiffnessSource::model>(o, robot, gains));
     else
-      return go(pp, base | laws::MeasuredSpringForce{robot} | damping_stage<SpringSource::signal, StiffnessSource::scaled>(o, robot, gains));
+      return go(pp, front | laws::MeasuredSpringForce{robot} | damping_stage<SpringSource::signal, StiffnessSource::scaled>(o, robot, gains));
   } else if (o.landing_law == HosmLandingLaw::takeoff_stance_effort) {
     const PhasePlant pp = phase_plant(o, plant);
     if constexpr (V == SpringVariant::unbroken) return go(pp, base | torque_stage<SpringSource::model, true>(o, robot));
@@ -903,6 +923,27 @@ inline HosmSurvival hosm_survival(const HosmSpringFailureParams& o) {
   for (auto* x : v)
     if (x->points > 0) x->fraction = static_cast<double>(x->survived) / static_cast<double>(x->points);
   return out;
+}
+
+// hosm-landing-map's figures at its base touchdown for one law (HosmMapTouchdownRun):
+// hosm-spring-failure's whole experiment at the base parameters with the rigid comparison
+// (rigid = true), summarised for the hosm variant. simulated_s: the simulated time, added.
+inline HosmMapTouchdownRun hosm_map_touchdown_run(const HosmSpringFailureParams& base, HosmLandingLaw law,
+                                                  const HosmRunOptions& ro = {}, double* simulated_s = nullptr) {
+  HosmSpringFailureParams o = base;
+  o.landing_law = law;
+  o.rigid = true;
+  const auto r = simulate_hosm_spring_failure(o, ro);
+  const auto v = summarize_variant(r.hosm, o, r.rigid.empty() ? nullptr : &r.rigid);
+  HosmMapTouchdownRun t;
+  t.fell = v.fell;
+  t.flights_after_second_landing = v.flights_after_second_landing;
+  t.settled_after_second_landing_s = v.settled_after_second_landing_s;
+  t.tracking_rms_vs_command_rad = v.tracking_rms_vs_command_rad;
+  t.rigid_complete = !r.rigid.empty() && r.rigid_faults == Fault::none && r.rigid.back().t >= r.t_end - o.tick;
+  if (simulated_s != nullptr)
+    *simulated_s += r.hosm.simulated_s + r.unbroken.simulated_s + r.measured.simulated_s + r.rigid_simulated_s;
+  return t;
 }
 
 // CSV of one springy run / of the rigid run (after the simulation).

@@ -84,8 +84,8 @@ TEST_CASE("a closed-loop tick with the spring-damping landing law (takeoff_sprin
   const hd::PhasePlant plant = hd::phase_plant(o, hd::hosm_plant(o));
   const auto plan = scenarios::hosm_tracking(o);
   const auto stage = hd::damping_stage<laws::SpringSource::signal, laws::StiffnessSource::estimate>(o, plant.model());
-  const auto ctrl =
-      hd::hosm_controller<laws::HosmStep::implicit, laws::RegressorModel::pinned>(o, plant.model(), plan, stage);
+  const auto ctrl = hd::hosm_controller<laws::HosmStep::implicit, laws::RegressorModel::pinned>(
+      o, plant.model(), plan, hd::damping_balance(o, plant.model()), stage);
   integrators::AdaptiveOptions io;
   io.rtol = o.rtol;
   io.atol = o.atol;

@@ -12,7 +12,9 @@
 #include <cmath>
 #include <complex>
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
+#include <type_traits>
 
 #include <Eigen/Eigenvalues>
 
@@ -127,6 +129,33 @@ TEST_CASE("SpringModeBalance: the design places the six eigenvalues; the paper's
   CHECK((law.gains(0.0, 1000.0) - d.k).norm() < 1e-9 * d.k.norm());
 }
 
+TEST_CASE("SpringModeBalance: spring_zeta >= 1 places the spring pair as two real roots -w_s (zeta -+ sqrt(zeta^2 - 1))") {
+  using Law = laws::SpringModeBalance<laws::SpringSource::model, laws::StiffnessSource::model>;
+  const robots::SpringyDip<double> robot{robots::presets::hosm()};
+  for (const double zeta : {1.0, 2.0}) {
+    laws::SpringModeBalanceParams p;
+    p.spring_zeta = zeta;
+    const Law law{robot, p};
+    const auto d = law.design(0.0, 1000.0);
+    REQUIRE(d.ok);
+    // the characteristic polynomial of A + B k against the requested roots' (no root pairing needed)
+    const Eigen::EigenSolver<Eigen::Matrix<double, 6, 6>> es(d.A + d.B * d.k);
+    const double r = std::sqrt(zeta * zeta - 1.0);
+    const double want[6] = {p.pole, p.pole, p.pole, -1.0 / d.Tc, -d.w_s * (zeta - r), -d.w_s * (zeta + r)};
+    for (const double root : want) {
+      std::complex<double> prod = 1.0;  // det(root I - (A + B k)) / scale: zero at a placed root
+      for (int i = 0; i < 6; ++i) prod *= (root - es.eigenvalues()(i)) / std::max(1.0, std::abs(root));
+      CHECK(std::abs(prod) < 1e-6);
+    }
+    double largest_imag = 0.0;
+    for (int i = 0; i < 6; ++i) largest_imag = std::max(largest_imag, std::abs(es.eigenvalues()(i).imag()));
+    CHECK(largest_imag < 0.05 * d.w_s);  // no oscillatory pair left (the triple root splits by ~cbrt(rounding))
+  }
+  laws::SpringModeBalanceParams bad;
+  bad.spring_zeta = 0.0;
+  CHECK_THROWS_AS(Law(robot, bad), std::invalid_argument);
+}
+
 TEST_CASE("SpringModeBalance: a gain table built once gives the law its own designs; one built for another robot is refused") {
   using Law = laws::SpringModeBalance<laws::SpringSource::signal, laws::StiffnessSource::estimate>;
   using Other = laws::SpringModeBalance<laws::SpringSource::model, laws::StiffnessSource::model>;
@@ -195,4 +224,57 @@ TEST_CASE("hosm-landing-map cell (-2 mm, 5 m/s): the paper's law falls, takeoff_
   CHECK_FALSE(damped.hosm.fell_time_s);
   CHECK(damped.hosm.faults == Fault::none);
   CHECK(damped.hosm.simulated_s >= 4.0 - 1e-9);
+}
+
+TEST_CASE("hosm-landing-map: the base touchdown's rest and tracking figures per law are hosm-spring-failure's own") {
+  scenarios::HosmLandingMapParams p;
+  p.base.survival.enabled = false;
+  const auto law = scenarios::HosmLandingLaw::takeoff_spring_damping;
+  const auto t = scenarios::hosm_map_touchdown_run(p.base, law);
+  auto o = p.base;
+  o.landing_law = law;
+  const auto r = scenarios::simulate_hosm_spring_failure(o);
+  const auto d = scenarios::summarize(r, o);
+  CHECK(t.fell == d.fell);
+  CHECK(t.flights_after_second_landing == d.variants.hosm.flights_after_second_landing);
+  CHECK(t.settled_after_second_landing_s == d.settled_after_second_landing_s);
+  CHECK(t.tracking_rms_vs_command_rad == d.tracking_rms_vs_command_rad);
+  CHECK(t.rigid_complete == (r.rigid_faults == Fault::none && !r.rigid.empty() && r.rigid.back().t >= r.t_end - o.tick));
+  CHECK(t.rigid_complete);
+  // the paper's law at its touchdown: three more flights, at rest 4.68 s after the second landing
+  const auto q = scenarios::hosm_map_touchdown_run(p.base, scenarios::HosmLandingLaw::paper);
+  CHECK_FALSE(q.fell);
+  CHECK(q.flights_after_second_landing == 3);
+  REQUIRE(q.settled_after_second_landing_s);
+  CHECK(*q.settled_after_second_landing_s == doctest::Approx(4.679).epsilon(1e-3));
+  REQUIRE(q.tracking_rms_vs_command_rad);
+  CHECK(q.rigid_complete);
+  // the cell counts are integers (summary.json: 114, not 114.0)
+  static_assert(std::is_same_v<decltype(scenarios::HosmMapCells{}.hosm), std::optional<long>>);
+  static_assert(std::is_same_v<decltype(scenarios::HosmMapSuperset{}.takeoff_spring_damping), std::optional<long>>);
+}
+
+TEST_CASE("takeoff_spring_damping, first_landing_pole: a softer first landing lowers the hop, the spin stays null, the flight after the second landing stays") {
+  // docs/modeling.md, "Lowering the hop, damping harder": the default (-20 rad/s = pole) is the
+  // law as documented (hop 0.591 m); -3 rad/s lowers the hop to 0.307 m, near the 0.25 m the
+  // linear analysis predicted enough, and the 12 cm flight remains (asserted so that a change shows)
+  scenarios::HosmSpringFailureParams o;
+  o.landing_law = scenarios::HosmLandingLaw::takeoff_spring_damping;
+  o.survival.enabled = false;
+  o.rigid = false;
+  o.stop_at = 2.0;  // the landing, the hop, the second landing and its rebound
+  CHECK(o.first_landing_pole == o.pole);
+  const auto sd = scenarios::summarize(scenarios::simulate_hosm_spring_failure(o), o).variants.hosm;
+  o.first_landing_pole = -3.0;
+  const auto ss = scenarios::summarize(scenarios::simulate_hosm_spring_failure(o), o).variants.hosm;
+  REQUIRE((sd.hop_max_foot_height_m && ss.hop_max_foot_height_m && sd.hop_liftoff_Hc_Nms && ss.hop_liftoff_Hc_Nms));
+  MESSAGE("hop " << *sd.hop_max_foot_height_m << " -> " << *ss.hop_max_foot_height_m << " m, H_c "
+                 << *ss.hop_liftoff_Hc_Nms << " N m s, qa at the second touchdown "
+                 << ss.second_touchdown_qa_rad.value_or(NAN) << " rad, flights after the second landing "
+                 << ss.flights_after_second_landing);
+  CHECK(*sd.hop_max_foot_height_m == doctest::Approx(0.591).epsilon(2e-3));
+  CHECK(*ss.hop_max_foot_height_m < 0.35);
+  CHECK(std::abs(*ss.hop_liftoff_Hc_Nms) < 0.01);  // the take-off law still nulls the spin
+  CHECK_FALSE(ss.fell);
+  CHECK(ss.flights_after_second_landing >= 1);
 }

@@ -171,7 +171,7 @@ monopod_cli_test(run_length_tiny_tick 2 "its logs would need 5e\\+09 rows" run d
 monopod_cli_test(run_length_under_a_tick 2 "the run would be 1 s long \\(duration = 1 s, tick = 2 s\\): shorter than one tick" run damped-oscillator --out ${out} --set duration=1 --set tick=2)
 monopod_cli_test(run_length_frank 2 "the run would be 130.5 s long \\(hops_in_place = 30, hops_forward = 30, max_runaway_hops = 20, tick = 1e-12 s\\)" run frank-hopping --out ${out} --set tick=1e-12)
 monopod_cli_test(run_length_springy_tick 2 "the run would be 9.75 s long \\(gap = 0.5 s, t_track = 3.374 s, tick = 1e\\+308 s\\): shorter than one tick, should be at least one tick \\(tick <= 9.75 s\\)" run springy-leg --out ${out} --set tick=1e308)
-monopod_cli_test(run_length_landing_map 2 "the run would make 6e\\+12 simulations \\(cx_steps = 1e\\+06, speed_steps = 1e\\+06, 6 per cell\\), should be at most 1e\\+05" run hosm-landing-map --out ${out} --set cx_steps=1000000 --set speed_steps=1000000)
+monopod_cli_test(run_length_landing_map 2 "the run would make 6000000000008 simulations \\(cx_steps = 1e\\+06, speed_steps = 1e\\+06, 6 per cell, 8 at the base touchdown\\), should be at most 1e\\+05" run hosm-landing-map --out ${out} --set cx_steps=1000000 --set speed_steps=1000000)
 monopod_cli_test(run_length_sweep 2 "--grid 'tick=1e-9:1e-8:2': the run would be 5 s long .*should be at most 1e\\+07; every run with it would fail" sweep damped-oscillator --out ${out}/sw-length --grid tick=1e-9:1e-8:2)
 # Config files: limits before parsing (depth, size, key parts), no device, no folder.
 set(hostile ${CMAKE_CURRENT_BINARY_DIR}/hostile)

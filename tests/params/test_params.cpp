@@ -186,6 +186,43 @@ TEST_CASE("JSON: nested objects, null for an absent optional, flat leaf names ac
 }
 
 namespace {
+struct WithCount {
+  using count = std::optional<long>;
+  MONOPOD_PARAMS(WithCount,
+    (count, cells, {}, "-", any, "a count (null: not counted)"),
+    (std::optional<double>, time, {}, "s", any, "a time"))
+};
+}  // namespace
+
+TEST_CASE("std::optional<integer>: a count is written and read as an integer or null, never as a float") {
+  WithCount w;
+  w.cells = 114;
+  w.time = 2.0;
+  const auto j = params::to_json(w);
+  CHECK(j["cells"].is_number_integer());
+  CHECK(j.dump() == R"({"cells":114,"time":2.0})");
+  CHECK(params::get(w, "cells") == "114");
+  WithCount back;
+  params::from_json(back, nlohmann::json::parse(j.dump()));
+  REQUIRE(back.cells);
+  CHECK(*back.cells == 114);
+  params::set(back, "cells", "7");
+  CHECK(*back.cells == 7);
+  CHECK(message_of([&] { params::set(back, "cells", "2.5"); }) == "malformed value '2.5' for cells, should be an integer");
+  CHECK(message_of([&] { params::from_json(back, nlohmann::json::parse(R"({"cells": 2.5})"), "x.json"); }) ==
+        "x.json: cells = 2.5, should be an integer");
+  params::from_json(back, nlohmann::json::parse(R"({"cells": null})"));
+  CHECK_FALSE(back.cells);
+  CHECK(params::get(back, "cells") == "null");
+  const std::string toml = params::to_toml(w);
+  CHECK(toml.find("cells = 114 ") != std::string::npos);
+  WithCount from_toml;
+  params::apply_entries(from_toml, params::read_toml(toml, "t.toml"));
+  REQUIRE(from_toml.cells);
+  CHECK(*from_toml.cells == 114);
+}
+
+namespace {
 struct WithList {
   MONOPOD_PARAMS(WithList,
     (params::NumberList, fractions, (params::NumberList{0.25, 0.75}), "-", in(0.0, 1.0), "fractions, cycled"))

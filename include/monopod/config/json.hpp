@@ -204,6 +204,17 @@ std::string set_value(T& p, std::string_view name, const Scalar& value) {
           v.reset();
           return;
         }
+        if constexpr (std::is_integral_v<typename V::value_type>) {  // a count: an integer, range-checked
+          using I = typename V::value_type;
+          const auto* i = std::get_if<std::int64_t>(&value);
+          if (!i) reject();
+          if (!std::in_range<I>(*i))
+            throw std::invalid_argument(should_be(name, scalar_text(value), info.unit,
+                                                  "an integer from " + std::to_string(std::numeric_limits<I>::min()) +
+                                                      " to " + std::to_string(std::numeric_limits<I>::max())));
+          v = static_cast<I>(*i);
+          return;
+        }
       }
       double x = 0.0;
       if (const auto* i = std::get_if<std::int64_t>(&value)) x = static_cast<double>(*i);
@@ -234,7 +245,10 @@ nlohmann::ordered_json to_json(const T& p) {
       for (int i = 0; i < v.count; ++i) slot.push_back(v[i]);
     } else if constexpr (k == Kind::choice) slot = std::string(choice_name(v));
     else if constexpr (k == Kind::boolean || k == Kind::integer) slot = v;
-    else if constexpr (k == Kind::optional_number) slot = v ? nlohmann::ordered_json(monopod::value_of(*v)) : nlohmann::ordered_json(nullptr);
+    else if constexpr (k == Kind::optional_number) {
+      if constexpr (std::is_integral_v<typename V::value_type>) slot = v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+      else slot = v ? nlohmann::ordered_json(monopod::value_of(*v)) : nlohmann::ordered_json(nullptr);
+    }
     else slot = monopod::value_of(v);
   });
   return j;
@@ -349,8 +363,13 @@ void to_toml(const T& p, const std::string& prefix, std::ostringstream& os) {
       for (int i = 0; i < v.count; ++i) os << (i ? ", " : "") << toml_number(v[i]);
       os << ']' << toml_comment(info);
     } else if constexpr (k == Kind::optional_number) {
-      if (v) os << name << " = " << toml_number(monopod::value_of(*v)) << toml_comment(info);
-      else os << "# " << name << " is absent" << toml_comment(info);
+      if constexpr (std::is_integral_v<typename V::value_type>) {  // a count: a TOML integer
+        if (v) os << name << " = " << value_text(v) << toml_comment(info);
+        else os << "# " << name << " is absent" << toml_comment(info);
+      } else {
+        if (v) os << name << " = " << toml_number(monopod::value_of(*v)) << toml_comment(info);
+        else os << "# " << name << " is absent" << toml_comment(info);
+      }
     } else {
       os << name << " = " << toml_number(monopod::value_of(v)) << toml_comment(info);
     }
