@@ -278,3 +278,36 @@ TEST_CASE("takeoff_spring_damping, first_landing_pole: a softer first landing lo
   CHECK_FALSE(ss.fell);
   CHECK(ss.flights_after_second_landing >= 1);
 }
+
+TEST_CASE("takeoff_spring_damping with spin left (takeoff_rate 5) and an overdamped spring pair (spring_zeta 1.2): no flight after the second landing, and the map's trade-off") {
+  // docs/modeling.md, "Lowering the hop, damping harder", "Spin left and damping harder": at the
+  // paper's touchdown this measured configuration meets the rest and tracking goals (no flight
+  // after the second landing, at rest within 1.5 s of it, RMS within 1.2x the paper's law's, the
+  // rigid comparison complete); on the map it loses cells the paper's law keeps, e.g. (4 mm, 3 m/s)
+  scenarios::HosmLandingMapParams p;
+  p.base.survival.enabled = false;
+  p.base.takeoff_rate = 5.0;
+  p.base.spring_zeta = 1.2;
+  const auto law = scenarios::HosmLandingLaw::takeoff_spring_damping;
+  const auto t = scenarios::hosm_map_touchdown_run(p.base, law);
+  const auto q = scenarios::hosm_map_touchdown_run(p.base, scenarios::HosmLandingLaw::paper);
+  MESSAGE("flights after the second landing " << t.flights_after_second_landing << ", settled "
+                                              << t.settled_after_second_landing_s.value_or(NAN) << " s, RMS "
+                                              << t.tracking_rms_vs_command_rad.value_or(NAN) << " (paper's law "
+                                              << q.tracking_rms_vs_command_rad.value_or(NAN) << ")");
+  CHECK_FALSE(t.fell);
+  CHECK(t.flights_after_second_landing == 0);
+  REQUIRE(t.settled_after_second_landing_s);
+  CHECK(*t.settled_after_second_landing_s <= 1.5);
+  REQUIRE((t.tracking_rms_vs_command_rad && q.tracking_rms_vs_command_rad));
+  CHECK(*t.tracking_rms_vs_command_rad <= 1.2 * *q.tracking_rms_vs_command_rad);
+  CHECK(t.rigid_complete);
+  // the cell (4 mm, 3 m/s): up with the paper's law at the map's horizon, down with this configuration
+  const auto cell = [&](scenarios::HosmLandingLaw l) {
+    return scenarios::hosm_map_up(scenarios::simulate_hosm_spring_failure(scenarios::hosm_map_cell(p, 18, 0, l)).hosm,
+                                  p.horizon);
+  };
+  CHECK(scenarios::hosm_map_cell(p, 18, 0, law).touchdown_cx == doctest::Approx(0.004));
+  CHECK(cell(scenarios::HosmLandingLaw::paper));
+  CHECK_FALSE(cell(law));
+}
