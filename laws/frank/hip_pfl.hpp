@@ -20,10 +20,10 @@
 // r k_phi exceeds the destabilising term (docs/modeling.md "FRANK").
 //
 // Derivatives: u' and u'' = d/dt along the stance motion, from the same law evaluated on the
-// state's Taylor jets (laws/frank/stance_jets.hpp). u'' involves q'' and so, through the
-// SEA row, possibly u_leg: u'' = delta1 + delta2 u_leg (eq. 8), found exactly by evaluating
-// at u_leg = 0 and 1 (the dependence is affine). For this law delta2 = 0 (it reads neither La
-// nor La'); the fold is general.
+// state's Taylor jets (laws/frank/stance_jets.hpp). u'' involves q'' and q''', and u_leg
+// enters those only through the SEA's decoupled row (La'', La'''), so in u'' = delta1 +
+// delta2 u_leg (eq. 8) delta2 = 0 for this law, which reads neither La nor La' (laws_frank
+// checks it against the jets evaluated at u_leg = 0 and 1). The fold in HOPFL stays general.
 //
 // Ports
 //   inputs   sig::q<6>   [m, m, rad, rad, m, m]        FRANK's q (stance: foot pinned)
@@ -39,6 +39,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string_view>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -70,17 +71,28 @@ class HipPfl {
   // The small-angle coefficients at leg length L (see the header).
   template <class T>
   void coefficients(const T& L, T& omega_theta, T& xi, T& omega_phi, T& kappa) const {
+    T Jth, det;
+    law_coefficients(L, omega_theta, xi, Jth, det);
     const auto& r = jets_.model().params();
-    const T mB(r.mB), l1(r.l1);
-    const T Jth = T(r.ml * r.d_leg * r.d_leg + r.Jl) + mB * L * L;
-    const T Jph = T(r.mB * r.l1 * r.l1 + r.JB);
+    const T mB(r.mB), l1(r.l1), nkt(r.N * r.Kt), g(r.g);
     const T c = mB * L * l1;
-    const T det = Jth * Jph - c * c;
-    const T nkt(r.N * r.Kt), g(r.g);
-    omega_theta = -nkt * (Jph + c) / det;
-    xi = -g * mB * l1 * c / det;
     omega_phi = nkt * (Jth + c) / det;
     kappa = g * mB * l1 * Jth / det;
+  }
+  // Omega_theta and xi alone (what eq. 19 divides by and multiplies with), and J_th, det.
+  // (Parameters enter as doubles for a Taylor series: the same numbers, fewer operations.)
+  template <class T>
+  void law_coefficients(const T& L, T& omega_theta, T& xi, T& Jth, T& det) const {
+    using C = std::conditional_t<robots::is_taylor<T>, double, T>;
+    const auto& r = jets_.model().params();
+    const C mB(r.mB), l1(r.l1);
+    Jth = C(r.ml * r.d_leg * r.d_leg + r.Jl) + mB * L * L;
+    const C Jph(r.mB * r.l1 * r.l1 + r.JB);
+    const T c = mB * L * l1;
+    det = Jth * Jph - c * c;
+    const C nkt(r.N * r.Kt), g(r.g);
+    omega_theta = -nkt * (Jph + c) / det;
+    xi = -g * mB * l1 * c / det;
   }
 
   // The stance's (theta, phi) rows linearised about a stance trajectory: small theta, phi,
@@ -128,9 +140,10 @@ class HipPfl {
   template <class T>
   T current(const Eigen::Matrix<T, 6, 1>& q, const Eigen::Matrix<T, 6, 1>& v, double u_tilde0) const {
     using F = robots::Frank<double>;
-    T om, xi, omp, ka;
-    coefficients(q(F::iL), om, xi, omp, ka);
-    const T ut = T(u_tilde0) + T(p_.k_phi) * q(F::iphi) + T(p_.k_dphi) * v(F::iphi);
+    T om, xi, Jth, det;
+    law_coefficients(q(F::iL), om, xi, Jth, det);
+    using C = std::conditional_t<robots::is_taylor<T>, double, T>;
+    const T ut = C(u_tilde0) + C(p_.k_phi) * q(F::iphi) + C(p_.k_dphi) * v(F::iphi);
     return (-xi * (q(F::iphi) - q(F::itheta)) + ut) / om;
   }
 
@@ -141,33 +154,45 @@ class HipPfl {
   Derivatives derivatives(const Vec6& q, const Vec6& v, double u_tilde0) const {
     Derivatives d;
     d.u = current(q, v, u_tilde0);
-    double dd[2] = {0, 0};
-    for (int k = 0; k < 2; ++k) {
-      const double u_leg = k;
-      const Vec6 a0 = jets_.accel(q, v, u_leg, d.u);
-      Eigen::Matrix<Dual1, 6, 1> q1, v1;
-      FrankStanceJets::state_jet1(q, v, a0, q1, v1);
-      const double du = detail::d1(current(q1, v1, u_tilde0));
-      if (k == 0) d.du = du;
-      const Vec6 a1 = jets_.jerk(q, v, a0, u_leg, d.u, du);
-      Eigen::Matrix<Dual2, 6, 1> q2, v2;
-      FrankStanceJets::state_jet2(q, v, a0, a1, q2, v2);
-      dd[k] = detail::d2(current(q2, v2, u_tilde0));
-    }
-    d.delta1 = dd[0];
-    d.delta2 = dd[1] - dd[0];
+    const Vec6 a0 = jets_.accel(q, v, 0.0, d.u);
+    jet_derivatives(q, v, a0, u_tilde0, d);
     return d;
+  }
+  // u', delta1 and delta2 given d.u and a0 = q'' at u_leg = 0 and u_hip = d.u (the stance
+  // jets' first evaluation, which a caller may share); q''' at u_leg = 0 along (u, u') into
+  // *a1_out if given. delta2 = 0: see the header.
+  void jet_derivatives(const Vec6& q, const Vec6& v, const Vec6& a0, double u_tilde0, Derivatives& d,
+                       Vec6* a1_out = nullptr) const {
+    Eigen::Matrix<FrankStanceJets::Jet1, 6, 1> q1, v1;
+    FrankStanceJets::state_jet1(q, v, a0, q1, v1);
+    d.du = detail::d1(current(q1, v1, u_tilde0));
+    const Vec6 a1 = jets_.jerk(q, v, a0, 0.0, d.u, d.du);
+    Eigen::Matrix<FrankStanceJets::Jet2, 6, 1> q2, v2;
+    FrankStanceJets::state_jet2(q, v, a0, a1, q2, v2);
+    d.delta1 = detail::d2(current(q2, v2, u_tilde0));
+    d.delta2 = 0.0;
+    if (a1_out) *a1_out = a1;
   }
 
   // The hip_input port's value (u, u', delta1, delta2) with u~0 = u_tilde0, into h, and its
   // fault bits (see the header's ports): the inputs checked before use, the safe output 0.
-  Fault hip_input(const Vec6& q, const Vec6& v, double u_tilde0, Eigen::Vector4d& h) const {
+  // With `jets`, the stance jets the derivatives were computed on (u_leg = 0 along (u, u'):
+  // a0 with its response, a1) are written there for HOPFL (valid when Fault::none is returned).
+  Fault hip_input(const Vec6& q, const Vec6& v, double u_tilde0, Eigen::Vector4d& h,
+                  FrankStanceJetValues* jets = nullptr) const {
     h.setZero();
     if (const Fault bad = input_faults(q, v, u_tilde0); any(bad)) return bad;
     double om, xi, omp, ka;
     coefficients(q(robots::Frank<double>::iL), om, xi, omp, ka);
     if (!(std::abs(om) > 1e-9)) return Fault::singular_configuration;  // before eq. (19) divides
-    const Derivatives d = derivatives(q, v, u_tilde0);
+    Derivatives d;
+    d.u = current(q, v, u_tilde0);
+    if (jets) {
+      jets->a0 = jets_.accel(q, v, 0.0, d.u, jets->response);
+      jet_derivatives(q, v, jets->a0, u_tilde0, d, &jets->a1);
+    } else {
+      jet_derivatives(q, v, jets_.accel(q, v, 0.0, d.u), u_tilde0, d);
+    }
     h << d.u, d.du, d.delta1, d.delta2;
     if (h.allFinite()) return Fault::none;
     h.setZero();
@@ -199,6 +224,7 @@ class PlannedHip {
 
   PlannedHip(const robots::FrankParams& robot, const HipPflParams& p) : hip_{robot, p} {}
   state initial_state() const { return {}; }
+  const HipPfl& law() const noexcept { return hip_; }
   template <class In, class Out>
   void output(const state&, const In& in, Out& out, double) const {
     get<sig::hip_status>(out) =

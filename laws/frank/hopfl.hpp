@@ -7,11 +7,17 @@
 // (eq. 5; the printed "mu^i" is pi), the jounce of the model is affine in u_leg and in u_hip'':
 //     L'''' = gamma_L u_leg + alpha_L u_hip'' + (beta_L u_hip + eta_L u_hip' + eps_L)   (7)
 // where the bracket also holds the terms in u_hip that are not linear (d^2/dt^2 of
-// M^-1 B u_hip carries q'' and so u_hip again), so "coefficients" of u_hip are not unique; we compute
-// the whole jounce by forward-mode dual numbers on the model (laws/frank/stance_jets.hpp)
-// and read the affine coefficients exactly from three evaluations:
-//     J00 = L''''(u_leg = 0, u_hip'' = delta1),  gamma_L = L''''(1, delta1) - J00,
-//     alpha_L = L''''(0, delta1 + 1) - J00.
+// M^-1 B u_hip carries q'' and so u_hip again), so "coefficients" of u_hip are not unique; we
+// compute the whole jounce on the model (laws/frank/stance_jets.hpp: one evaluation each of
+// a0 = q'' in doubles, a1 = q''' and a2 = q'''' in truncated Taylor series) at u_leg = 0 and
+// u_hip'' = delta1, J00 = L''''(0, delta1), and read the two slopes exactly from a0's
+// first-order response (Frank::stance_acceleration's response overload):
+//     alpha_L = d a_L / d u_hip                    (u_hip'' enters a2 as (d a / d u_hip) u_hip'')
+//     gamma_L = (d a_L / d La) (d a_La / d u_leg)  (u_leg moves only La'' = a0_La, which enters
+//                                                   a2 through q(t)'s t^2/2 term of La; a_L does
+//                                                   not depend on La')
+// (the SEA's row is decoupled: d a_f / d u_leg = 0 on the free rows; before, three jounce
+// evaluations at u_leg = 0, 1 and u_hip'' = delta1 + 1 gave the same numbers to round-off).
 // The hip law's second derivative is u_hip'' = delta1 + delta2 u_leg (eq. 8; from HipPfl),
 // hence gamma~ = gamma_L + alpha_L delta2 and
 //     u_leg = (v_L - J00) / gamma~                                                  (9)
@@ -106,41 +112,63 @@ class Hopfl {
     Eigen::Vector4d leg = Eigen::Vector4d::Zero();
     Fault fault = Fault::none;
   };
-  Result solve(const Vec6& q, const Vec6& v, const Eigen::Matrix<double, 5, 1>& ref, const Eigen::Vector4d& hip) const {
+  // With `jets`: the stance jets at u_leg = 0 along the hip input (u, u'), as the hip law
+  // computed them (HipPfl::hip_input on a model of the same robot and width mu), used instead
+  // of evaluating them again: the same numbers.
+  Result solve(const Vec6& q, const Vec6& v, const Eigen::Matrix<double, 5, 1>& ref, const Eigen::Vector4d& hip,
+               const FrankStanceJetValues* jets = nullptr) const {
     Result r;
     if (const Fault bad = input_faults(q, v, ref, hip); any(bad)) {
       r.fault = bad;
       return r;
     }
-    const double u = hip(0), du = hip(1), d1 = hip(2), d2 = hip(3);
-    r.leg = leg_state(q, v, u, du);
-    r.v_L = command(r.leg, ref);
-    r.J00 = jounce(q, v, 0.0, u, du, d1);
-    r.gamma = jounce(q, v, 1.0, u, du, d1) - r.J00;
-    r.alpha = jounce(q, v, 0.0, u, du, d1 + 1.0) - r.J00;
-    r.gamma_tilde = r.gamma + r.alpha * d2;
-    if (!(std::abs(r.gamma_tilde) > 1e-9 * std::abs(r.gamma)) || !std::isfinite(r.gamma_tilde)) {
-      r.fault = Fault::singular_configuration;
-      return r;
-    }
-    r.u_leg = (r.v_L - r.J00) / r.gamma_tilde;
-    if (!std::isfinite(r.u_leg)) {
-      r.u_leg = 0.0;
-      r.fault = Fault::nonfinite_output;
+    if (jets) {
+      solve_on(q, v, ref, hip, jets->a0, jets->a1, jets->response, r);
+    } else {
+      FrankStanceJets::Response response;
+      const Vec6 a0 = jets_.accel(q, v, 0.0, hip(0), response);
+      const Vec6 a1 = jets_.jerk(q, v, a0, 0.0, hip(0), hip(1));
+      solve_on(q, v, ref, hip, a0, a1, response, r);
     }
     return r;
   }
 
-  template <class In, class Out>
-  void output(const state&, const In& in, Out& out, double) const {
-    const Result r = solve(get<sig::q<6>>(in), get<sig::dq<6>>(in), get<sig::leg_ref>(in), get<sig::hip_input>(in));
+  // The output ports' values from a Result.
+  template <class Out>
+  static void write(const Result& r, Out& out) {
     get<sig::hopfl_current>(out) = r.u_leg;
     get<sig::leg_state>(out) = r.leg.allFinite() ? r.leg : Eigen::Vector4d::Zero();
     get<sig::v_leg>(out) = std::isfinite(r.v_L) ? r.v_L : 0.0;
     get<sig::hopfl_status>(out) = r.fault;
   }
 
+  template <class In, class Out>
+  void output(const state&, const In& in, Out& out, double) const {
+    write(solve(get<sig::q<6>>(in), get<sig::dq<6>>(in), get<sig::leg_ref>(in), get<sig::hip_input>(in)), out);
+  }
+
  private:
+  // Eq. (9)-(10) on the jets a0 (with its response) and a1 at u_leg = 0 along the hip input.
+  void solve_on(const Vec6& q, const Vec6& v, const Eigen::Matrix<double, 5, 1>& ref, const Eigen::Vector4d& hip,
+                const Vec6& a0, const Vec6& a1, const FrankStanceJets::Response& response, Result& r) const {
+    const double u = hip(0), du = hip(1), d1 = hip(2), d2 = hip(3);
+    r.leg = {q(F::iL), v(F::iL), a0(F::iL), a1(F::iL)};
+    r.v_L = command(r.leg, ref);
+    r.J00 = jets_.jounce(q, v, a0, a1, 0.0, u, du, d1)(F::iL);
+    r.gamma = response(F::iL, 2) * response(F::iLa, 0);
+    r.alpha = response(F::iL, 1);
+    r.gamma_tilde = r.gamma + r.alpha * d2;
+    if (!(std::abs(r.gamma_tilde) > 1e-9 * std::abs(r.gamma)) || !std::isfinite(r.gamma_tilde)) {
+      r.fault = Fault::singular_configuration;
+      return;
+    }
+    r.u_leg = (r.v_L - r.J00) / r.gamma_tilde;
+    if (!std::isfinite(r.u_leg)) {
+      r.u_leg = 0.0;
+      r.fault = Fault::nonfinite_output;
+    }
+  }
+
   HopflParams p_;
   HopflGains gains_;
   FrankStanceJets jets_;

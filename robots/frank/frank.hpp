@@ -57,6 +57,7 @@
 
 #include <monopod/robots/frank/params.hpp>
 #include <monopod/robots/frank/signals.hpp>
+#include <monopod/robots/frank/taylor.hpp>
 #include <monopod/robots/locked_coordinates.hpp>
 #include <monopod/robots/model.hpp>
 #include <monopod/scalar.hpp>
@@ -77,7 +78,9 @@ concept fixed_dual = requires(const S& s) {
 // recursively: one sin/cos pair of doubles for any nesting depth.
 template <class S>
 void sincos_of(const S& x, S& s, S& c) {
-  if constexpr (fixed_dual<S>) {
+  if constexpr (is_taylor<S>) {
+    sincos(x, s, c);
+  } else if constexpr (fixed_dual<S>) {
     using V = std::remove_cvref_t<decltype(x.value())>;
     using D = std::remove_cvref_t<decltype(x.derivatives())>;
     V sv, cv;
@@ -177,7 +180,31 @@ constexpr bool dual_over_double() {
 // robots/model.hpp in that scalar.
 template <class S, int n>
 Eigen::Matrix<S, n, 1> jet_solve(const Eigen::Matrix<S, n, n>& A, const Eigen::Matrix<S, n, 1>& b) {
-  if constexpr (fixed_dual<S> && dual_over_double<S>()) {
+  if constexpr (is_taylor<S>) {
+    // A truncated Taylor series (robots/frank/taylor.hpp): sum_j A_j x_{k-j} = b_k, so
+    // A_0 x_k = b_k - sum_{j=1..k} A_j x_{k-j}, order by order on one factorisation of A_0.
+    constexpr int K = S::order;
+    Eigen::Matrix<double, n, n> A0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) A0(i, j) = A(i, j)[0];
+    SmallLdlt<n> F;
+    F.factor(A0);
+    std::array<Eigen::Matrix<double, n, 1>, K + 1> xk;
+    for (int k = 0; k <= K; ++k) {
+      Eigen::Matrix<double, n, 1> r;
+      for (int i = 0; i < n; ++i) {
+        double ri = b(i)[k];
+        for (int j = 1; j <= k; ++j)
+          for (int m = 0; m < n; ++m) ri -= A(i, m)[j] * xk[static_cast<std::size_t>(k - j)](m);
+        r(i) = ri;
+      }
+      xk[static_cast<std::size_t>(k)] = F.solve(r);
+    }
+    Eigen::Matrix<S, n, 1> x;
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k <= K; ++k) x(i)[k] = xk[static_cast<std::size_t>(k)](i);
+    return x;
+  } else if constexpr (fixed_dual<S> && dual_over_double<S>()) {
     Eigen::Matrix<double, n, n> A0;
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) A0(i, j) = value_of(A(i, j));
@@ -206,6 +233,10 @@ class Frank {
   using Input = Eigen::Matrix<S, 2, 1>;
 
   explicit Frank(const FrankParams& p = {}) : p_{p} { params::validate(p_); }
+  // The type the parameters enter the formulas as: double for a Taylor series (a constant
+  // times a series is cheaper than the product of two series, and the same numbers), S
+  // otherwise.
+  using Const = std::conditional_t<is_taylor<S>, double, S>;
 
   const FrankParams& params() const noexcept { return p_; }
 
@@ -218,8 +249,8 @@ class Frank {
   // Spring forces (conservative part of tau_p): -dV_springs/dq.
   [[nodiscard]] Vec6 spring_forces(const Vec6& q) const {
     Vec6 f = Vec6::Zero();
-    const S main = S(p_.K) * main_compression(q);
-    f(iL) = main + S(p_.kp) * (S(p_.l0 + p_.c_tension) - q(iL));
+    const S main = Const(p_.K) * main_compression(q);
+    f(iL) = main + Const(p_.kp) * (Const(p_.l0 + p_.c_tension) - q(iL));
     f(iLa) = -main;
     return f;
   }
@@ -227,8 +258,8 @@ class Frank {
   // Friction on L and La (eq. 4), Coulomb sign smoothed by (2/pi) atan(v / width).
   [[nodiscard]] Vec6 friction_forces(const Vec6& v, double width) const {
     Vec6 f = Vec6::Zero();
-    f(iL) = -S(p_.b2) * v(iL) - S(p_.f2) * smooth_sign(v(iL), width);
-    f(iLa) = -S(p_.b1) * v(iLa) - S(p_.f1) * smooth_sign(v(iLa), width);
+    f(iL) = -Const(p_.b2) * v(iL) - Const(p_.f2) * smooth_sign(v(iL), width);
+    f(iLa) = -Const(p_.b1) * v(iLa) - Const(p_.f1) * smooth_sign(v(iLa), width);
     return f;
   }
 
@@ -299,11 +330,21 @@ class Frank {
 
   // ------------------------------------------------------------------ modes
   // Main spring compression delta = l0 - L + La + c_main [m].
-  [[nodiscard]] S main_compression(const Vec6& q) const { return S(p_.l0 + p_.c_main) - q(iL) + q(iLa); }
+  [[nodiscard]] S main_compression(const Vec6& q) const { return Const(p_.l0 + p_.c_main) - q(iL) + q(iLa); }
 
-  // tau = B u + springs + friction of width w.
+  // tau = B u + springs + friction of width w, with B's three non-zero entries written out
+  // (the same sums, in the same order, as actuation() * u + spring_forces + friction_forces).
   [[nodiscard]] Vec6 applied_forces(const Vec6& q, const Vec6& v, const Input& u, double width) const {
-    return actuation() * u + spring_forces(q) + friction_forces(v, width);
+    const Vec6 sp = spring_forces(q), fr = friction_forces(v, width);
+    const Const nkt(p_.N * p_.Kt);
+    Vec6 tau;
+    tau(ix) = S(0);
+    tau(iy) = S(0);
+    tau(itheta) = -nkt * u(ihip);
+    tau(iphi) = nkt * u(ihip);
+    tau(iL) = sp(iL) + fr(iL);
+    tau(iLa) = Const(p_.nu) * u(ileg) + sp(iLa) + fr(iLa);
+    return tau;
   }
 
   static constexpr LockSet<6> stance_locks{true, true, false, false, false, false};
@@ -319,6 +360,48 @@ class Frank {
   }
   [[nodiscard]] Vec6 stance_acceleration(const Vec6& q, const Vec6& v, const Input& u) const {
     return stance_acceleration(q, v, u, p_.v_friction);
+  }
+  // The stance accelerations' first-order response at (q, v) (doubles): the columns
+  //     d a / d u_leg,  d a / d u_hip  [m/s^2 per A],   d a / d La  [1/s^2],
+  // exact, since a is affine in u and in La: tau = B u + ... enters linearly, La only through
+  // the main spring (d tau_L / d La = K, d tau_La / d La = -K) and H, C do not depend on u or
+  // La. The free rows: H_ff^-1 times those columns of tau on one factorisation of H_ff; the
+  // SEA's row: (nu, 0, -K) / me. Returns a = stance_acceleration(q, v, u, width) (the same
+  // operations, so the same numbers) and writes the response.
+  Vec6 stance_acceleration(const Vec6& q, const Vec6& v, const Input& u, double width,
+                           Eigen::Matrix<S, 6, 3>& response) const
+    requires std::is_same_v<S, double>
+  {
+    const Trig tr = trig(q);
+    const Mat6 H = mass_matrix(q, tr, false);
+    const Vec6 r = applied_forces(q, v, u, width) - bias(q, v, tr, false);
+    constexpr std::array<int, 3> free{itheta, iphi, iL};
+    Eigen::Matrix<double, 3, 3> A;
+    Eigen::Matrix<double, 3, 1> b;
+    for (int i = 0; i < 3; ++i) {
+      b(i) = r(free[static_cast<std::size_t>(i)]);
+      for (int j = 0; j < 3; ++j) A(i, j) = H(free[static_cast<std::size_t>(i)], free[static_cast<std::size_t>(j)]);
+    }
+    frank_detail::SmallLdlt<3> F;
+    F.factor(A);
+    const Eigen::Matrix<double, 3, 1> af = F.solve(b);
+    const Eigen::Matrix<double, 6, 2> B = actuation();
+    Eigen::Matrix<double, 6, 3> dtau = Eigen::Matrix<double, 6, 3>::Zero();
+    dtau.leftCols<2>() = B;
+    dtau(iL, 2) = p_.K;
+    dtau(iLa, 2) = -p_.K;
+    response.setZero();
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Matrix<double, 3, 1> bc;
+      for (int i = 0; i < 3; ++i) bc(i) = dtau(free[static_cast<std::size_t>(i)], c);
+      const Eigen::Matrix<double, 3, 1> xc = F.solve(bc);
+      for (int i = 0; i < 3; ++i) response(free[static_cast<std::size_t>(i)], c) = xc(i);
+      response(iLa, c) = dtau(iLa, c) / p_.me;
+    }
+    Vec6 a = Vec6::Zero();
+    for (int i = 0; i < 3; ++i) a(free[static_cast<std::size_t>(i)]) = af(i);
+    a(iLa) = r(iLa) / S(p_.me);
+    return a;
   }
   // v' in flight (leg on its stop: L'' = 0).
   [[nodiscard]] Vec6 flight_acceleration(const Vec6& q, const Vec6& v, const Input& u) const {
@@ -353,7 +436,11 @@ class Frank {
   // (2/pi) atan(v / w): the smoothed Coulomb sign, in (-1, 1) (monopod::atan_of: dual
   // numbers included, without allocation).
   [[nodiscard]] static S smooth_sign(const S& v, double w) {
-    return S(2.0 / std::numbers::pi) * atan_of(S(v / S(w)));
+    if constexpr (is_taylor<S>) {
+      return (2.0 / std::numbers::pi) * atan(v / w);
+    } else {
+      return S(2.0 / std::numbers::pi) * atan_of(S(v / S(w)));
+    }
   }
 
  private:
@@ -373,10 +460,10 @@ class Frank {
   // with_base = false leaves the x and y rows and columns zero (stance locks them).
   Mat6 mass_matrix(const Vec6& q, const Trig& tr, bool with_base = true) const {
     const S L = q(iL);
-    const S mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1);
+    const Const mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1);
     Mat6 H = Mat6::Zero();
     if (with_base) {
-      const S m = mB + ml;
+      const Const m = mB + ml;
       const S a = ml * d + mB * L;  // first moment about the foot along the leg
       const S &st = tr.st, &ct = tr.ct, &sp = tr.sp, &cp = tr.cp;
       H(ix, ix) = m;
@@ -388,9 +475,9 @@ class Frank {
       H(ix, iL) = mB * st;
       H(iy, iL) = mB * ct;
     }
-    H(itheta, itheta) = ml * d * d + S(p_.Jl) + mB * L * L;
+    H(itheta, itheta) = ml * d * d + Const(p_.Jl) + mB * L * L;
     H(itheta, iphi) = mB * L * l1 * tr.c_tp;
-    H(iphi, iphi) = mB * l1 * l1 + S(p_.JB);
+    H(iphi, iphi) = mB * l1 * l1 + Const(p_.JB);
     H(iphi, iL) = mB * l1 * tr.s_tp;
     H(iL, iL) = mB;
     H(iLa, iLa) = S(p_.me);
@@ -404,18 +491,18 @@ class Frank {
   Vec6 bias(const Vec6& q, const Vec6& v, const Trig& tr, bool with_base = true) const {
     const S L = q(iL);
     const S dth = v(itheta), dph = v(iphi), dL = v(iL);
-    const S mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1), g(p_.g);
+    const Const mB(p_.mB), ml(p_.ml), d(p_.d_leg), l1(p_.l1), g(p_.g), two(2);
     const S &st = tr.st, &ct = tr.ct, &sp = tr.sp, &cp = tr.cp, &s_tp = tr.s_tp, &c_tp = tr.c_tp;
     const S dth2 = dth * dth, dph2 = dph * dph;
     Vec6 C;
     if (with_base) {
-      C(ix) = -ml * d * dth2 * st + mB * (S(2) * dL * dth * ct - L * dth2 * st - l1 * dph2 * sp);
-      C(iy) = -ml * d * dth2 * ct + mB * (-S(2) * dL * dth * st - L * dth2 * ct - l1 * dph2 * cp) + (mB + ml) * g;
+      C(ix) = -ml * d * dth2 * st + mB * (two * dL * dth * ct - L * dth2 * st - l1 * dph2 * sp);
+      C(iy) = -ml * d * dth2 * ct + mB * (-two * dL * dth * st - L * dth2 * ct - l1 * dph2 * cp) + (mB + ml) * g;
     } else {
       C(ix) = C(iy) = S(0);
     }
-    C(itheta) = S(2) * mB * L * dL * dth + mB * L * l1 * dph2 * s_tp - g * (ml * d + mB * L) * st;
-    C(iphi) = mB * l1 * (S(2) * dL * dth * c_tp - L * dth2 * s_tp) - g * mB * l1 * sp;
+    C(itheta) = two * mB * L * dL * dth + mB * L * l1 * dph2 * s_tp - g * (ml * d + mB * L) * st;
+    C(iphi) = mB * l1 * (two * dL * dth * c_tp - L * dth2 * s_tp) - g * mB * l1 * sp;
     C(iL) = -mB * (L * dth2 + l1 * dph2 * c_tp) + g * mB * ct;
     C(iLa) = S(0);
     return C;

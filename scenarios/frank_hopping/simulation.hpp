@@ -64,11 +64,57 @@ struct StanceLawsIdle {
   }
 };
 
+// The hip PFL with u~0 from a signal (laws::PlannedHip, eq. 19) and HOPFL (laws::Hopfl, eq. 9)
+// as one block: the outputs of the chain PlannedHip | Hopfl, the same numbers, with the stance
+// jets both laws read (q'' with its response and q''' at u_leg = 0 along the hip input,
+// laws::FrankStanceJetValues) evaluated once for both when their models agree (the same
+// Coulomb smoothing width mu; the robot is the same by construction), else by each law.
+//   in   sig::q<6>, sig::dq<6>, sig::u_tilde [rad/s^2], sig::leg_ref 5
+//   out  sig::hip_input 4, sig::hip_status (PlannedHip's); sig::hopfl_current 1 [A],
+//        sig::leg_state 4, sig::v_leg 1 [m/s^4], sig::hopfl_status (Hopfl's)
+//   direct feedthrough: yes. No state. No allocation.
+class StanceLaws {
+ public:
+  using scalar = double;
+  using inputs = signals<sig::frank_q, sig::frank_dq, sig::u_tilde, sig::leg_ref>;
+  using outputs = signals<sig::hip_input, sig::hip_status, sig::hopfl_current, sig::leg_state, sig::v_leg,
+                          sig::hopfl_status>;
+  static constexpr bool direct_feedthrough = true;
+  static constexpr std::string_view name = "stance_laws";
+  struct state {};
+
+  StanceLaws(const robots::FrankParams& robot, const laws::HipPflParams& hip, const laws::HopflParams& hopfl)
+      : hip_{robot, hip}, hopfl_{robot, hopfl}, shared_{hip.mu == hopfl.mu} {}
+  state initial_state() const { return {}; }
+  bool shares_jets() const noexcept { return shared_; }
+
+  // Both laws at (q, v) with u~0 = u_tilde0 and the leg reference ref: the hip input h and
+  // its status (HipPfl::hip_input), then HOPFL's result on h (Hopfl::solve).
+  laws::Hopfl::Result evaluate(const Vec6& q, const Vec6& v, double u_tilde0, const Eigen::Matrix<double, 5, 1>& ref,
+                               Eigen::Vector4d& h, Fault& hip_status) const {
+    laws::FrankStanceJetValues jets;
+    hip_status = hip_.hip_input(q, v, u_tilde0, h, shared_ ? &jets : nullptr);
+    const bool reuse = shared_ && hip_status == Fault::none;
+    return hopfl_.solve(q, v, ref, h, reuse ? &jets : nullptr);
+  }
+  template <class In, class Out>
+  void output(const state&, const In& in, Out& out, double) const {
+    laws::Hopfl::write(evaluate(get<sig::q<6>>(in), get<sig::dq<6>>(in), get<sig::u_tilde>(in), get<sig::leg_ref>(in),
+                                get<sig::hip_input>(out), get<sig::hip_status>(out)),
+                       out);
+  }
+
+ private:
+  laws::HipPfl hip_;
+  laws::Hopfl hopfl_;
+  bool shared_;
+};
+
 // The hip PFL (eq. 19) and HOPFL (eq. 9) while the foot is down (sig::stance), idle in flight.
 // The stance signal changes only at the located touchdown and take-off, so no integrator
 // step straddles the switch (switch.hpp).
 inline auto stance_laws(const robots::FrankParams& robot, const laws::HipPflParams& hip, const laws::HopflParams& hopfl) {
-  return switch_on<sig::stance>(StanceLawsIdle{}, laws::PlannedHip{robot, hip} | laws::Hopfl{robot, hopfl});
+  return switch_on<sig::stance>(StanceLawsIdle{}, StanceLaws{robot, hip, hopfl});
 }
 
 // Integrator options of FRANK's runs. h_max is left well above the tick: a step never

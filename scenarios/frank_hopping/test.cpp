@@ -21,6 +21,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include <scenarios/frank_hopping/simulation.hpp>
 
@@ -69,4 +70,42 @@ TEST_CASE("frank-hopping: in place, forward and the constant-angle runaway, with
   REQUIRE(ev.size() >= 2 * 4 + 1);
   for (std::size_t k = 0; k + 1 < ev.size(); ++k) CHECK(ev[k].touchdown != ev[k + 1].touchdown);
   CHECK(ev.front().touchdown);
+}
+
+// The stance block shares the stance jets between the hip PFL and HOPFL: it must give the
+// chain PlannedHip | Hopfl's numbers exactly, and evaluate each law on its own when their
+// models' smoothing widths differ.
+TEST_CASE("frank-hopping: StanceLaws gives the numbers of the hip PFL then HOPFL, bit for bit") {
+  using namespace scenarios::frank_hopping_detail;
+  const scenarios::FrankHoppingParams o;
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const double hopfl_mu : {o.hip.mu, 2.0 * o.hip.mu}) {
+    laws::HopflParams hp = o.hopfl;
+    hp.mu = hopfl_mu;
+    const StanceLaws both{o.robot, o.hip, hp};
+    CHECK(both.shares_jets() == (hopfl_mu == o.hip.mu));
+    const laws::HipPfl hip{o.robot, o.hip};
+    const laws::Hopfl hopfl{o.robot, hp};
+    for (int k = 0; k < 100; ++k) {
+      Vec6 q, v;
+      q << 0.0, 0.0, 0.25 * u(rng), 0.2 * u(rng), o.robot.l0 - 0.07 + 0.05 * u(rng), 0.02 * u(rng);
+      v << 0.0, 0.0, 1.5 * u(rng), 1.5 * u(rng), 1.2 * u(rng), 0.8 * u(rng);
+      Eigen::Matrix<double, 5, 1> ref;
+      ref << q(F::iL) + 0.01 * u(rng), 0.5 * u(rng), 10 * u(rng), 200 * u(rng), 5000 * u(rng);
+      const double ut = 10.0 * u(rng);
+      Eigen::Vector4d h1, h2;
+      Fault s1 = Fault::none;
+      const Fault s2 = hip.hip_input(q, v, ut, h2);
+      const auto r1 = both.evaluate(q, v, ut, ref, h1, s1);
+      const auto r2 = hopfl.solve(q, v, ref, h2);
+      CHECK(s1 == s2);
+      CHECK(h1 == h2);
+      CHECK(r1.fault == r2.fault);
+      CHECK(r1.u_leg == r2.u_leg);
+      CHECK(r1.J00 == r2.J00);
+      CHECK(r1.gamma_tilde == r2.gamma_tilde);
+      CHECK(r1.leg == r2.leg);
+    }
+  }
 }

@@ -36,4 +36,19 @@ inline double composite_jounce(const monopod::laws::HipPfl& hip, const monopod::
   const double ddu = detail::d2(hip.current(q2, v2));
   return jets.jounce(q, v, a0, a1, u_leg, u, du, ddu)(Frank<double>::iL);
 }
+
+// u_hip'' of the hip law along the jets at SEA current u_leg (the stance jets evaluated at it).
+inline double composite_hip_ddu(const monopod::laws::HipPfl& hip, const monopod::laws::FrankStanceJets& jets,
+                                 const Vec6& q, const Vec6& v, double u_leg) {
+  using namespace monopod::laws;
+  const double u = hip.current(q, v);
+  const Vec6 a0 = jets.accel(q, v, u_leg, u);
+  Eigen::Matrix<Dual1, 6, 1> q1, v1;
+  FrankStanceJets::state_jet1(q, v, a0, q1, v1);
+  const double du = detail::d1(hip.current(q1, v1));
+  const Vec6 a1 = jets.jerk(q, v, a0, u_leg, u, du);
+  Eigen::Matrix<Dual2, 6, 1> q2, v2;
+  FrankStanceJets::state_jet2(q, v, a0, a1, q2, v2);
+  return detail::d2(hip.current(q2, v2));
+}
 }  // namespace frank_law_test

@@ -118,11 +118,43 @@ TEST_CASE("Hopfl: at random stance states the commanded jounce equals v_L to 1e-
     REQUIRE(r.fault == Fault::none);
     const double achieved = composite_jounce(hip, hopfl.jets(), q, v, r.u_leg);
     worst = std::max(worst, std::abs(achieved - r.v_L) / std::max(std::abs(r.v_L), std::abs(r.J00)));
-    worst_delta2 = std::max(worst_delta2, std::abs(hd.delta2));
+    // delta2 from the hip law's u'' on the jets at u_leg = 1 and 0 (the general fold, eq. 8)
+    const double ddu1 = composite_hip_ddu(hip, hopfl.jets(), q, v, 1.0), ddu0 = composite_hip_ddu(hip, hopfl.jets(), q, v, 0.0);
+    CHECK(hd.delta1 == doctest::Approx(ddu0).epsilon(1e-12));
+    worst_delta2 = std::max(worst_delta2, std::abs(ddu1 - ddu0 - hd.delta2) / std::max(1.0, std::abs(ddu0)));
   }
-  MESSAGE("worst |L''''(u_leg) - v_L| / max(|v_L|, |J00|) = " << worst << "; max |delta2| = " << worst_delta2);
+  MESSAGE("worst |L''''(u_leg) - v_L| / max(|v_L|, |J00|) = " << worst << "; max |delta2 - general fold's| = " << worst_delta2);
   CHECK(worst < 1e-9);
-  CHECK(worst_delta2 < 1e-6);  // eq. (19) reads neither La nor La': delta2 vanishes
+  CHECK(worst_delta2 < 1e-12);  // eq. (19) reads neither La nor La': delta2 vanishes
+}
+
+// Hopfl::solve reads gamma_L and alpha_L from q'''s first-order response (one jounce
+// evaluation); the fold of eq. (7) by three jounce evaluations (u_leg = 0, 1; u_hip'' = delta1,
+// delta1 + 1) gives the same coefficients.
+TEST_CASE("Hopfl: gamma_L and alpha_L from the response equal the three-jounce fold to 1e-9") {
+  const robots::FrankParams rp;
+  const HipPfl hip{rp};
+  const Hopfl hopfl{rp};
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  double worst = 0;
+  for (int k = 0; k < 200; ++k) {
+    Vec6 q, v;
+    random_stance(rng, rp, q, v);
+    Eigen::Matrix<double, 5, 1> ref;
+    ref << q(Frank<double>::iL), 0, 0, 0, 0;
+    const auto hd = hip.derivatives(q, v);
+    const auto r = hopfl.solve(q, v, ref, Eigen::Vector4d{hd.u, hd.du, hd.delta1, hd.delta2});
+    REQUIRE(r.fault == Fault::none);
+    const double J00 = hopfl.jounce(q, v, 0.0, hd.u, hd.du, hd.delta1);
+    const double gamma = hopfl.jounce(q, v, 1.0, hd.u, hd.du, hd.delta1) - J00;
+    const double alpha = hopfl.jounce(q, v, 0.0, hd.u, hd.du, hd.delta1 + 1.0) - J00;
+    const double scale = std::max(1.0, std::abs(J00));
+    worst = std::max({worst, std::abs(r.J00 - J00) / scale, std::abs(r.gamma - gamma) / std::abs(gamma),
+                      std::abs(r.alpha - alpha) / std::abs(alpha)});
+  }
+  MESSAGE("worst relative difference " << worst);
+  CHECK(worst < 1e-9);
 }
 
 namespace {

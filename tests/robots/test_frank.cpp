@@ -248,3 +248,120 @@ TEST_CASE("Frank: stance and flight accelerations equal the generic locked solve
   }
   MESSAGE("worst relative difference: " << worst);
 }
+
+// robots::Taylor<K> (robots/frank/taylor.hpp) against nested dual numbers seeded with the same
+// jet: every operation FRANK's model uses, to round-off, and the k-th derivative as k! c_k.
+TEST_CASE("Taylor<2>: arithmetic, sin, cos, atan and sqrt equal nested duals on the same jet") {
+  using D1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+  using D2 = Eigen::AutoDiffScalar<Eigen::Matrix<D1, 1, 1>>;
+  using T2 = robots::Taylor<2>;
+  const auto dual = [](double x0, double x1, double x2) {
+    return D2(D1(x0, Eigen::Matrix<double, 1, 1>(x1)), Eigen::Matrix<D1, 1, 1>(D1(x1, Eigen::Matrix<double, 1, 1>(x2))));
+  };
+  const auto derivs = [](const D2& d) {
+    return Eigen::Vector3d{d.value().value(), d.value().derivatives()(0), d.derivatives()(0).derivatives()(0)};
+  };
+  const auto tderivs = [](const T2& t) { return Eigen::Vector3d{t.derivative(0), t.derivative(1), t.derivative(2)}; };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  double worst = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    const double a0 = u(rng), a1 = u(rng), a2 = u(rng), b0 = 0.5 + std::abs(u(rng)), b1 = u(rng), b2 = u(rng);
+    const T2 ta = robots::taylor_jet(a0, a1, a2), tb = robots::taylor_jet(b0, b1, b2);
+    const D2 da = dual(a0, a1, a2), db = dual(b0, b1, b2);
+    using std::atan;
+    using std::cos;
+    using std::sin;
+    using std::sqrt;
+    T2 ts, tc;
+    sincos(ta, ts, tc);
+    const std::array<std::pair<T2, D2>, 10> cases{{{ta + tb, da + db},
+                                                   {ta - tb, da - db},
+                                                   {ta * tb, da * db},
+                                                   {ta / tb, da / db},
+                                                   {2.5 * ta - tb * 0.5 + 1.0, D2(2.5) * da - db * D2(0.5) + D2(1.0)},
+                                                   {ts, sin(da)},
+                                                   {tc, cos(da)},
+                                                   {atan(ta), atan_of(da)},
+                                                   {sqrt(tb), sqrt(db)},
+                                                   {1.0 / tb, D2(1.0) / db}}};
+    for (const auto& [t, d] : cases) worst = std::max(worst, rel_diff(tderivs(t), derivs(d)));
+  }
+  MESSAGE("worst relative difference " << worst);
+  CHECK(worst < 1e-13);
+}
+
+// The model on Taylor series (the stance jets' scalar) and on nested duals: the same jerk and
+// jounce of the stance and flight accelerations along random jets, and the same values.
+TEST_CASE("Frank: stance and flight accelerations on Taylor<2> series equal nested duals") {
+  using D1 = Eigen::AutoDiffScalar<Eigen::Matrix<double, 1, 1>>;
+  using D2 = Eigen::AutoDiffScalar<Eigen::Matrix<D1, 1, 1>>;
+  using T2 = robots::Taylor<2>;
+  const robots::FrankParams p{};
+  const Frank<D2> rd{p};
+  const Frank<T2> rt{p};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> uu(-10.0, 10.0);
+  double worst = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    const State s = random_state(rng, p);
+    Eigen::Matrix<D2, 6, 1> qd, vd;
+    Eigen::Matrix<T2, 6, 1> qt, vt;
+    for (int i = 0; i < 6; ++i) {
+      const double a = uu(rng), j = 10.0 * uu(rng);
+      qd(i) = D2(D1(s.q(i), Eigen::Matrix<double, 1, 1>(s.v(i))), Eigen::Matrix<D1, 1, 1>(D1(s.v(i), Eigen::Matrix<double, 1, 1>(a))));
+      vd(i) = D2(D1(s.v(i), Eigen::Matrix<double, 1, 1>(a)), Eigen::Matrix<D1, 1, 1>(D1(a, Eigen::Matrix<double, 1, 1>(j))));
+      qt(i) = robots::taylor_jet(s.q(i), s.v(i), a);
+      vt(i) = robots::taylor_jet(s.v(i), a, j);
+    }
+    const double u0 = uu(rng), u1 = uu(rng), du = 10 * uu(rng), ddu = 100 * uu(rng);
+    const Eigen::Matrix<D2, 2, 1> ud{D2(D1(u0)), D2(D1(u1, Eigen::Matrix<double, 1, 1>(du)), Eigen::Matrix<D1, 1, 1>(D1(du, Eigen::Matrix<double, 1, 1>(ddu))))};
+    const Eigen::Matrix<T2, 2, 1> ut{T2(u0), robots::taylor_jet(u1, du, ddu)};
+    for (const bool stance : {true, false}) {
+      const auto ad = stance ? rd.stance_acceleration(qd, vd, ud, 0.05) : rd.flight_acceleration(qd, vd, ud);
+      const auto at = stance ? rt.stance_acceleration(qt, vt, ut, 0.05) : rt.flight_acceleration(qt, vt, ut);
+      Eigen::Matrix<double, 6, 3> D, T;
+      for (int i = 0; i < 6; ++i) {
+        D.row(i) << ad(i).value().value(), ad(i).value().derivatives()(0), ad(i).derivatives()(0).derivatives()(0);
+        T.row(i) << at(i).derivative(0), at(i).derivative(1), at(i).derivative(2);
+      }
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, rel_diff(Vec6(T.col(c)), Vec6(D.col(c))));
+    }
+  }
+  MESSAGE("worst relative difference " << worst);
+  CHECK(worst < 1e-11);
+}
+
+// The stance accelerations' response (d a / d u_leg, d a / d u_hip, d a / d La): a is affine in
+// u and La, so differences of a at unit steps give the same columns; a itself is bit-identical
+// to stance_acceleration's.
+TEST_CASE("Frank: the stance response equals unit differences of the stance accelerations") {
+  const robots::FrankParams p{};
+  const Frank<double> r{p};
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> uu(-10.0, 10.0);
+  double worst = 0.0;
+  for (int k = 0; k < 200; ++k) {
+    const State s = random_state(rng, p);
+    const Input u{uu(rng), uu(rng)};
+    Eigen::Matrix<double, 6, 3> R;
+    const Vec6 a = r.stance_acceleration(s.q, s.v, u, 0.05, R);
+    CHECK(a == r.stance_acceleration(s.q, s.v, u, 0.05));
+    Vec6 qLa = s.q;
+    qLa(Frank<double>::iLa) += 1e-3;
+    const Vec6 d_leg = r.stance_acceleration(s.q, s.v, u + Input{1, 0}, 0.05) - a;
+    const Vec6 d_hip = r.stance_acceleration(s.q, s.v, u + Input{0, 1}, 0.05) - a;
+    const Vec6 d_La = (r.stance_acceleration(qLa, s.v, u, 0.05) - a) / 1e-3;
+    // affine: the differences carry round-off of a's size only (|a| up to ~1e3 m/s^2)
+    const double scale = std::max(1.0, a.cwiseAbs().maxCoeff());
+    worst = std::max({worst, (Vec6(R.col(0)) - d_leg).cwiseAbs().maxCoeff() / scale,
+                      (Vec6(R.col(1)) - d_hip).cwiseAbs().maxCoeff() / scale,
+                      1e-3 * (Vec6(R.col(2)) - d_La).cwiseAbs().maxCoeff() / scale});
+    // the SEA's row is decoupled: u_leg reaches the free rows not at all
+    CHECK(R(Frank<double>::itheta, 0) == 0.0);
+    CHECK(R(Frank<double>::iphi, 0) == 0.0);
+    CHECK(R(Frank<double>::iL, 0) == 0.0);
+  }
+  MESSAGE("worst difference / max |a| " << worst);
+  CHECK(worst < 1e-12);
+}
