@@ -131,7 +131,7 @@ class HipPfl {
     return o;
   }
 
-  // Eq. (19), scalar-generic so that it can be evaluated on dual-number jets. u_tilde0
+  // Eq. (19), scalar-generic so that it can be evaluated on the state's jets (Taylor series or duals). u_tilde0
   // replaces the parameter u~0 (a planner's per-hop value; laws/frank/step_planner/planner.hpp).
   template <class T>
   T current(const Eigen::Matrix<T, 6, 1>& q, const Eigen::Matrix<T, 6, 1>& v) const {

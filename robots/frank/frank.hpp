@@ -35,16 +35,20 @@
 // The mode accelerations solve only the coupled free rows (stance_acceleration,
 // flight_acceleration): the SEA's row is decoupled (H(La, k) = 0 for k != La, H(La, La) = me,
 // C_La = 0), so La'' = tau_La / me [m/s^2], and the rest is a 3 x 3 (stance: theta, phi, L) or
-// 4 x 4 (flight: x, y, theta, phi) SPD solve. For a dual-number scalar (HOPFL's and the hip
-// PFL's jets, laws/frank/stance_jets.hpp) that solve is done in Taylor form, factoring only the
-// value part: with H = H0 + H1 e and r = r0 + r1 e (e^2 = 0),
+// 4 x 4 (flight: x, y, theta, phi) SPD solve. For a dual-number scalar that solve is done in
+// Taylor form, factoring only the value part: with H = H0 + H1 e and r = r0 + r1 e (e^2 = 0),
 //     H0 a0 = r0,   H0 a1 = r1 - H1 a0                                     (jet_solve)
-// applied recursively for nested duals; exact (the same a as an LDL^T in the dual algebra, to
-// round-off) at a fraction of its cost. Stance does not form the x and y rows of H and C (they
-// are locked; constraint_forces uses the full H and C) (docs/modeling.md "FRANK: simulation cost").
+// applied recursively for nested duals; for a truncated Taylor series in t (robots::Taylor<K>,
+// robots/frank/taylor.hpp: HOPFL's and the hip PFL's jets, laws/frank/stance_jets.hpp),
+// H0 a_k = r_k - sum_{j=1..k} H_j a_{k-j}, order by order. Exact (the same a as an LDL^T in
+// that algebra, to round-off) at a fraction of its cost. Stance does not form the x and y rows
+// of H and C (they are locked; constraint_forces uses the full H and C) (docs/modeling.md
+// "FRANK: simulation cost"). The stance response overload of stance_acceleration also gives
+// d a / d (u_leg, u_hip, La) on the same factorisation (HOPFL's gamma_L and alpha_L).
 //
-// Templated on the scalar (dual numbers for HOPFL's jounce); parameters are doubles,
-// converted where used. No allocation.
+// Templated on the scalar (Taylor series and dual numbers for HOPFL's jounce); parameters are
+// doubles, converted where used (kept as doubles for a Taylor series: Frank::Const). No
+// allocation.
 #pragma once
 
 #include <array>

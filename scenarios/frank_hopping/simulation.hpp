@@ -39,7 +39,7 @@ using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 // The stance laws' outputs in flight: no hip current, no HOPFL current, no fault, nothing
 // computed. FrankCurrents reads the flight law's currents in flight, so these values are
-// never used; they stand in so that the hip PFL and HOPFL (whose dual-number jets are most
+// never used; they stand in so that the hip PFL and HOPFL (whose model jets are most
 // of a controller evaluation) run in stance only (stance_laws below).
 //   in   nothing;  out sig::hip_input 4, sig::hip_status, sig::hopfl_current 1 [A],
 //        sig::leg_state 4, sig::v_leg 1 [m/s^4], sig::hopfl_status: all zero.

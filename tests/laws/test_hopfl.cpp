@@ -1,5 +1,5 @@
 // HOPFL (laws/frank/hopfl.hpp) and the hip PFL (laws/frank/hip_pfl.hpp) on FRANK: the gains of eq. (11),
-// the dual-number jets against central differences of the simulated motion, the commanded
+// the stance jets against central differences of the simulated motion, the commanded
 // jounce equal to v_L, and the closed-loop leg-length error following the designed poles.
 #include <doctest/doctest.h>
 
