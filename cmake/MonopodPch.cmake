@@ -3,23 +3,26 @@
 #
 # Every translation unit here parses the standard library, Eigen and the core headers
 # (<monopod/monopod.hpp>) before its own code. monopod_apply_pch() (called once, at the end
-# of the top-level CMakeLists.txt) gives every C++ target of the tree one shared
-# precompiled header of those, compiled once per variant:
-#   monopod_pch       the default;
-#   monopod_pch_pic   for position-independent targets (the scenario and CLI libraries
-#                     the Python module links): GCC rejects a header precompiled with
-#                     another -fPIC setting;
-#   monopod_pch_alloc for the allocation tests (label alloc), which arm Eigen's run-time
-#                     malloc check and keep assertions on (tests/support/eigen_no_malloc.hpp):
-#                     the header is precompiled with the same -UNDEBUG and
-#                     EIGEN_RUNTIME_NO_MALLOC, and the tests compile with them.
+# of the top-level CMakeLists.txt) gives every C++ target of the tree a precompiled header
+# of those, shared by all targets compiled alike: one variant per set of options GCC's
+# header must be built with (a variant is compiled once, about 10 CPU s):
+#   - position-independent targets (the scenario and CLI libraries the Python module
+#     links) get a -fPIC variant: GCC rejects a header precompiled with another setting;
+#   - a target's property MONOPOD_PCH_OPTIONS lists compile options that change what the
+#     header means; the variant is precompiled with them and the target compiled with them:
+#     the allocation tests' -UNDEBUG -DEIGEN_RUNTIME_NO_MALLOC (Eigen's malloc check armed,
+#     tests/support/eigen_no_malloc.hpp), the CLI's -O1 (apps/monopod/CMakeLists.txt:
+#     functions GCC reads from a header precompiled at -O3 keep -O3, which made run.cpp
+#     compile in 65.9 CPU s instead of 34.1 s).
 # Not given one: the examples (they show what a user's build costs), the fuzz targets and
-# targets marked with the property MONOPOD_NO_PCH. -Winvalid-pch makes a header GCC cannot
-# use a warning instead of a silent full parse.
+# targets with the property MONOPOD_NO_PCH. -Winvalid-pch turns a header GCC cannot use
+# into a warning instead of a silent full parse.
 #
-# Measured (bench/README.md, "Compile time per translation unit"): with the core in the
-# header, scenarios/springy_leg/simulation.cpp compiles in 35.7 CPU s instead of 45.8 s
-# on the loaded build machine (Eigen and the standard library alone: 39.7 s).
+# Measured (CPU s of one compile, the same command with and without the header, on the
+# loaded build machine): frank_hopping/simulation.cpp 24.6 against 29.1,
+# springy_leg/simulation.cpp 32.8 / 34.2, tests/scenario/test_balance_loop_alloc.cpp
+# 12.4 / 16.3, bench/bench_closed_loop.cpp 11.8 / 12.9, frank_step_length/test.cpp
+# 17.5 / 18.1.
 option(MONOPOD_PCH "Precompile the standard library, Eigen and the core headers for the targets built here" ON)
 
 set(MONOPOD_PCH_HEADERS
@@ -28,10 +31,8 @@ set(MONOPOD_PCH_HEADERS
     <Eigen/Core> <Eigen/LU> <Eigen/Cholesky>
     <monopod/monopod.hpp>)
 
-# The options a variant's users compile with (and the header itself).
-set(monopod_pch_alloc_options -UNDEBUG -DEIGEN_RUNTIME_NO_MALLOC)
-
-function(monopod_pch_variant name)
+# The variant `name`: PIC or not, compiled with `options`.
+function(monopod_pch_variant name pic options)
   if(TARGET ${name})
     return()
   endif()
@@ -41,11 +42,8 @@ function(monopod_pch_variant name)
   # the targets that use it.
   target_link_libraries(${name} PRIVATE monopod::monopod monopod_warnings)
   target_precompile_headers(${name} PRIVATE ${MONOPOD_PCH_HEADERS})
-  if(name STREQUAL "monopod_pch_pic")
-    set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ON)
-  elseif(name STREQUAL "monopod_pch_alloc")
-    target_compile_options(${name} PRIVATE ${monopod_pch_alloc_options})
-  endif()
+  set_target_properties(${name} PROPERTIES POSITION_INDEPENDENT_CODE ${pic})
+  target_compile_options(${name} PRIVATE ${options})
 endfunction()
 
 function(monopod_pch_collect dir out)
@@ -74,16 +72,25 @@ function(monopod_apply_pch)
       continue()
     endif()
     get_target_property(pic ${t} POSITION_INDEPENDENT_CODE)
-    get_target_property(variant ${t} MONOPOD_PCH_VARIANT)
-    if(variant STREQUAL "alloc")
-      set(pch monopod_pch_alloc)
-      target_compile_options(${t} PRIVATE ${monopod_pch_alloc_options})
-    elseif(pic OR type MATCHES "^(SHARED|MODULE)_LIBRARY$")
-      set(pch monopod_pch_pic)
+    if(pic OR type MATCHES "^(SHARED|MODULE)_LIBRARY$")
+      set(pic ON)
     else()
-      set(pch monopod_pch)
+      set(pic OFF)
     endif()
-    monopod_pch_variant(${pch})
+    get_target_property(options ${t} MONOPOD_PCH_OPTIONS)
+    if(NOT options)
+      set(options "")
+    endif()
+    string(MD5 key "${pic};${options}")
+    string(SUBSTRING ${key} 0 8 key)
+    set(pch monopod_pch_${key})
+    monopod_pch_variant(${pch} ${pic} "${options}")
+    get_target_property(own ${t} COMPILE_OPTIONS)
+    foreach(o IN LISTS options)
+      if(NOT o IN_LIST own)
+        target_compile_options(${t} PRIVATE ${o})
+      endif()
+    endforeach()
     target_precompile_headers(${t} REUSE_FROM ${pch})
     target_compile_options(${t} PRIVATE -Winvalid-pch)
   endforeach()

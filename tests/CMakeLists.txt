@@ -20,6 +20,10 @@ foreach(label IN LISTS MONOPOD_TEST_LABELS)
   endif()
 endforeach()
 
+# The allocation tests arm Eigen's run-time malloc check with assertions on
+# (support/eigen_no_malloc.hpp); their precompiled header is built the same way.
+set(MONOPOD_ALLOC_TEST_OPTIONS -UNDEBUG -DEIGEN_RUNTIME_NO_MALLOC)
+
 # monopod_test(NAME name SOURCES a.cpp ... LABEL unit|alloc|crosscheck|scenario|fault|soak [LIBS ...])
 # Builds one doctest binary (a family's tests of one label: few, larger binaries link and
 # discover faster than one per file) and registers each of its TEST_CASEs with ctest under
@@ -37,7 +41,7 @@ function(monopod_test)
   target_link_libraries(${T_NAME} PRIVATE monopod_test_main ${T_LIBS})
   set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
   if(T_LABEL STREQUAL "alloc")  # Eigen's malloc check armed (cmake/MonopodPch.cmake)
-    set_target_properties(${T_NAME} PROPERTIES MONOPOD_PCH_VARIANT alloc)
+    set_target_properties(${T_NAME} PROPERTIES MONOPOD_PCH_OPTIONS "${MONOPOD_ALLOC_TEST_OPTIONS}")
   endif()
   doctest_discover_tests(${T_NAME} TEST_PREFIX "${T_NAME}:" PROPERTIES LABELS ${T_LABEL})
 endfunction()

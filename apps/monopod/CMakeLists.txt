@@ -43,7 +43,9 @@ set_property(SOURCE report.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 # at the build type's level. In optimised builds it is compiled at -O1 (after the build
 # type's -O3, so it wins): a third less compile time, no change a run can measure
 # (bench/README.md, "Compile time per translation unit").
+# The precompiled header of these two is built at -O1 too (cmake/MonopodPch.cmake).
 foreach(t monopod_cli_core monopod_cli)
   target_compile_options(${t} PRIVATE $<$<CONFIG:Release,RelWithDebInfo>:-O1>)
+  set_target_properties(${t} PROPERTIES MONOPOD_PCH_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O1>")
 endforeach()
 install(TARGETS monopod_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

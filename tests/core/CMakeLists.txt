@@ -18,6 +18,6 @@ add_executable(eigen_malloc_denied eigen_malloc_denied.cpp)
 target_link_libraries(eigen_malloc_denied PRIVATE monopod::monopod)
 target_include_directories(eigen_malloc_denied PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 set_target_properties(eigen_malloc_denied PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests
-                      MONOPOD_PCH_VARIANT alloc)
+                      MONOPOD_PCH_OPTIONS "${MONOPOD_ALLOC_TEST_OPTIONS}")
 add_test(NAME alloc:eigen_malloc_denied_aborts COMMAND eigen_malloc_denied)
 set_tests_properties(alloc:eigen_malloc_denied_aborts PROPERTIES WILL_FAIL TRUE LABELS alloc)
