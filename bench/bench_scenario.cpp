@@ -5,7 +5,9 @@
 // BM_ScenarioSpringyLeg: the springy-leg scenario, monopod::scenarios::
 //   simulate_springy_leg() of scenarios/springy_leg/simulation.hpp, timed whole (landing,
 //   springy tracking, rigid tracking; its setup, Tc tables and logger allocation included).
-//   Compiled only when that header exists.
+//   Compiled only when that header exists. ...AcrossTicks: the same with ticks_per_step = 16
+//   (steps across controller ticks, sim::LoopOptions); ...DP54: with Dormand-Prince 5(4);
+//   ...Esdirk32: with the L-stable ESDIRK3(2)4L[2]SA (integrators/esdirk.hpp).
 // BM_ClosedLoopLanding2s: the stand-in the bench brief specifies for when the scenario is
 //   missing, kept because it is the closed loop alone: 2 simulated seconds,
 //   DormandPrince54 at rtol 1e-6, tick 1 ms, ControllerEvaluation::continuous, landing from a vertical
@@ -84,8 +86,10 @@ static void BM_ClosedLoopLanding2sZeroOrderHold(benchmark::State& state) { landi
 BENCHMARK(BM_ClosedLoopLanding2sZeroOrderHold)->Unit(benchmark::kMillisecond);
 
 #ifdef MONOPOD_BENCH_HAVE_SPRINGY_LEG
-static void BM_ScenarioSpringyLeg(benchmark::State& state) {
-  const scenarios::SpringyLegParams options{};
+static void springy_leg(benchmark::State& state, scenarios::SpringyLegIntegrator integrator, int ticks_per_step) {
+  scenarios::SpringyLegParams options{};
+  options.integrator = integrator;
+  options.ticks_per_step = ticks_per_step;
   double simulated = 0.0;
   integrators::StepStats total{};
   bool failed = false;
@@ -113,7 +117,32 @@ static void BM_ScenarioSpringyLeg(benchmark::State& state) {
   state.counters["lu_factorizations"] = static_cast<double>(total.lu_factorizations);
   if (failed) state.SkipWithError("an integrator failed in the scenario");
 }
+// The scenario as configured by default (trapezoidal, a step per tick at most).
+static void BM_ScenarioSpringyLeg(benchmark::State& state) {
+  springy_leg(state, scenarios::SpringyLegIntegrator::trapezoidal, 1);
+}
 BENCHMARK(BM_ScenarioSpringyLeg)->Unit(benchmark::kMillisecond)->Iterations(1);
+// Steps across up to 16 ticks (ticks_per_step = 16), and both with Dormand-Prince 5(4).
+static void BM_ScenarioSpringyLegAcrossTicks(benchmark::State& state) {
+  springy_leg(state, scenarios::SpringyLegIntegrator::trapezoidal, 16);
+}
+BENCHMARK(BM_ScenarioSpringyLegAcrossTicks)->Unit(benchmark::kMillisecond)->Iterations(1);
+static void BM_ScenarioSpringyLegDP54(benchmark::State& state) {
+  springy_leg(state, scenarios::SpringyLegIntegrator::dormand_prince54, 1);
+}
+BENCHMARK(BM_ScenarioSpringyLegDP54)->Unit(benchmark::kMillisecond)->Iterations(1);
+static void BM_ScenarioSpringyLegDP54AcrossTicks(benchmark::State& state) {
+  springy_leg(state, scenarios::SpringyLegIntegrator::dormand_prince54, 16);
+}
+BENCHMARK(BM_ScenarioSpringyLegDP54AcrossTicks)->Unit(benchmark::kMillisecond)->Iterations(1);
+static void BM_ScenarioSpringyLegEsdirk32(benchmark::State& state) {
+  springy_leg(state, scenarios::SpringyLegIntegrator::esdirk32, 1);
+}
+BENCHMARK(BM_ScenarioSpringyLegEsdirk32)->Unit(benchmark::kMillisecond)->Iterations(1);
+static void BM_ScenarioSpringyLegEsdirk32AcrossTicks(benchmark::State& state) {
+  springy_leg(state, scenarios::SpringyLegIntegrator::esdirk32, 16);
+}
+BENCHMARK(BM_ScenarioSpringyLegEsdirk32AcrossTicks)->Unit(benchmark::kMillisecond)->Iterations(1);
 #endif
 
 }  // namespace monopod::bench

@@ -35,6 +35,32 @@
 // steps per tick. Events are located on the stepper's dense output (last_step()) or, for a
 // stepper without one, on the cubic Hermite interpolant through the step's end points.
 //
+// Steps across ticks (LoopOptions::ticks_per_step = n > 1, run_until only). An adaptive step
+// with dense output runs on across up to n ticks instead of ending at each; the integrator is
+// not restarted at a tick (its FSAL derivative and step size carry on), and each tick is a
+// time event on the accepted step: the discrete update of the tick before it, the tick-start
+// bus at x(t_j) from the step's interpolant, the observer, in time order with the guards'
+// crossings (a crossing at or before t_j first, as before). The stages of a step read the
+// controller state of the last tick event. When that is exact, with continuous evaluation:
+//   - a stage at t in a later tick j must see the state of tick j. The springy-leg chain's
+//     only discrete state its outputs read (away from faults) is the preview window, a
+//     function of the command alone (qc_ahead is time-only), so the state of tick j is known
+//     in advance: laws::PreviewFilter with lookahead >= n - 1 gives at t the output of the
+//     window of t's tick, to rounding. (BalanceLaw's held (Y1, Y2, Tc) is read only in a
+//     singular configuration, which raises Fault::singular_configuration; SampledTorque is
+//     a pass-through outside its sampled mode; switch_at switches on t, at a time event.
+//     A block whose discrete state enters its output would lag by up to n ticks: not for
+//     this mode.)
+//   - the right-hand side must be continuous in t at a tick, or a step across it loses its
+//     order. At a tick the preview output moves from window k's solution of y - Tc y' = qc
+//     to window k + 1's; both solve the same linear ODE and differ only by their far-end
+//     values, so the jump is that difference carried back over (N - 2) ticks:
+//     exp(-(N - 2) h / Tc) times about h qc' at the far end (preview_filter.hpp), e.g.
+//     measured on the ICRA command with N = 2048, h = 1 ms (tests/laws/test_preview_filter.cpp).
+//     The old stepping has the same jumps; a step across one spreads it over the step,
+//     which the step's error estimate sees.
+// With n = 1 (the default) nothing of this runs: every step ends at the tick.
+//
 // The parts: the wiring checks (wiring.hpp), the guard set (guard_set.hpp), the runner here.
 //
 // Faults: a non-finite plant input from the controller is replaced by zero and flagged
@@ -43,6 +69,7 @@
 // (Fault::integrator_failure). Nothing here allocates.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -75,6 +102,13 @@ struct LoopOptions {
   int substeps = 1;    // fixed-step integrators: steps per tick
   int max_events_per_tick = 16;  // guard crossings located in one tick before event_overflow
   double event_time_tolerance = 1e-12;  // s, bracket width at which an event is located
+  // Ticks one adaptive step may span (run_until only). 1: every tick ends a step and
+  // restarts the integrator (the default). n > 1: a step runs on across up to n ticks and
+  // each tick's discrete update is a time event on the step's dense output; for
+  // ControllerEvaluation::continuous with an adaptive stepper that has dense output, and a
+  // controller whose outputs can be read up to n - 1 ticks past its state's tick (a
+  // laws::PreviewFilter with lookahead >= n - 1; see "Steps across ticks" above).
+  int ticks_per_step = 1;
   void validate() const {
     if (!(tick > 0.0) || !std::isfinite(tick))
       throw std::invalid_argument("tick = " + std::to_string(tick) + ", should be a finite number > 0 (s)");
@@ -85,6 +119,11 @@ struct LoopOptions {
     if (!(event_time_tolerance > 0.0) || !std::isfinite(event_time_tolerance))
       throw std::invalid_argument("event_time_tolerance = " + std::to_string(event_time_tolerance) +
                                   ", should be a finite number > 0 (s)");
+    if (ticks_per_step < 1)
+      throw std::invalid_argument("ticks_per_step = " + std::to_string(ticks_per_step) + ", should be >= 1");
+    if (ticks_per_step > 1 && evaluation != ControllerEvaluation::continuous)
+      throw std::invalid_argument("ticks_per_step = " + std::to_string(ticks_per_step) +
+                                  ", should be 1 with a zero-order-hold controller (its input jumps at every tick)");
   }
 };
 
@@ -128,6 +167,14 @@ class ClosedLoop {
   using plant_vector_type = Vec<scalar, plant_size>;  // plant_vector<P> once the plant's check passes
   using event_type = Event<plant_vector_type>;
   static constexpr int max_time_events = 8;
+  static constexpr int max_breakpoints = 64;
+  // Times at which the controller's outputs may jump in t (a command's corners): with
+  // ticks_per_step > 1 a step ends at each and the integrator restarts there, as it does at
+  // every tick otherwise. Sorted; nothing is reported there.
+  struct Breakpoints {
+    std::array<double, max_breakpoints> t{};
+    int count = 0;
+  };
   using guard_set_type = GuardSet<P, size, max_time_events>;
   using time_events_type = typename guard_set_type::time_events_type;
   // The bus carries time, the plant's outputs and every controller output.
@@ -151,6 +198,7 @@ class ClosedLoop {
     double t_start = 0.0;       // s, the reset time: tick k starts at t_start + k tick (no drift)
     long events = 0;            // events located since reset
     time_events_type time_events{};
+    Breakpoints breakpoints{};
   };
 
   ClosedLoop(P plant, Controller controller, Integrator integrator, LoopOptions options = {})
@@ -160,6 +208,9 @@ class ClosedLoop {
         options_{options},
         state_{State{0.0, vector::Zero(), 0, {}, {}, std::move(integrator)}} {
     options_.validate();
+    if (options_.ticks_per_step > 1 && !steps_across_ticks)
+      throw std::invalid_argument("ticks_per_step = " + std::to_string(options_.ticks_per_step) +
+                                  ", should be 1 with a stepper that is not adaptive or has no dense output");
     state_.controller = controller_.initial_state();
   }
 
@@ -169,8 +220,10 @@ class ClosedLoop {
   void reset(double t0, const plant_vector_type& x0, int mode = 0) {
     Integrator integ = std::move(state_.integrator);
     const time_events_type events = state_.time_events;
+    const Breakpoints breakpoints = state_.breakpoints;
     state_ = State{t0, vector::Zero(), mode, controller_.initial_state(), {}, std::move(integ)};
     state_.time_events = events;
+    state_.breakpoints = breakpoints;
     state_.t_start = t0;
     state_.x.template head<plant_size>() = x0;
     if constexpr (continuous_size > 0) state_.x.template tail<continuous_size>() = controller_.initial_continuous();
@@ -182,6 +235,18 @@ class ClosedLoop {
   // A time event: a guard g = t - T located like any other (e.g. a pole switch). Not for
   // the hot loop; throws std::length_error when max_time_events are already set.
   void add_time_event(const char* name, double t) { state_.time_events.add(name, t); }
+  // A breakpoint (see Breakpoints; used when steps span ticks). Not for the hot loop; throws
+  // std::length_error when max_breakpoints are set, std::invalid_argument for a non-finite t.
+  void add_breakpoint(double t) {
+    auto& b = state_.breakpoints;
+    if (!std::isfinite(t)) throw std::invalid_argument("breakpoint t = " + std::to_string(t) + ", should be finite (s)");
+    if (b.count >= max_breakpoints)
+      throw std::length_error("breakpoints = " + std::to_string(b.count + 1) + ", should be <= " +
+                              std::to_string(max_breakpoints));
+    int i = b.count++;
+    for (; i > 0 && b.t[static_cast<std::size_t>(i - 1)] > t; --i) b.t[static_cast<std::size_t>(i)] = b.t[static_cast<std::size_t>(i - 1)];
+    b.t[static_cast<std::size_t>(i)] = t;
+  }
 
   // Advances one tick. Returns the faults raised during it (Fault::none when clean).
   Fault step() {
@@ -196,6 +261,13 @@ class ClosedLoop {
   // Stops early on an integrator failure or an event overflow.
   template <class Observer>
   Fault run_until(double t_end, Observer&& observe) {
+    if constexpr (steps_across_ticks) {
+      if (options_.ticks_per_step > 1) {
+        const Fault f = run_across_ticks(t_end, observe);
+        refresh_outputs();
+        return f;
+      }
+    }
     Fault all = Fault::none;
     while (state_.t < t_end - 0.5 * options_.tick) {
       const Fault f = advance(observe);
@@ -489,6 +561,128 @@ class ClosedLoop {
     }
   }
   static constexpr bool dense_output = integrators::DenseOutputStepper<Integrator>;
+  static constexpr bool steps_across_ticks =
+      integrators::AdaptiveStepper<Integrator, vector> && integrators::DenseOutputStepper<Integrator>;
+
+  // ---- steps across ticks (LoopOptions::ticks_per_step > 1) -----------------------------
+  // The tick times t_j = t_start + j tick, as advance() computes them.
+  double tick_time(long j) const { return state_.t_start + static_cast<double>(j) * options_.tick; }
+
+  // run_until's loop when a step may span several ticks. Between tick events the loop holds
+  // what advance() holds at a tick start: state_.t = t_j, state_.bus evaluated at (t_j, x_j)
+  // with the controller state of tick j, which the stages of every step read (the preview
+  // filter reads its window ahead to the stage's tick). The integration time t and x run on;
+  // a tick t_j inside an accepted step [ta, tb] is, in time order with the guards' crossings
+  // on the same step: the update of tick j - 1 from its tick-start bus (advance()'s), then the
+  // bus at (t_j, x(t_j)) from the step's dense output, then the observer. A crossing at or
+  // before a tick is handled first (the old order: an event in the tick ending at t_j, then
+  // the update). Ends at the tick where run_until's old loop ends, its update done and its
+  // bus refreshed, with nothing observed there (as before); a failure puts x, the mode and
+  // the bus back at the last tick event, like advance() does at its tick start.
+  template <class Observer>
+  Fault run_across_ticks(double t_end, Observer& observe) {
+    if constexpr (!wiring_ok || !steps_across_ticks) {
+      return Fault::integrator_failure;
+    } else {
+      const double t_last = t_end - 0.5 * options_.tick;
+      if (!(state_.t < t_last)) return Fault::none;
+      long n = state_.ticks + 1;  // the tick the old loop stops at (bounded by (t_end - t) / tick)
+      while (tick_time(n) < t_last) ++n;
+      Fault all = refresh_outputs();
+      state_.faults |= all;
+      notify_tick(observe, static_cast<const ClosedLoop&>(*this));
+      x_tick_ = state_.x;
+      mode_tick_ = state_.mode;
+      scratch_time_only_valid_ = false;
+      auto rhs = [this](double ts, const vector& x, vector& dx) {
+        if (ts == state_.t && x == x_tick_) {  // the point the tick-start bus was computed at
+          derivative_on(state_.bus, ts, x, dx);
+          return;
+        }
+        const bool reuse = continuous_size == 0 && scratch_time_only_valid_ && ts == scratch_t_;
+        evaluate_on(scratch_, ts, x, reuse);
+        scratch_t_ = ts;
+        scratch_time_only_valid_ = true;
+        derivative_on(scratch_, ts, x, dx);
+      };
+      auto& integ = state_.integrator;
+      integrators::restart(integ);
+      const bool has_guards = guards_.count(state_.time_events) > 0;
+      double t = state_.t;
+      int events = 0;
+      const auto fail = [&](Fault f) {
+        state_.x = x_tick_;
+        state_.mode = mode_tick_;
+        all |= f;
+        state_.faults |= f;
+        return all;
+      };
+      const Breakpoints& bps = state_.breakpoints;
+      int next_bp = 0;
+      while (state_.ticks < n) {
+        while (next_bp < bps.count && !(bps.t[static_cast<std::size_t>(next_bp)] > t)) ++next_bp;
+        // Blocks of ticks_per_step ticks: the limit stays put until a step reaches it (an
+        // implicit stepper divides the block evenly and keeps its factored matrix), and it is
+        // never more than ticks_per_step ticks past the state's tick.
+        const long per = options_.ticks_per_step;
+        double t_limit = tick_time(std::min(n, (state_.ticks / per + 1) * per));
+        const bool to_breakpoint = next_bp < bps.count && bps.t[static_cast<std::size_t>(next_bp)] < t_limit;
+        if (to_breakpoint) t_limit = bps.t[static_cast<std::size_t>(next_bp)];
+        if (!(t_limit > t)) {  // a tick at t still to handle (a step never leaves one behind)
+          all |= tick_event(tick_time(state_.ticks + 1), integ.last_step(), t, n, observe);
+          events = 0;
+          continue;
+        }
+        const integrators::StepStatus status = integ.step(rhs, t, state_.x, t_limit);
+        state_.status = status;
+        if (status != integrators::StepStatus::ok) return fail(Fault::integrator_failure);
+        if (to_breakpoint && t == t_limit) integrators::restart(integ);
+        const record_type& r = integ.last_step();
+        std::array<crossing_type, guard_set_type::max_guards> found;
+        const int nf = has_guards ? guards_.crossings(r, state_.mode, state_.time_events,
+                                                      options_.event_time_tolerance, found)
+                                  : 0;
+        int i = 0;
+        while (state_.ticks < n) {
+          const double tj = tick_time(state_.ticks + 1);
+          if (tj <= t && (i >= nf || tj < found[static_cast<std::size_t>(i)].t)) {
+            all |= tick_event(tj, r, t, n, observe);
+            events = 0;
+            continue;
+          }
+          if (i >= nf) break;
+          const crossing_type& c = found[static_cast<std::size_t>(i++)];
+          if (++events > options_.max_events_per_tick) return fail(Fault::event_overflow);
+          if (guards_.cuts(c.guard)) {
+            apply_event(c, observe);
+            t = c.t;  // the rest of the step is integrated again from t,
+            i = nf;   // its later crossings found again; a tick at t is still this step's
+            continue;
+          }
+          report_witness(c, observe);
+        }
+      }
+      return all;
+    }
+  }
+
+  // The tick event at tj inside (or at the end tb of) the accepted step r.
+  template <class Observer>
+  Fault tick_event(double tj, const record_type& r, double tb, long n, Observer& observe) {
+    controller_.update(state_.controller, state_.bus, state_.t, options_.tick);
+    ++state_.ticks;
+    const vector x_now = state_.x;
+    x_tick_ = tj == tb ? x_now : r.interpolate(tj);
+    mode_tick_ = state_.mode;
+    state_.t = tj;
+    state_.x = x_tick_;
+    const Fault f = refresh_outputs();
+    state_.faults |= f;
+    scratch_time_only_valid_ = false;
+    if (state_.ticks < n) notify_tick(observe, static_cast<const ClosedLoop&>(*this));
+    state_.x = x_now;
+    return f;
+  }
 
   P plant_;
   guard_set_type guards_;  // the plant's guards, built once
@@ -500,5 +694,8 @@ class ClosedLoop {
   // state (reset at the start of every tick's integration).
   double scratch_t_ = 0.0;
   bool scratch_time_only_valid_ = false;
+  // Steps across ticks: x and the mode at the last tick event (where state_.bus was computed).
+  vector x_tick_ = vector::Zero();
+  int mode_tick_ = 0;
 };
 }  // namespace monopod::sim

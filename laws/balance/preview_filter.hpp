@@ -44,6 +44,22 @@
 // The composition is the O(N) backward sweep's, reassociated: the outputs agree with the
 // sweep to rounding (tests/laws/test_preview_window.cpp keeps the sweep as the reference).
 //
+// Lookahead (PreviewFilter<N, S, M, Ahead>, constructed with lookahead L in [0, Ahead]): the
+// outputs can be read up to L ticks past the window's front, as the state L ticks on would
+// give them (to rounding), for a runner whose steps run across ticks (sim::LoopOptions::
+// ticks_per_step). The state keeps L more samples (qc_ahead leads by (N + L) h), so the
+// windows m = 1..L ticks on are all in the ring; at each update the y1 of window m is
+//     y1_m = Y_0(m + 1) + Phi(m + 1, N - 1) (Y_m(N - 1) - w_{N-1}),
+// indices counting samples from the front: Y_0 the front window's solution continued
+// forward over the intervals 1..m (y_{i+1} = (y_i - drive_i) / decay_i), Phi(i, j) the
+// product of the decays of the intervals i..j-1 (the solutions of the same linear ODE differ
+// only by their far-end values, carried back by Phi), Y_m(N - 1) - w_{N-1} summed over the
+// intervals beyond the front window. O(L) per update; output() then steps from y1_m as it
+// does from y1. Window m's output at a tick differs from window m - 1's by
+// Phi(m, N - 1 + m - 1) (Y_m(N - 2 + m) - w_{N-2+m}) ~ exp(-(N - 2) h / Tc) h qc'(far end):
+// the jump a tick makes in the outputs (tests/laws/test_preview_filter.cpp measures it on the
+// ICRA command). With L = 0 (the default) the filter is the one described above, bit for bit.
+//
 // Start. initial_state() has an empty window: output is y = qc, y' = y'' = 0 with
 // Fault::preview_underrun until N samples have been pushed. primed_state(qc_at, t0)
 // fills the window from a callable (for example laws::Command::value) and is valid at once.
@@ -174,16 +190,20 @@ class TcTable {
   std::array<S, M> slopes_{};
 };
 
-template <int N, class S = double, int M = 129>
+template <int N, class S = double, int M = 129, int Ahead = 0>
 struct PreviewFilter {
   static constexpr std::string_view name = "preview_filter";  // chain.named<"preview_filter">()
   static_assert(N >= 2, "monopod: PreviewFilter needs a window of at least 2 samples");
+  static_assert(Ahead >= 0 && (Ahead == 0 || Ahead <= N - 3),
+                "monopod: PreviewFilter's lookahead capacity must be in [0, N - 3]");
 
   using scalar = S;
   using inputs = signals<sig::qc, sig::qc_rate, sig::qc_ahead>;
   using outputs = signals<sig::af, sig::preview_status>;
   static constexpr bool direct_feedthrough = true;
   static constexpr int window = N;
+  static constexpr int max_lookahead = Ahead;  // ticks of lookahead the state has room for
+  static constexpr int capacity = N + Ahead;   // ring slots
 
   // The intervals 1..N-2 that the window aggregates (interval 0 is applied on its own).
   static constexpr int aggregated = N - 2;
@@ -191,36 +211,47 @@ struct PreviewFilter {
   using window_type = AffineWindow<S, uses_window ? aggregated : 2>;
 
   struct state {
-    std::array<S, N> ring{};  // w_i = ring[(head + i) % N]
+    std::array<S, capacity> ring{};  // w_i = ring[(head + i) % capacity]
     // Interval from w_i to w_{i+1}, stored in w_i's slot: y_i = decay y_{i+1} + drive.
-    std::array<S, N> decay{}, drive{};
-    window_type intervals{};  // composition of the last N - 2 intervals pushed
+    std::array<S, capacity> decay{}, drive{};
+    window_type intervals{};  // composition of the intervals 1 .. N - 2 of the window at the front
     int head = 0;
-    int count = 0;            // samples pushed so far, saturates at N
+    int count = 0;            // samples pushed so far, saturates at N + lookahead
     int bad_ticks = 0;        // ticks for which a substituted (non-finite) sample stays in the window
     int mistimed_ticks = 0;   // ticks for which a wrong-length tick corrupts the window
     double t_front = 0.0;     // time of w_0 [s]
     S y0 = S(0), y1 = S(0);   // y(t_front), y(t_front + h)
+    // Lookahead: ahead[m - 1] = y(t_front + (m + 1) h) of the window m ticks on (m = 1 ..
+    // lookahead), the y1 that update() will store m ticks from now.
+    std::array<S, Ahead> ahead{};
   };
 
-  // h: sample period of the window [s] = the controller tick; table: Tc(qa).
-  PreviewFilter(S sample_period, TcTable<S, M> table) : h_(sample_period), table_(std::move(table)) {
+  // h: sample period of the window [s] = the controller tick; table: Tc(qa); lookahead: ticks
+  // the outputs can be read ahead of the window's front (0 .. Ahead; see "Lookahead").
+  PreviewFilter(S sample_period, TcTable<S, M> table, int lookahead = 0)
+      : h_(sample_period), table_(std::move(table)), lookahead_(lookahead) {
     const double h = monopod::value_of(sample_period);
     if (!(h > 0.0) || !std::isfinite(h))
       throw std::invalid_argument("sample_period = " + detail::number(h) +
                                   ", should be > 0 and finite (s)");
+    if (lookahead < 0 || lookahead > Ahead)
+      throw std::invalid_argument("lookahead = " + std::to_string(lookahead) + ", should be in [0, " +
+                                  std::to_string(Ahead) + "] (ticks, the capacity Ahead)");
   }
   // Constant Tc [s].
-  PreviewFilter(S sample_period, S Tc) : PreviewFilter(sample_period, TcTable<S, M>::constant(Tc)) {}
+  PreviewFilter(S sample_period, S Tc, int lookahead = 0)
+      : PreviewFilter(sample_period, TcTable<S, M>::constant(Tc), lookahead) {}
 
   [[nodiscard]] S sample_period() const noexcept { return h_; }
   // The lead that sig::qc_ahead must have: qc_ahead(t) = qc(t + preview_horizon()).
-  [[nodiscard]] double preview_horizon() const noexcept { return monopod::value_of(h_) * N; }
+  [[nodiscard]] double preview_horizon() const noexcept { return monopod::value_of(h_) * (N + lookahead_); }
+  // Ticks the outputs can be read past the window's front tick (0: only inside it).
+  [[nodiscard]] int lookahead() const noexcept { return lookahead_; }
   // Span of one window, (N - 1) h [s].
   [[nodiscard]] double window_span() const noexcept { return monopod::value_of(h_) * (N - 1); }
   [[nodiscard]] const TcTable<S, M>& tc_table() const noexcept { return table_; }
   // Ticks of warm-up that fill the window (Chain::prime runs them before t0).
-  [[nodiscard]] int preroll_ticks() const noexcept { return N; }
+  [[nodiscard]] int preroll_ticks() const noexcept { return N + lookahead_; }
 
   state initial_state() const { return state{}; }
 
@@ -228,12 +259,12 @@ struct PreviewFilter {
   template <class F>
   state primed_state(F&& qc_at, double t0) const {
     state s{};
-    for (int i = 0; i < N; ++i) {
+    for (int i = 0; i < samples(); ++i) {
       const S w = S(qc_at(t0 + monopod::value_of(h_) * i));
       s.ring[static_cast<std::size_t>(i)] = detail::finite(w) ? w : (i > 0 ? s.ring[static_cast<std::size_t>(i - 1)] : S(0));
       if (!detail::finite(w)) s.bad_ticks = i + 1;
       s.count = i + 1;
-      if (s.count >= 2) append_interval(s);
+      if (s.count >= 2) append_interval(s, false);
     }
     s.t_front = t0;
     backward_pass(s);
@@ -253,7 +284,7 @@ struct PreviewFilter {
       get<sig::preview_status>(out) = f | Fault::nonfinite_input;
       return;
     }
-    if (s.count < N) {
+    if (s.count < samples()) {
       af << qc, S(0), S(0);
       get<sig::preview_status>(out) = f | Fault::preview_underrun;
       return;
@@ -281,30 +312,34 @@ struct PreviewFilter {
     if (s.mistimed_ticks > 0) --s.mistimed_ticks;
     if (!detail::finite(w)) {
       w = s.count > 0 ? far_end(s) : S(0);
-      s.bad_ticks = N;
+      s.bad_ticks = samples();
     }
     const double h = monopod::value_of(h_);
-    if (!(std::abs(dt - h) <= 1e-9 * h)) s.mistimed_ticks = N;
-    if (s.count < N) {
-      s.ring[static_cast<std::size_t>((s.head + s.count) % N)] = w;
+    if (!(std::abs(dt - h) <= 1e-9 * h)) s.mistimed_ticks = samples();
+    bool slid = false;
+    if (s.count < samples()) {
+      s.ring[static_cast<std::size_t>((s.head + s.count) % capacity)] = w;
       ++s.count;
     } else {
-      s.ring[static_cast<std::size_t>(s.head)] = w;
-      s.head = (s.head + 1) % N;
+      s.ring[static_cast<std::size_t>((s.head + s.count) % capacity)] = w;  // the slot of w_0 when full to capacity
+      s.head = (s.head + 1) % capacity;
+      slid = true;
     }
-    if (s.count >= 2) append_interval(s);  // the interval that ends at w
+    if (s.count >= 2) append_interval(s, slid);  // the interval that ends at w
     s.t_front = t + dt;
-    if (s.count == N) backward_pass(s);
+    if (s.count == samples()) backward_pass(s);
   }
 
   // The window's sample i (0 = now), for inspection and tests.
   [[nodiscard]] S sample(const state& s, int i) const noexcept {
-    return s.ring[static_cast<std::size_t>((s.head + i) % N)];
+    return s.ring[static_cast<std::size_t>((s.head + i) % capacity)];
   }
 
  private:
+  // Samples held: the window's N and the lookahead's.
+  [[nodiscard]] int samples() const noexcept { return N + lookahead_; }
   [[nodiscard]] S far_end(const state& s) const noexcept {
-    return s.ring[static_cast<std::size_t>((s.head + s.count - 1) % N)];
+    return s.ring[static_cast<std::size_t>((s.head + s.count - 1) % capacity)];
   }
 
   // One interval of the exact backward solution, of length d [s] with input linear from
@@ -331,22 +366,27 @@ struct PreviewFilter {
   }
   // Coefficients of the interval from window sample i to i + 1, kept in sample i's slot.
   void store_interval(state& s, int i) const noexcept {
-    const auto k = static_cast<std::size_t>((s.head + i) % N);
+    const auto k = static_cast<std::size_t>((s.head + i) % capacity);
     const Interval c = interval(s.ring[k], sample(s, i + 1), h_);
     s.decay[k] = c.e;
     s.drive[k] = c.drive;
   }
 
-  // Stores the interval that ends at the newest sample and pushes it into the window.
-  void append_interval(state& s) const noexcept {
+  // Stores the interval that ends at the newest sample, and pushes into the window the
+  // interval that has just become the front window's last (N - 2 -> N - 1): the newest one
+  // without lookahead; with lookahead the one stored `lookahead` ticks ago, and none while
+  // the lookahead samples beyond the front window are being filled in. slid: the front moved.
+  void append_interval(state& s, bool slid) const noexcept {
     const int newest = s.count - 2;
     store_interval(s, newest);
     if constexpr (uses_window) {
-      const auto k = static_cast<std::size_t>((s.head + newest) % N);
+      const int last = slid ? N - 2 : newest;
+      if (last > N - 2) return;
+      const auto k = static_cast<std::size_t>((s.head + last) % capacity);
       s.intervals.push({s.decay[k], s.drive[k]}, [&](int d) {
-        const int i = newest - d;  // window index of the interval d pushes back
+        const int i = last - d;  // window index of the interval d pushes back
         if (i < 0) return AffineMap<S>{};
-        const auto j = static_cast<std::size_t>((s.head + i) % N);
+        const auto j = static_cast<std::size_t>((s.head + i) % capacity);
         return AffineMap<S>{s.decay[j], s.drive[j]};
       });
     }
@@ -359,31 +399,74 @@ struct PreviewFilter {
       y = s.intervals.apply(y);
     } else {
       for (int i = N - 2; i >= 1; --i) {
-        const auto k = static_cast<std::size_t>((s.head + i) % N);
+        const auto k = static_cast<std::size_t>((s.head + i) % capacity);
         y = s.decay[k] * y + s.drive[k];
       }
     }
     const auto k0 = static_cast<std::size_t>(s.head);
     s.y1 = y;
     s.y0 = s.decay[k0] * y + s.drive[k0];
+    if constexpr (Ahead > 0) {
+      if (lookahead_ > 0) look_ahead(s);
+    }
   }
 
-  // y(t) inside the first interval [t_front, t_front + h]: the exact step from y1 back to t.
+  // The y1 of the windows 1 .. lookahead ticks on (see "Lookahead" in the header): the
+  // front window's solution Y_0 continued forward, y_{i+1} = (y_i - drive_i) / decay_i, plus
+  // the difference the later far ends make, Phi(m + 1, N - 1) (Y_m(N - 1) - w_{N-1}), with
+  // Y_m(N - 1) - w_{N-1} accumulated over the intervals beyond the front window.
+  void look_ahead(state& s) const noexcept {
+    auto slot = [&](int i) { return static_cast<std::size_t>((s.head + i) % capacity); };
+    S a0;  // Phi(1, N - 1): the product of the decays of the intervals 1 .. N - 2
+    if constexpr (uses_window) {
+      a0 = s.intervals.aggregate().e;
+    } else {
+      a0 = S(1);
+      for (int i = 1; i <= N - 2; ++i) a0 *= s.decay[slot(i)];
+    }
+    S y = s.y1, P = S(1), Q = S(1), D = S(0);
+    for (int m = 1; m <= lookahead_; ++m) {
+      const auto km = slot(m);
+      y = (y - s.drive[km]) / s.decay[km];  // Y_0(m + 1)
+      P *= s.decay[km];                     // Phi(1, m + 1)
+      const auto kf = slot(N - 2 + m);      // the interval from w_{N-2+m} to w_{N-1+m}
+      D += Q * (s.decay[kf] * sample(s, N - 1 + m) + s.drive[kf] - sample(s, N - 2 + m));
+      Q *= s.decay[kf];                     // Phi(N - 1, N - 1 + m)
+      s.ahead[static_cast<std::size_t>(m - 1)] = y + (a0 / P) * D;
+    }
+  }
+
+  // y(t) inside the first interval [t_front, t_front + h]: the exact step from y1 back to t;
+  // with lookahead, inside interval m (t_front + m h, t_front + (m + 1) h], m <= lookahead,
+  // the same step from the y1 of the window m ticks on.
   [[nodiscard]] S value_at(const state& s, double t) const noexcept {
     const double h = monopod::value_of(h_);
     double tau = t - s.t_front;  // position inside the first interval
     // At the window's front (the tick start, up to the rounding of t) the step is the
     // stored first interval: y0, with no exp or expm1.
     if (tau <= 8.0 * std::numeric_limits<double>::epsilon() * std::abs(s.t_front)) return s.y0;
+    int m = 0;
+    if constexpr (Ahead > 0) {
+      if (tau > h && lookahead_ > 0) {
+        // A t on a later tick (up to 1e-9 of a tick past it, the rounding of t) is the end
+        // of the window before it, as t_{k+1} is the end of window k in a step per tick.
+        m = static_cast<int>(std::ceil(tau / h - 1e-9)) - 1;
+        if (m > lookahead_) m = lookahead_;
+        tau -= m * h;
+        if (tau < 0.0) tau = 0.0;
+      }
+    }
     if (tau > h) tau = h;
-    const S w0 = sample(s, 0);
-    const S w1 = sample(s, 1);
+    const S w0 = sample(s, m);
+    const S w1 = sample(s, m + 1);
     const S x_t = w0 + (w1 - w0) * S(tau / h);
-    return backward_step(s.y1, x_t, w1, S(h - tau));
+    const S y1 = m == 0 ? s.y1 : s.ahead[static_cast<std::size_t>(m - 1)];
+    return backward_step(y1, x_t, w1, S(h - tau));
   }
 
   S h_;
   TcTable<S, M> table_;
+  int lookahead_ = 0;
 };
 
 }  // namespace monopod::laws

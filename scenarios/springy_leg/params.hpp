@@ -20,8 +20,9 @@
 namespace monopod::scenarios {
 
 // dormand_prince54: explicit, steps limited by the contact's stiffness (about 0.1 ms);
-// trapezoidal: implicit (ode23t-like, the paper's integrator), steps set by accuracy.
-MONOPOD_CHOICES(SpringyLegIntegrator, dormand_prince54, trapezoidal)
+// trapezoidal: implicit (ode23t-like, the paper's integrator), steps set by accuracy;
+// esdirk32: implicit, L-stable, order 3 (ESDIRK3(2)4L[2]SA), steps set by accuracy.
+MONOPOD_CHOICES(SpringyLegIntegrator, dormand_prince54, trapezoidal, esdirk32)
 // continuous: the controller re-evaluated at every integrator stage (the paper's);
 // zero_order_hold: evaluated once per tick, its torque held (plain sampling: falls at 1 kHz);
 // sampled: once per tick and held, with laws::SampledTorque's one-tick prediction.
@@ -36,7 +37,7 @@ MONOPOD_CHOICES(SpringyLegController, continuous, zero_order_hold, sampled)
 struct SpringyLegParams {
   MONOPOD_PARAMS(SpringyLegParams,
     (SpringyLegIntegrator, integrator, SpringyLegIntegrator::trapezoidal, "", any,
-     "integrator: implicit trapezoidal (ode23t-like) or Dormand-Prince 5(4)"),
+     "integrator: implicit trapezoidal (ode23t-like), Dormand-Prince 5(4) or the L-stable ESDIRK3(2)"),
     (double, touchdown_speed, 1.9, "m/s", non_negative, "vertical speed of the reconstructed touchdown"),
     (double, t_touchdown, 2.374, "s", non_negative, "first landing (paper)"),
     (double, t_track, 3.374, "s", non_negative, "start of the command sequence (paper)"),
@@ -48,6 +49,9 @@ struct SpringyLegParams {
      "sampled: law and torque map ticks per preview tick (5 is the slowest that tracks at tick 1 ms)"),
     (double, unloaded_rate, 9500, "1/s", positive,
      "sampled: rate of the fast loop while the foot is unloaded (measured), for the prediction"),
+    (int, ticks_per_step, 1, "-", positive,
+     "continuous: controller ticks one integrator step may span (1: every tick ends a step; "
+     "at most 16: the preview window reads ahead ticks_per_step - 1 ticks)"),
     (double, rtol, 1e-6, "-", positive, "integrator relative tolerance"),
     (double, atol, 1e-7, "-", positive, "integrator absolute tolerance"),
     (double, landing_pole1, -20, "rad/s", negative, "landing: bandwidth pole"),
@@ -62,7 +66,11 @@ struct SpringyLegParams {
   void validate_relations(const params::Names& n) const {
     params::require(*this, n, "t_track", t_track > t_touchdown,
                     "> " + n("t_touchdown") + " = " + params::format_number(t_touchdown));
+    params::require(*this, n, "ticks_per_step", ticks_per_step <= max_ticks_per_step, "<= 16");
+    params::require(*this, n, "ticks_per_step", ticks_per_step == 1 || controller == SpringyLegController::continuous,
+                    "1 unless " + n("controller") + " = continuous");
   }
+  static constexpr int max_ticks_per_step = 16;
 };
 
 // One phase's integrator work.

@@ -8,6 +8,8 @@ SpringyLegResult simulate_springy_leg(const SpringyLegParams& o) {
   switch (o.integrator) {
     case SpringyLegIntegrator::trapezoidal:
       return springy_leg_detail::simulate<integrators::ImplicitTrapezoidal>(o);
+    case SpringyLegIntegrator::esdirk32:
+      return springy_leg_detail::simulate<integrators::Esdirk32>(o);
     case SpringyLegIntegrator::dormand_prince54:
     default:
       return springy_leg_detail::simulate<integrators::DormandPrince54>(o);

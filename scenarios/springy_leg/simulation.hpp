@@ -32,6 +32,7 @@
 #include <Eigen/Cholesky>
 
 #include <monopod/integrators/embedded_rk.hpp>
+#include <monopod/integrators/esdirk.hpp>
 #include <monopod/integrators/event.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
 #include <monopod/laws/balance.hpp>
@@ -56,6 +57,9 @@ struct SettleCriterion {
 
 namespace springy_leg_detail {
 inline constexpr int window = 2048;  // preview samples: 2.048 s at 1 ms, > 7 Tc_max
+// Room for the preview window's lookahead (ticks_per_step - 1 ticks; none when 1).
+inline constexpr int lookahead_capacity = SpringyLegParams::max_ticks_per_step - 1;
+using Preview = laws::PreviewFilter<window, double, 129, lookahead_capacity>;
 using Robot = robots::SpringyDip<double>;
 using Rigid = robots::RigidDip<double>;
 
@@ -107,6 +111,14 @@ inline Eigen::Matrix<double, 11, 1> reconstructed_touchdown(const robots::Spring
 }
 
 namespace springy_leg_detail {
+// The command's corners (segment starts and its end), where qc' and so the preview filter's
+// y'' jump: a step that spans ticks ends there (sim::ClosedLoop::add_breakpoint).
+template <class Loop, class Schedule>
+void add_command_breakpoints(Loop& loop, const Schedule& schedule) {
+  for (int i = 0; i < schedule.size(); ++i) loop.add_breakpoint(schedule.segments()[static_cast<std::size_t>(i)].t_start);
+  loop.add_breakpoint(schedule.t_end());
+}
+
 template <template <int, class> class Integrator>
 SpringyLegResult simulate(const SpringyLegParams& o) {
   const Robot robot{o.robot};
@@ -130,10 +142,13 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   const bool sampled_mode = o.controller == SpringyLegController::sampled;
   const int inner = sampled_mode ? o.inner_rate : 1;
   const double loop_tick = o.tick / inner;
-  const sim::LoopOptions lopt{loop_tick,
-                              o.controller == SpringyLegController::continuous ? sim::ControllerEvaluation::continuous
-                                                                               : sim::ControllerEvaluation::zero_order_hold,
-                              1};
+  sim::LoopOptions lopt{loop_tick,
+                        o.controller == SpringyLegController::continuous ? sim::ControllerEvaluation::continuous
+                                                                         : sim::ControllerEvaluation::zero_order_hold,
+                        1};
+  // Steps across ticks (continuous only): each tick's update a time event on the step's
+  // dense output, the preview window read ahead to the stage's tick (sim::LoopOptions).
+  lopt.ticks_per_step = o.ticks_per_step;
 
   // ---- springy leg, one hybrid run: landing with poles (-20, -7, -7), then from the pole
   // switch at t_track (a time event: no integrator step straddles it) the tracking poles
@@ -150,9 +165,8 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
   constexpr auto rel = robots::Angle::relative;
   const laws::SampledTorque<double> hold{sampled_mode, o.unloaded_rate, loop_tick};
   const auto command_and_preview = [&](const auto& rob, const laws::IcraBalanceOptions& opt) {
-    const laws::PreviewFilter<window> filter{o.tick, laws::balanced_tc_table(rob, rel, opt.qa_min, opt.qa_max)};
-    return laws::Command{tracking_schedule, filter.preview_horizon()} |
-           Decimated<laws::PreviewFilter<window>>{filter, inner};
+    const Preview filter{o.tick, laws::balanced_tc_table(rob, rel, opt.qa_min, opt.qa_max), o.ticks_per_step - 1};
+    return laws::Command{tracking_schedule, filter.preview_horizon()} | Decimated<Preview>{filter, inner};
   };
   const auto controller =
       command_and_preview(robot, landing_law) | laws::FixedModelEvaluation<double, Robot>{robot} |
@@ -164,6 +178,7 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
       rename<sig::tau3, tag::tau3_demand>(laws::TorqueMap<double, Robot>{robot}) | hold;
   sim::ClosedLoop loop{plant, controller, Integrator<11, double>{iopt}, lopt};
   loop.add_time_event("pole_switch", o.t_track);
+  add_command_breakpoints(loop, tracking_schedule);
   loop.reset(o.t_touchdown, reconstructed_touchdown(robot, o.touchdown_speed));
   struct Observer {
     SpringyLegResult* r;
@@ -220,6 +235,7 @@ SpringyLegResult simulate(const SpringyLegParams& o) {
       rename<sig::tau3, tag::tau3_demand>(laws::TorqueMap<double, Rigid>{rigid}) | hold |
       laws::LagReference{o.tracking_pole, xs(4)};
   sim::ClosedLoop rigid_loop{rigid_plant, rigid_ctrl, Integrator<10, double>{iopt}, lopt};
+  add_command_breakpoints(rigid_loop, tracking_schedule);
   rigid_loop.reset(t0, xr);  // primes the command and the preview window for t0
   progress().phase("tracking rigid", t0, t_end);
   long rigid_ticks = 0;

@@ -98,3 +98,47 @@ TEST_CASE("springy-leg: touchdowns, lift-offs and the pole switch are located ev
   }
   CHECK(r.events.dropped() == 0);
 }
+
+TEST_CASE("springy-leg: steps across ticks give the figures of a step per tick") {
+  // ticks_per_step > 1: the same continuous controller (the preview window read ahead to
+  // the stage's tick), its tick updates time events on the steps' dense output. Held to the
+  // tolerances two integrators are held to above, for each integrator.
+  for (const auto integrator : {scenarios::SpringyLegIntegrator::trapezoidal, scenarios::SpringyLegIntegrator::dormand_prince54}) {
+    scenarios::SpringyLegParams per_tick;
+    per_tick.integrator = integrator;
+    scenarios::SpringyLegParams across = per_tick;
+    across.ticks_per_step = 16;
+    const auto ra = scenarios::simulate_springy_leg(per_tick);
+    const auto rb = scenarios::simulate_springy_leg(across);
+    const auto a = scenarios::summarize(ra, per_tick);
+    const auto b = scenarios::summarize(rb, across);
+    CHECK(rb.landing.faults == Fault::none);
+    CHECK(rb.tracking_springy.faults == Fault::none);
+    CHECK(rb.tracking_rigid.faults == Fault::none);
+    CHECK(rb.springy.rows() == ra.springy.rows());
+    CHECK(rb.rigid.rows() == ra.rigid.rows());
+    REQUIRE((a.bounce_liftoff_s && b.bounce_liftoff_s && a.bounce_touchdown_s && b.bounce_touchdown_s));
+    REQUIRE((a.bounce_max_foot_height_m && b.bounce_max_foot_height_m && b.pole_switch_s));
+    CHECK(std::abs(*b.pole_switch_s - across.t_track) < 1e-12);
+    CHECK(*a.bounce_liftoff_s == doctest::Approx(*b.bounce_liftoff_s).epsilon(1e-4));
+    CHECK(*a.bounce_touchdown_s == doctest::Approx(*b.bounce_touchdown_s).epsilon(1e-4));
+    CHECK(*a.bounce_max_foot_height_m == doctest::Approx(*b.bounce_max_foot_height_m).epsilon(1e-3));
+    CHECK(a.landing_peak_compression_m == doctest::Approx(b.landing_peak_compression_m).epsilon(1e-3));
+    CHECK(a.tracking_rms_springy_vs_theory_rad == doctest::Approx(b.tracking_rms_springy_vs_theory_rad).epsilon(1e-3));
+    CHECK(a.tracking_rms_rigid_vs_theory_rad == doctest::Approx(b.tracking_rms_rigid_vs_theory_rad).epsilon(1e-3));
+    CHECK(a.tracking_rms_springy_vs_rigid_rad == doctest::Approx(b.tracking_rms_springy_vs_rigid_rad).epsilon(1e-3));
+    CHECK(a.tracking_spring_range_m == doctest::Approx(b.tracking_spring_range_m).epsilon(1e-3));
+    CHECK(a.flights.size() == b.flights.size());
+    CHECK(a.events == b.events);
+    for (const auto& e : rb.events.entries()) {
+      const std::string_view name = e.name;
+      if (name == "touchdown" || name == "liftoff") CHECK(std::abs(e.x_before(1)) < 1e-9);
+    }
+    MESSAGE(monopod_choice_names(integrator)[static_cast<std::size_t>(integrator)] << ": accepted steps landing " << a.steps_landing.accepted << " -> "
+                                             << b.steps_landing.accepted << ", tracking springy "
+                                             << a.steps_tracking_springy.accepted << " -> "
+                                             << b.steps_tracking_springy.accepted << "; rhs evals "
+                                             << a.steps_landing.rhs_evals + a.steps_tracking_springy.rhs_evals << " -> "
+                                             << b.steps_landing.rhs_evals + b.steps_tracking_springy.rhs_evals);
+  }
+}

@@ -7,8 +7,11 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <vector>
 
+#include <monopod/integrators/embedded_rk.hpp>
 #include <monopod/integrators/rk4.hpp>
+#include <monopod/integrators/trapezoidal.hpp>
 #include <monopod/monopod.hpp>
 
 #include <monopod/robots/toy/damped_oscillator.hpp>
@@ -100,4 +103,97 @@ TEST_CASE("an integrator failure stops the run with time, plant and controller a
   CHECK(loop.state().ticks == 10);
   CHECK(loop.state().x.allFinite());
   CHECK(loop.state().x(0) == doctest::Approx(exact_position({}, {}, 0.010)).epsilon(1e-9));
+}
+
+// ---- steps across ticks (LoopOptions::ticks_per_step) ------------------------------------
+namespace {
+struct TickTimes {
+  std::vector<double> t;
+  template <class L>
+  void on_tick(const L& l) {
+    t.push_back(l.state().t);
+    CHECK(get<sig::t>(l.bus()) == l.state().t);  // the bus is the tick's, evaluated at its time
+  }
+};
+template <class Integrator>
+auto across_loop(Integrator integ, int ticks_per_step) {
+  sim::LoopOptions o{1e-3, sim::ControllerEvaluation::continuous, 1};
+  o.ticks_per_step = ticks_per_step;
+  sim::ClosedLoop loop{toy::DampedOscillator{}, toy::PdLaw{}, std::move(integ), o};
+  loop.reset(0.0, Vec<double, 2>::Zero());
+  return loop;
+}
+}  // namespace
+
+TEST_CASE_TEMPLATE("steps across ticks: the same closed loop and tick sequence in fewer steps", Integrator,
+                   integrators::DormandPrince54<2>, integrators::ImplicitTrapezoidal<2>) {
+  integrators::AdaptiveOptions io;
+  io.rtol = 1e-8;
+  io.atol = 1e-10;
+  auto per_tick = across_loop(Integrator{io}, 1);
+  auto across = across_loop(Integrator{io}, 16);
+  TickTimes a, b;
+  per_tick.run_until(3.0, a);
+  across.run_until(3.0, b);
+  // The run ends where the old stepping ends, at the same tick, with every tick observed at
+  // its own time t_start + k tick.
+  CHECK(across.state().ticks == per_tick.state().ticks);
+  CHECK(across.state().t == per_tick.state().t);
+  REQUIRE(b.t.size() == a.t.size());
+  for (std::size_t k = 0; k < a.t.size(); ++k) CHECK(b.t[k] == a.t[k]);
+  const double exact = exact_position({}, {}, 3.0);
+  const double e_tick = std::abs(per_tick.state().x(0) - exact), e_across = std::abs(across.state().x(0) - exact);
+  const long n_tick = per_tick.integrator().stats().accepted, n_across = across.integrator().stats().accepted;
+  MESSAGE("error at 3 s: per tick " << e_tick << " (" << n_tick << " steps, " << per_tick.integrator().stats().rhs_evals
+                                    << " f), across ticks " << e_across << " (" << n_across << " steps, "
+                                    << across.integrator().stats().rhs_evals << " f)");
+  CHECK(e_across < 1e-6);  // x ~ 0.5: the tolerance's scale
+  CHECK(n_across < n_tick);
+  // The tick-start bus at the end is the one the old stepping leaves (same t, x to the tolerance).
+  CHECK(get<sig::t>(across.bus()) == get<sig::t>(per_tick.bus()));
+}
+
+TEST_CASE("steps across ticks: a run split in two continues like one run; a copy replays bit-identically") {
+  auto one = across_loop(integrators::DormandPrince54<2>{}, 8);
+  one.run_until(1.0);
+  auto copy = one;
+  one.run_until(2.0);
+  copy.run_until(2.0);
+  CHECK(copy.state().x == one.state().x);
+  CHECK(copy.state().ticks == 2000);
+  // step() after a run across ticks advances one tick the old way, from the same invariant.
+  const long ticks = one.state().ticks;
+  CHECK(one.step() == Fault::none);
+  CHECK(one.state().ticks == ticks + 1);
+  CHECK(one.state().t == doctest::Approx(2.001).epsilon(1e-14));
+}
+
+TEST_CASE("steps across ticks: options are validated") {
+  sim::LoopOptions o{1e-3, sim::ControllerEvaluation::continuous, 1};
+  o.ticks_per_step = 0;
+  CHECK_THROWS_WITH_AS(o.validate(), "ticks_per_step = 0, should be >= 1", std::invalid_argument);
+  o.ticks_per_step = 4;
+  o.evaluation = sim::ControllerEvaluation::zero_order_hold;
+  CHECK_THROWS_WITH_AS(o.validate(),
+                       "ticks_per_step = 4, should be 1 with a zero-order-hold controller (its input jumps at every tick)",
+                       std::invalid_argument);
+  o.evaluation = sim::ControllerEvaluation::continuous;
+  CHECK_THROWS_WITH_AS((sim::ClosedLoop{toy::DampedOscillator{}, toy::PdLaw{}, integrators::Rk4<2>{}, o}),
+                       "ticks_per_step = 4, should be 1 with a stepper that is not adaptive or has no dense output",
+                       std::invalid_argument);
+}
+
+TEST_CASE("steps across ticks: a breakpoint ends a step there and restarts the integrator") {
+  auto plain = across_loop(integrators::DormandPrince54<2>{}, 16);
+  auto with = across_loop(integrators::DormandPrince54<2>{}, 16);
+  with.add_breakpoint(0.5005);
+  with.add_breakpoint(0.2);
+  CHECK_THROWS_AS(with.add_breakpoint(std::numeric_limits<double>::infinity()), std::invalid_argument);
+  REQUIRE(with.state().breakpoints.count == 2);
+  CHECK(with.state().breakpoints.t[0] == 0.2);  // kept sorted
+  plain.run_until(1.0);
+  with.run_until(1.0);
+  // One step more for each breakpoint at least, and the same closed loop to the tolerance.
+  CHECK(with.integrator().stats().accepted >= plain.integrator().stats().accepted + 1);
+  CHECK(with.state().x(0) == doctest::Approx(plain.state().x(0)).epsilon(1e-5));
 }

@@ -7,7 +7,10 @@
 #include <fstream>
 #include <string>
 
+#include <monopod/integrators/embedded_rk.hpp>
+#include <monopod/integrators/esdirk.hpp>
 #include <monopod/integrators/rk4.hpp>
+#include <monopod/integrators/trapezoidal.hpp>
 #include <monopod/monopod.hpp>
 
 #include "support/alloc_check.hpp"
@@ -47,4 +50,18 @@ TEST_CASE("a closed-loop step of the toy pipeline makes zero heap allocations") 
   CHECK_NO_ALLOC(cont.step());
   CHECK_NO_ALLOC(zoh.step());
   CHECK_NO_ALLOC(for (int k = 0; k < 100; ++k) cont.step());
+}
+
+TEST_CASE_TEMPLATE("steps across ticks make zero heap allocations", Integrator, integrators::DormandPrince54<2>,
+                   integrators::ImplicitTrapezoidal<2>, integrators::Esdirk32<2>) {
+  sim::LoopOptions o{1e-3, sim::ControllerEvaluation::continuous, 1};
+  o.ticks_per_step = 8;
+  sim::ClosedLoop loop{toy::DampedOscillator{}, toy::PdLaw{}, Integrator{}, o};
+  loop.add_breakpoint(0.0305);
+  loop.reset(0.0, Vec<double, 2>::Zero());
+  sim::Logger<sig::t, sig::q<1>> log{200};
+  CHECK_NO_ALLOC(loop.run_until(0.05, [&](const auto& l) { log.record(l.bus()); }));
+  CHECK_NO_ALLOC(loop.run_until(0.1));
+  CHECK(log.rows() == 50);
+  CHECK(loop.state().ticks == 100);
 }

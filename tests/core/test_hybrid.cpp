@@ -269,3 +269,27 @@ TEST_CASE("an EventLog keeps every event, bounded by its capacity") {
   CHECK(impacts[0] == doctest::Approx(std::sqrt(2 / g)).epsilon(1e-12));
   CHECK(loop.state().events == static_cast<long>(log.size() + log.dropped()));
 }
+
+TEST_CASE_TEMPLATE("steps across ticks: impacts located to 1e-10 s as with a step per tick", Integrator,
+                   integrators::DormandPrince54<2>, integrators::ImplicitTrapezoidal<2>) {
+  // Free flight is quadratic in t: both steppers and the step's cubic Hermite are exact, so
+  // steps spanning up to 16 ticks of 1 ms still locate every impact to the root finder's
+  // tolerance, and each impact's reset restarts the integration from there.
+  const auto exact = impact_times(1.0, 0.8, 4);
+  sim::LoopOptions o{1e-3, sim::ControllerEvaluation::continuous, 1};
+  o.ticks_per_step = 16;
+  sim::ClosedLoop loop{BouncingBall{}, Idle{}, Integrator{}, o};
+  loop.reset(0.0, Vec<double, 2>(1.0, 0.0));
+  EventRecorder rec;
+  loop.run_until(2.5, rec);
+  std::vector<double> impacts;
+  for (std::size_t i = 0; i < rec.t.size(); ++i)
+    if (rec.name[i] == "impact") {
+      impacts.push_back(rec.t[i]);
+      CHECK(rec.v_after[i] == doctest::Approx(-0.8 * rec.v_before[i]).epsilon(1e-12));
+    }
+  REQUIRE(impacts.size() >= 4);
+  for (int k = 0; k < 4; ++k) CHECK(std::abs(impacts[static_cast<std::size_t>(k)] - exact[static_cast<std::size_t>(k)]) < 1e-10);
+  CHECK(loop.state().ticks == 2500);
+  CHECK(loop.integrator().stats().accepted < 2500);  // steps span ticks
+}

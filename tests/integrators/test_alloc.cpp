@@ -35,7 +35,7 @@ TEST_CASE("no allocation: Rk4 step") {
 }
 
 TEST_CASE_TEMPLATE("no allocation: adaptive step", Stepper, mi::DormandPrince54<5>,
-                   mi::BogackiShampine32<5>, mi::ImplicitTrapezoidal<5>) {
+                   mi::BogackiShampine32<5>, mi::ImplicitTrapezoidal<5>, mi::Esdirk32<5>) {
   PointMassOnGround f;
   Stepper stepper;
   double t = 0.0;
@@ -59,6 +59,8 @@ TEST_CASE("no allocation: fixed steps of the adaptive steppers") {
   CHECK_NO_ALLOC(tr.step_fixed(f, t, x, h););
   CHECK_NO_ALLOC(for (int i = 0; i < 100; ++i) tr.step_fixed(f, t, x, h););
   CHECK_NO_ALLOC(dp.step_fixed(f, t, x, 1e-6););
+  mi::Esdirk32<5> es;
+  CHECK_NO_ALLOC(for (int i = 0; i < 100; ++i) es.step_fixed(f, t, x, h););
   const monopod::contact::Compliant ground;
   CHECK_NO_ALLOC((void)ground.force(-1e-4, 0.1, -0.2, 1e-6););
 }

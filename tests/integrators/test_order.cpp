@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <monopod/integrators/embedded_rk.hpp>
+#include <monopod/integrators/esdirk.hpp>
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
 
@@ -83,4 +84,13 @@ TEST_CASE("ImplicitTrapezoidal (fixed step) converges with order 2") {
                                   [o] { return mi::ImplicitTrapezoidal<3>{o}; }, fixed);
   MESSAGE("trapezoidal measured order " << p);
   CHECK(std::abs(p - 2.0) < 0.1);
+}
+
+TEST_CASE("Esdirk32 (fixed step) converges with order 3") {
+  mi::AdaptiveOptions o;  // Newton far below the truncation error, as for the trapezoidal rule
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  const double p = measured_order({10, 20, 40, 80, 160}, [o] { return mi::Esdirk32<3>{o}; }, fixed);
+  MESSAGE("ESDIRK3(2) measured order " << p);
+  CHECK(std::abs(p - 3.0) < 0.15);
 }

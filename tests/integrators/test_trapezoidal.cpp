@@ -9,6 +9,7 @@
 #include <cmath>
 #include <string>
 
+#include <monopod/integrators/esdirk.hpp>
 #include <monopod/integrators/rk4.hpp>
 #include <monopod/integrators/trapezoidal.hpp>
 
@@ -272,4 +273,96 @@ TEST_CASE("trapezoidal: Newton from the last step's extrapolated interpolant giv
   // as in the springy-leg run: bench/README.md; on this smooth problem it takes ~7 % more.)
   CHECK(with.accepted == without.accepted);
   CHECK((x_with - x_without).norm() < 1e-6 * x_without.norm());
+}
+
+// ---- Esdirk32: ESDIRK3(2)4L[2]SA --------------------------------------------------------
+TEST_CASE("Esdirk32: the tableau meets the order conditions (3 and embedded 2), stage order 2") {
+  using T = mi::Esdirk32Tableau;
+  double sb = 0, sbc = 0, sbc2 = 0, sbac = 0, sbh = 0, sbhc = 0, sbhc2 = 0;
+  for (int i = 0; i < T::stages; ++i) {
+    double row = 0, ac = 0;
+    for (int j = 0; j < T::stages; ++j) {
+      row += T::a[i][j];
+      ac += T::a[i][j] * T::c[j];
+      sbac += T::b[i] * T::a[i][j] * T::c[j];
+    }
+    CHECK(row == doctest::Approx(T::c[i]).epsilon(1e-15));      // consistency
+    CHECK(std::abs(ac - T::c[i] * T::c[i] / 2) < 1e-15);          // stage order 2
+    sb += T::b[i];
+    sbc += T::b[i] * T::c[i];
+    sbc2 += T::b[i] * T::c[i] * T::c[i];
+    sbh += T::bhat[i];
+    sbhc += T::bhat[i] * T::c[i];
+    sbhc2 += T::bhat[i] * T::c[i] * T::c[i];
+    CHECK(T::b[i] == T::a[T::stages - 1][i]);  // stiffly accurate
+  }
+  CHECK(std::abs(sb - 1) < 1e-15);
+  CHECK(std::abs(sbc - 0.5) < 1e-15);
+  CHECK(std::abs(sbc2 - 1.0 / 3) < 1e-15);
+  CHECK(std::abs(sbac - 1.0 / 6) < 1e-15);
+  CHECK(std::abs(sbh - 1) < 1e-15);
+  CHECK(std::abs(sbhc - 0.5) < 1e-15);
+  CHECK(std::abs(sbhc2 - 1.0 / 3) > 1e-3);  // the embedded solution is of order 2 only
+}
+
+TEST_CASE("Esdirk32: one step of x' = lambda x is R(h lambda) of the tableau; L-stable") {
+  // R(z) = 1 + z b^T (I - z A)^-1 1, from the tableau (HNW II, IV.3).
+  using T = mi::Esdirk32Tableau;
+  Eigen::Matrix4d A;
+  Eigen::Vector4d b;
+  for (int i = 0; i < 4; ++i) {
+    b(i) = T::b[i];
+    for (int j = 0; j < 4; ++j) A(i, j) = T::a[i][j];
+  }
+  const auto R = [&](double z) {
+    return 1.0 + z * b.dot((Eigen::Matrix4d::Identity() - z * A).lu().solve(Eigen::Vector4d::Ones()));
+  };
+  struct Linear {
+    double lambda;
+    void operator()(double, const Vec1& x, Vec1& dx) const { dx[0] = lambda * x[0]; }
+    void jacobian(double, const Vec1&, Eigen::Matrix<double, 1, 1>& J) const { J(0, 0) = lambda; }
+  };
+  mi::AdaptiveOptions o;
+  o.rtol = 1e-12;
+  o.atol = 1e-14;
+  for (const double z : {-0.1, -1.0, -10.0, -1e3, -1e6}) {
+    Linear f{z};
+    mi::Esdirk32<1> es{o};
+    double t = 0.0;
+    Vec1 x(1.0);
+    REQUIRE(es.step_fixed(f, t, x, 1.0) == mi::StepStatus::ok);
+    MESSAGE("z = " << z << ": x1 = " << x[0] << ", R(z) = " << R(z));
+    // Rounding: the stage sums hold terms of size |z| (s_2 = 1 + gamma z), so to eps |z|.
+    CHECK(std::abs(x[0] - R(z)) <= 1e-12 + 1e-14 * std::abs(z));
+    CHECK(std::abs(x[0]) < 1.0);  // A-stable on the negative axis
+  }
+  CHECK(std::abs(R(-1e8)) < 1e-7);  // R(-inf) = 0: L-stable (R ~ 1/z)
+  CHECK(R(-0.01) == doctest::Approx(std::exp(-0.01)).epsilon(1e-9));  // order 3: error ~ z^4
+}
+
+TEST_CASE("Esdirk32, adaptive on the stiff problem with an initial transient: fewer steps than the trapezoidal rule") {
+  ProtheroRobinson f;
+  mi::AdaptiveOptions o;
+  o.rtol = 1e-6;
+  o.atol = 1e-9;
+  o.h_initial = 1e-8;
+  o.h_max = 0.1;
+  mi::Esdirk32<1> es{o};
+  mi::ImplicitTrapezoidal<1> tr{o};
+  double t = 0.0, tt = 0.0;
+  Vec1 x(2.0), xt(2.0);
+  double max_err_late = 0.0;
+  while (t < 10.0) {
+    REQUIRE(es.step(f, t, x, 10.0) == mi::StepStatus::ok);
+    const double exact = std::cos(t) + std::exp(f.lambda * t);
+    if (t > 1e-4) max_err_late = std::max(max_err_late, std::abs(x[0] - exact));
+  }
+  while (tt < 10.0) REQUIRE(tr.step(f, tt, xt, 10.0) == mi::StepStatus::ok);
+  MESSAGE("Esdirk32: max error after the transient " << max_err_late << ", accepted " << es.stats().accepted
+                                                    << ", rejected " << es.stats().rejected << ", f evals "
+                                                    << es.stats().rhs_evals << " (trapezoidal: " << tr.stats().accepted
+                                                    << " steps, " << tr.stats().rhs_evals << " f evals)");
+  CHECK(t == 10.0);
+  CHECK(max_err_late < 1e-6);
+  CHECK(es.stats().accepted < tr.stats().accepted);
 }

@@ -42,6 +42,9 @@ TEST_CASE("each laws block evaluates and updates without allocating") {
   const auto tms = as_chain(laws::TorqueMap<double, robots::SpringyDip<double>, laws::SpringSource::signal>(robot));
   auto s_cmd = cmd.initial_state();
   auto s_pf = pf.initial_state();
+  const auto pfa = as_chain(
+      laws::PreviewFilter<N, double, 129, 7>(1e-3, laws::balanced_tc_table<129>(robot, Angle::relative, -1.5, 1.5), 7));
+  auto s_pfa = pfa.initial_state();
   auto s_zi = zi.initial_state();
   auto s_law = law.initial_state();
   auto s_lawa = lawa.initial_state();
@@ -51,6 +54,8 @@ TEST_CASE("each laws block evaluates and updates without allocating") {
     const double t = k * 1e-3;
     CHECK_NO_ALLOC(cmd.evaluate(s_cmd, b, t); cmd.update(s_cmd, b, t, 1e-3));
     CHECK_NO_ALLOC(pf.evaluate(s_pf, b, t); pf.update(s_pf, b, t, 1e-3));
+    // With lookahead: the update's O(L) pass, and outputs read L ticks past the front.
+    CHECK_NO_ALLOC(pfa.evaluate(s_pfa, b, t + 6.5e-3); pfa.update(s_pfa, b, t, 1e-3));
     CHECK_NO_ALLOC(zi.evaluate(s_zi, b, t));
     CHECK_NO_ALLOC(law.evaluate(s_law, b, t); law.update(s_law, b, t, 1e-3));
     CHECK_NO_ALLOC(lawa.evaluate(s_lawa, b, t); lawa.update(s_lawa, b, t, 1e-3));

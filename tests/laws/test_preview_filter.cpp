@@ -1,10 +1,13 @@
 // PreviewFilter: closed-form acausal responses, varying Tc, underrun and bad-sample faults.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <numbers>
 #include <utility>
+#include <vector>
 
 #include <monopod/compose.hpp>
 #include <monopod/laws/balance/balance_law.hpp>
@@ -214,4 +217,98 @@ TEST_CASE("Command: segments, the preview sample and the ICRA reading") {
   CHECK(pc.at(3.374 + 0.125).q == doctest::Approx(0.5));
   CHECK(paper.q_final() == doctest::Approx(0.0));
   MESSAGE("ICRA tracking sequence: t = 3.374 .. " << paper.t_end() << " s");
+}
+
+// ---- lookahead (PreviewFilter<N, S, M, Ahead>) -------------------------------------------
+namespace {
+// The ICRA robot's Tc table and tracking command (from 0.5 s), as in the springy-leg scenario.
+struct IcraCommand {
+  robots::SpringyDip<double> robot{robots::presets::icra2021()};
+  laws::TcTable<double, 129> table = laws::balanced_tc_table<129>(robot, laws::Angle::relative, -1.5, 1.5);
+  laws::Command<double, 16> cmd{laws::icra2021_tracking(0.5), 0.0};
+  std::function<double(double)> qc() const {
+    return [this](double t) { return cmd.value(t); };
+  }
+  std::function<double(double)> rate() const {
+    return [this](double t) { return cmd.at(t).rate; };
+  }
+};
+}  // namespace
+
+TEST_CASE("lookahead: the outputs up to L ticks past the front are the advanced window's, to rounding") {
+  constexpr int N = 2048, L = 15, K = 4200;  // ticks from 0.2 s: the far end sweeps the whole command
+  const double h = 1e-3, t0 = 0.2;
+  const IcraCommand c;
+  using Ahead = laws::PreviewFilter<N, double, 129, L>;
+  Driver<laws::PreviewFilter<N>> plain(laws::PreviewFilter<N>(h, c.table), c.qc(), c.rate());
+  Driver<Ahead> ahead(Ahead(h, c.table, L), c.qc(), c.rate());
+  CHECK(ahead.pf.preview_horizon() == doctest::Approx((N + L) * h));
+  CHECK(ahead.pf.preroll_ticks() == N + L);
+  plain.prime(t0);
+  ahead.prime(t0);
+  // Reference: the plain filter at tick j, evaluated inside its tick at three points.
+  constexpr double fracs[] = {0.25, 0.5, 1.0};
+  std::vector<std::array<Eigen::Vector3d, 3>> ref(K + L + 1);
+  double jump = 0.0, dq_max = 0.0;  // the tick's jump in y, and max |qc(t + h) - qc(t)| at the far end
+  for (int j = 0; j <= K + L; ++j) {
+    const double tj = t0 + j * h;
+    plain.eval(tj);
+    if (j > 0) jump = std::max(jump, std::abs(plain.af()(0) - ref[static_cast<std::size_t>(j - 1)][2](0)));
+    for (int f = 0; f < 3; ++f) {
+      plain.eval(t0 + (j + fracs[f]) * h);
+      ref[static_cast<std::size_t>(j)][static_cast<std::size_t>(f)] = plain.af();
+    }
+    const double far = tj + (N - 1) * h;
+    dq_max = std::max(dq_max, std::abs(c.cmd.value(far + h) - c.cmd.value(far)));
+    plain.tick(tj, h);
+  }
+  double worst[3] = {0, 0, 0};
+  for (int k = 0; k < K; ++k) {
+    for (int m = 0; m <= L; ++m)
+      for (int f = 0; f < 3; ++f) {
+        ahead.eval(t0 + (k + m + fracs[f]) * h);
+        const Eigen::Vector3d d = ahead.af() - ref[static_cast<std::size_t>(k + m)][static_cast<std::size_t>(f)];
+        for (int i = 0; i < 3; ++i) worst[i] = std::max(worst[i], std::abs(d(i)));
+        CHECK(ahead.status() == Fault::none);
+      }
+    ahead.tick(t0 + k * h, h);
+  }
+  // The window's scale is max |qc| = 1 rad; y' and y'' carry 1/Tc and 1/Tc^2 (Tc >= 0.2 s).
+  MESSAGE("lookahead vs advanced window, worst |dy|, |dy'|, |dy''|: " << worst[0] << ", " << worst[1] << ", " << worst[2]);
+  CHECK(worst[0] <= 1e-12);
+  CHECK(worst[1] <= 5e-12);
+  CHECK(worst[2] <= 2.5e-11);
+  // The jump a tick makes in y (window k's solution to window k + 1's at t_{k+1}): their
+  // far-end difference, at most |qc(T + h) - qc(T)|, carried back over N - 2 intervals.
+  double tc_max = 0.0;
+  for (double qa = -1.0; qa <= 1.0; qa += 1e-3) tc_max = std::max(tc_max, c.table(qa));
+  const double bound = std::exp(-(N - 2) * h / tc_max) * dq_max;
+  MESSAGE("largest jump of y at a tick: " << jump << " rad (bound exp(-(N-2) h / Tc_max) max|dqc| = " << bound
+                                          << ", Tc_max " << tc_max << " s, max |dqc| per tick " << dq_max << " rad)");
+  CHECK(jump <= bound * 1.0001 + 1e-15);
+}
+
+TEST_CASE("lookahead 0 with room for lookahead is the plain filter bit for bit") {
+  constexpr int N = 256;
+  const double h = 1e-3;
+  const IcraCommand c;
+  Driver<laws::PreviewFilter<N>> plain(laws::PreviewFilter<N>(h, c.table), c.qc(), c.rate());
+  Driver<laws::PreviewFilter<N, double, 129, 8>> roomy(laws::PreviewFilter<N, double, 129, 8>(h, c.table), c.qc(),
+                                                      c.rate());
+  CHECK(roomy.pf.preview_horizon() == plain.pf.preview_horizon());
+  // Not primed: the warm-up's underrun and the first full window too.
+  int differ = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const double t = 0.3 + k * h;
+    for (const double frac : {0.0, 0.5, 1.0, 1.5}) {
+      plain.eval(t + frac * h);
+      roomy.eval(t + frac * h);
+      differ += plain.af() != roomy.af() || plain.status() != roomy.status();
+    }
+    plain.tick(t, h);
+    roomy.tick(t, h);
+  }
+  CHECK(differ == 0);
+  CHECK_THROWS_WITH_AS((laws::PreviewFilter<N, double, 129, 8>(h, c.table, 9)),
+                       "lookahead = 9, should be in [0, 8] (ticks, the capacity Ahead)", std::invalid_argument);
 }
