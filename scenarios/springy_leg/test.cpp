@@ -102,8 +102,10 @@ TEST_CASE("springy-leg: touchdowns, lift-offs and the pole switch are located ev
 TEST_CASE("springy-leg: steps across ticks give the figures of a step per tick") {
   // ticks_per_step > 1: the same continuous controller (the preview window read ahead to
   // the stage's tick), its tick updates time events on the steps' dense output. Held to the
-  // tolerances two integrators are held to above, for each integrator.
-  for (const auto integrator : {scenarios::SpringyLegIntegrator::trapezoidal, scenarios::SpringyLegIntegrator::dormand_prince54}) {
+  // tolerances two integrators are held to above, for each integrator (ESDIRK3(2) too, and
+  // it against the trapezoidal rule's figures).
+  for (const auto integrator : {scenarios::SpringyLegIntegrator::trapezoidal, scenarios::SpringyLegIntegrator::dormand_prince54,
+                                 scenarios::SpringyLegIntegrator::esdirk32}) {
     scenarios::SpringyLegParams per_tick;
     per_tick.integrator = integrator;
     scenarios::SpringyLegParams across = per_tick;
@@ -133,6 +135,18 @@ TEST_CASE("springy-leg: steps across ticks give the figures of a step per tick")
     for (const auto& e : rb.events.entries()) {
       const std::string_view name = e.name;
       if (name == "touchdown" || name == "liftoff") CHECK(std::abs(e.x_before(1)) < 1e-9);
+    }
+    if (integrator == scenarios::SpringyLegIntegrator::esdirk32) {
+      const scenarios::SpringyLegParams trap;
+      const auto t = scenarios::summarize(scenarios::simulate_springy_leg(trap), trap);
+      REQUIRE((t.bounce_liftoff_s && t.bounce_touchdown_s && t.bounce_max_foot_height_m));
+      CHECK(*b.bounce_liftoff_s == doctest::Approx(*t.bounce_liftoff_s).epsilon(1e-4));
+      CHECK(*b.bounce_touchdown_s == doctest::Approx(*t.bounce_touchdown_s).epsilon(1e-4));
+      CHECK(*b.bounce_max_foot_height_m == doctest::Approx(*t.bounce_max_foot_height_m).epsilon(1e-3));
+      CHECK(b.landing_peak_compression_m == doctest::Approx(t.landing_peak_compression_m).epsilon(1e-3));
+      CHECK(b.tracking_rms_springy_vs_theory_rad == doctest::Approx(t.tracking_rms_springy_vs_theory_rad).epsilon(1e-3));
+      CHECK(b.tracking_rms_rigid_vs_theory_rad == doctest::Approx(t.tracking_rms_rigid_vs_theory_rad).epsilon(1e-3));
+      CHECK(b.tracking_spring_range_m == doctest::Approx(t.tracking_spring_range_m).epsilon(1e-3));
     }
     MESSAGE(monopod_choice_names(integrator)[static_cast<std::size_t>(integrator)] << ": accepted steps landing " << a.steps_landing.accepted << " -> "
                                              << b.steps_landing.accepted << ", tracking springy "
