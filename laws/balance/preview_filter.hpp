@@ -221,8 +221,8 @@ struct PreviewFilter {
     int mistimed_ticks = 0;   // ticks for which a wrong-length tick corrupts the window
     double t_front = 0.0;     // time of w_0 [s]
     S y0 = S(0), y1 = S(0);   // y(t_front), y(t_front + h)
-    // Lookahead: ahead[m - 1] = y(t_front + (m + 1) h) of the window m ticks on (m = 1 ..
-    // lookahead), the y1 that update() will store m ticks from now.
+    // Lookahead: ahead[m - 1] = y(t_front + (m + 1) h) of the window m ticks on, for m from 1
+    // to the lookahead: the y1 that update() will store m ticks from now.
     std::array<S, Ahead> ahead{};
   };
 

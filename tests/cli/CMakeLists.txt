@@ -24,7 +24,7 @@ monopod_cli_test(set_choice 0 "\nintegrator = \"dormand_prince54\"" run springy-
 monopod_cli_test(set_controller 0 "\ncontroller = \"sampled\"" run springy-leg --set controller=sampled --print-config)
 monopod_cli_test(bad_controller 2 "malformed value 'zoh' for controller, should be one of continuous, zero_order_hold, sampled" run springy-leg --set controller=zoh --print-config)
 monopod_cli_test(set_bool 0 "\nlanding_zeros_track = true" run springy-leg --set landing_zeros_track=true --print-config)
-monopod_cli_test(bad_choice 2 "malformed value 'rk4' for integrator, should be one of dormand_prince54, trapezoidal" run springy-leg --set integrator=rk4 --print-config)
+monopod_cli_test(bad_choice 2 "malformed value 'rk4' for integrator, should be one of dormand_prince54, trapezoidal, esdirk32" run springy-leg --set integrator=rk4 --print-config)
 monopod_cli_test(bad_bool 2 "malformed value '1' for landing_zeros_track, should be true or false" run springy-leg --set landing_zeros_track=1 --print-config)
 monopod_cli_test(bad_value_as_written 2 "monopod: K = -1 \\(N/m\\), should be > 0" run springy-leg --set K=-1 --print-config)
 monopod_cli_test(bad_relation 2 "robot.c2 = 0.4 \\(m\\), should be in \\[0, robot.l2 = 0.3\\]" run springy-leg --set robot.c2=0.4 --print-config)
@@ -226,7 +226,7 @@ monopod_cli_test(config_json_int_wrap 2 "int_wrap.json: hops = 4294967298, shoul
 monopod_cli_test(inspect_nonfinite 2 "inspect springy-dip: .* is not a finite number at --q '0,0,0.54,0,0' --dq '1e200,0,0,0,0', should be finite" inspect springy-dip --q 0,0,0.54,0,0 --dq 1e200,0,0,0,0)
 monopod_cli_test(balance_point_nonfinite 2 "balance-point springy-dip: .* is not a finite number at --qa 0 --set 'g=1e-320', should be finite" balance-point springy-dip --qa 0 --set g=1e-320)
 monopod_cli_test(sweep_fixed_refused 2 "sweep damped-oscillator: the first run is refused \\(kp = -1 \\(N/m\\), should be >= 0\\); every run would fail" sweep damped-oscillator --out ${out}/sw --grid kd=1:2:2 --set kp=-1)
-monopod_cli_test(sweep_grid_refused 2 "--grid 'integrator=0:1:2': malformed value '0' for integrator, should be one of dormand_prince54, trapezoidal; every run with it would fail" sweep springy-leg --out ${out}/sw --grid integrator=0:1:2)
+monopod_cli_test(sweep_grid_refused 2 "--grid 'integrator=0:1:2': malformed value '0' for integrator, should be one of dormand_prince54, trapezoidal, esdirk32; every run with it would fail" sweep springy-leg --out ${out}/sw --grid integrator=0:1:2)
 monopod_cli_test(sweep_random_integer_refused 2 "--random 'hops_in_place=1:3': malformed value .* for hops_in_place.*; every run with it would fail" sweep frank-hopping --out ${out}/sw --random hops_in_place=1:3)
 monopod_cli_test(sweep_grid_value_refused 2 "--grid 'kp=-1:1:3': kp = -1 \\(N/m\\), should be >= 0; every run with it would fail" sweep damped-oscillator --out ${out}/sw --grid kp=-1:1:3)
 # Derived quantities checked before the run, naming the user's parameter.
