@@ -8,7 +8,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 MONOPOD_DEPS=cli bash scripts/install-deps.sh
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DMONOPOD_BUILD_TESTS=OFF -DMONOPOD_BUILD_BENCHMARKS=OFF
+# Ninja for a new build directory (as scripts/build.sh); one configured before keeps its own.
+generator=()
+if [ ! -f "$build/CMakeCache.txt" ] && command -v ninja >/dev/null; then generator=(-G Ninja); fi
+cmake -S . -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Release -DMONOPOD_BUILD_TESTS=OFF -DMONOPOD_BUILD_BENCHMARKS=OFF
 targets=(monopod_cli)
 grep -q "^MONOPOD_PYTHON:BOOL=ON" "$build/CMakeCache.txt" && targets+=(monopod_python)
 cmake --build "$build" -j"$(nproc)" --target "${targets[@]}"
